@@ -1,0 +1,34 @@
+# The two commands of the README: `make run` (the main job) and `make test`.
+# Both create .venv with every dependency pinned when it is missing.
+SHELL := /bin/bash
+PYTHON ?= python3.11
+VENV := .venv
+BIN := $(VENV)/bin
+PKGS := src/mujoco_bridge src/tfs_pattern_gen src/tfs_controller src/tfs_learning
+# DDS never leaves this machine; a caller's own choice is kept.
+export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
+export PYTHONUNBUFFERED := 1
+
+.PHONY: venv run test lint typecheck clean
+
+venv: $(VENV)/.installed
+
+$(VENV)/.installed: requirements.lock $(foreach p,$(PKGS),$(p)/setup.py)
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --disable-pip-version-check -r requirements.lock 2>&1 | grep -v "is ignored: it is neither a file nor a directory" || true
+	$(BIN)/python -m pip install -q --disable-pip-version-check --no-deps $(foreach p,$(PKGS),-e $(p)) 2>&1 | grep -v "is ignored: it is neither a file nor a directory" || true
+	$(BIN)/python -c "import rclpy, mujoco, rosbags, mujoco_bridge, tfs_controller"
+	touch $@
+
+run: venv
+	$(BIN)/tfs run
+
+test: venv
+	$(BIN)/python -m pytest
+
+lint: venv
+	$(BIN)/ruff check src tests
+	$(BIN)/mypy
+
+clean:
+	rm -rf $(VENV)

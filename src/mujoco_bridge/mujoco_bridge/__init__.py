@@ -1,0 +1,1 @@
+"""MuJoCo simulation bridge, run recorder, bag tools, launcher and the tfs CLI."""

@@ -1,0 +1,49 @@
+"""``tfs``: one entry point, one sub-module per command group.
+
+Each command module exposes ``register(subparsers)`` which adds its parser and
+sets ``func`` (taking the parsed namespace, returning an exit status).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from mujoco_bridge.core.errors import ConfigError
+from mujoco_bridge.rosenv import ensure_local_dds
+
+COMMAND_MODULES = (
+    "mujoco_bridge.cli.run_cmd",
+    "mujoco_bridge.cli.launch_cmd",
+    "mujoco_bridge.cli.param_cmd",
+    "mujoco_bridge.cli.bag_cmd",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="tfs", description="TFS biped walking stack")
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as err:
+            if err.name != name:
+                raise
+            continue  # a command group not built yet
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    ensure_local_dds()
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except ConfigError as err:
+        print(f"tfs: error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

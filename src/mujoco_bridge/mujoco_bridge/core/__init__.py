@@ -1,0 +1,1 @@
+"""Pure-Python core of mujoco_bridge: no rclpy imports."""

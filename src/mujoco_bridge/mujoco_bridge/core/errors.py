@@ -1,0 +1,17 @@
+"""Errors raised at the edge, where user files and arguments are validated."""
+
+from __future__ import annotations
+
+
+class ConfigError(ValueError):
+    """A robot, terrain, scenario or parameter file is missing or malformed.
+
+    ``str(err)`` is one line naming the source (file or option) and the field,
+    which the CLI prints before exiting with status 2.
+    """
+
+    def __init__(self, source: str, field: str, reason: str) -> None:
+        self.source = source
+        self.field = field
+        self.reason = reason
+        super().__init__(f"{source}: {field}: {reason}")

@@ -1,0 +1,1 @@
+"""Reaction-torque walking controller, standing controller and high-level supervisor."""

@@ -1,0 +1,1 @@
+"""Pure-Python core of tfs_controller: no rclpy imports."""

@@ -1,0 +1,1 @@
+"""CMAC Q-learning agents for stride frequency and frontal balance."""

@@ -1,0 +1,25 @@
+from setuptools import find_packages, setup
+
+PACKAGE = "tfs_pattern_gen"
+
+setup(
+    name=PACKAGE,
+    version="0.1.0",
+    packages=find_packages(exclude=["test"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
+        (f"share/{PACKAGE}", ["package.xml"]),
+    ],
+    package_data={PACKAGE: ["**/*.yaml", "**/*.xml"]},
+    include_package_data=True,
+    install_requires=["setuptools"],
+    zip_safe=False,
+    description="Truncated Fourier Series joint patterns and the GAOFSF genetic algorithm.",
+    license="Apache-2.0",
+    tests_require=["pytest"],
+    entry_points={
+        "console_scripts": [
+
+        ],
+    },
+)

@@ -1,0 +1,1 @@
+"""Truncated Fourier Series joint patterns and the GAOFSF genetic algorithm."""

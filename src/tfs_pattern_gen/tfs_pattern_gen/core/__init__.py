@@ -1,0 +1,1 @@
+"""Pure-Python core of tfs_pattern_gen: no rclpy imports."""
