@@ -18,6 +18,7 @@ COMMAND_MODULES = (
     "mujoco_bridge.cli.launch_cmd",
     "mujoco_bridge.cli.param_cmd",
     "mujoco_bridge.cli.bag_cmd",
+    "tfs_pattern_gen.cli.optimize_cmd",
 )
 
 
@@ -28,7 +29,7 @@ def build_parser() -> argparse.ArgumentParser:
         try:
             module = importlib.import_module(name)
         except ModuleNotFoundError as err:
-            if err.name != name:
+            if err.name is None or not name.startswith(err.name):
                 raise
             continue  # a command group not built yet
         module.register(sub)

@@ -1,0 +1,368 @@
+"""/mujoco_bridge: MuJoCo stepped by ROS 2 effort commands (message plumbing only).
+
+Lockstep (default): the state of tick k is published stamped with sim time
+t_k; the bridge steps only when the command stamped t_k arrives. A command
+that has not come within ``lockstep_deadline_s`` of wall time is counted late,
+reported on /diagnostics and the state re-sent (it may have been lost); the
+tick is never skipped. Realtime mode steps on a wall timer with the newest
+valid command instead.
+"""
+
+from __future__ import annotations
+
+import array
+import sys
+import time
+from typing import Any
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PointStamped, WrenchStamped
+from nav_msgs.msg import Odometry
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import Imu, JointState
+from std_msgs.msg import Float64MultiArray
+from std_srvs.srv import Trigger
+
+from mujoco_bridge.bridge_params import BRIDGE_PARAMS
+from mujoco_bridge.core.commands import CommandValidator
+from mujoco_bridge.core.pushes import Push, PushSchedule, parse_push
+from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, load_robot
+from mujoco_bridge.core.sim import BipedSim, SimConfig
+from mujoco_bridge.core.terrain import parse_terrain
+from mujoco_bridge.ros_params import declare_params
+from mujoco_bridge.rosenv import ensure_local_dds
+
+RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+CLOCK_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def to_time(ns: int) -> Time:
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def stamp_ns(t: Time) -> int:
+    return int(t.sec) * 1_000_000_000 + int(t.nanosec)
+
+
+def doubles(values: Any) -> array.array:
+    """rclpy takes array('d') for float64[] fields without a per-element check."""
+    return array.array("d", np.asarray(values, dtype=np.float64).tobytes())
+
+
+class BridgeNode(Node):
+    def __init__(self) -> None:
+        super().__init__("mujoco_bridge")
+        p = declare_params(self, BRIDGE_PARAMS, self._on_params)
+        self.duration_s: float = p["duration_s"]
+        self.deadline_s: float = p["lockstep_deadline_s"]
+        self.gt_decimation: int = p["ground_truth_decimation"]
+        self.mode: str = p["mode"]
+        pushes = [parse_push(t.strip(), "pushes") for t in p["pushes"].split(",") if t.strip()]
+        self.sim = BipedSim(
+            load_robot(p["robot"]),
+            parse_terrain(p["terrain"]),
+            SimConfig(p["control_rate_hz"], p["physics_timestep_s"]),
+            PushSchedule(pushes),
+        )
+        self.validator = CommandValidator(JOINT_NAMES)
+        self.efforts = np.zeros(len(JOINT_NAMES))
+        self.paused = False
+        self.finished = False
+        self.late_commands = 0
+        self.stale_commands = 0
+        self.rejected_pushes = 0
+        self._late_reported_tick = -1
+        self._published_at = time.monotonic()
+        self._started = False
+        self._ever_commanded = False
+        self._wall_start = 0.0
+        self._clock_start_ns = 0
+
+        sensor = qos_profile_sensor_data
+        self.pub_clock = self.create_publisher(Clock, "/clock", CLOCK_QOS)
+        self.pub_joints = self.create_publisher(JointState, "/joint_states", sensor)
+        self.pub_imu = self.create_publisher(Imu, "/imu", sensor)
+        self.pub_contacts = self.create_publisher(JointState, "/foot_contacts", sensor)
+        self.pub_wrench = {
+            f: self.create_publisher(WrenchStamped, f"/{f}_foot/wrench", sensor) for f in FEET
+        }
+        self.pub_odom = self.create_publisher(Odometry, "/ground_truth/odom", sensor)
+        self.pub_com = self.create_publisher(PointStamped, "/ground_truth/com", sensor)
+        self.pub_push = self.create_publisher(WrenchStamped, "/ground_truth/push", sensor)
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE)
+        self._state_publishers = [
+            self.pub_clock, self.pub_joints, self.pub_imu, self.pub_contacts, *self.pub_wrench.values(),
+            self.pub_odom, self.pub_com, self.pub_push,
+        ]
+        self.create_subscription(JointState, "/joint_commands", self._on_command, RELIABLE)
+        self.create_subscription(Float64MultiArray, "/push", self._on_push, RELIABLE)
+        self.create_service(Trigger, "~/reset", self._on_reset)
+        self.create_service(Trigger, "~/pause", self._on_pause)
+        self.create_service(Trigger, "~/resume", self._on_resume)
+        self._build_messages()
+
+        self._start_deadline = time.monotonic() + p["start_wait_s"]
+        self.create_timer(0.01 if self.mode == "lockstep" else 1.0 / p["control_rate_hz"], self._on_timer)
+        self.create_timer(1.0, self._publish_diagnostics)
+        self.get_logger().info(
+            f"{self.mode} at {p['control_rate_hz']:.0f} Hz, physics {p['physics_timestep_s']} s "
+            f"({self.sim.config.substeps} substeps), robot {self.sim.robot.name}, terrain {p['terrain']}"
+        )
+
+    # --- parameters -----------------------------------------------------------
+
+    def _on_params(self, changes: dict[str, Any]) -> None:
+        self.duration_s = changes.get("duration_s", self.duration_s)
+        self.deadline_s = changes.get("lockstep_deadline_s", self.deadline_s)
+        self.gt_decimation = changes.get("ground_truth_decimation", self.gt_decimation)
+
+    # --- the tick -------------------------------------------------------------
+
+    def _on_timer(self) -> None:
+        now = time.monotonic()
+        if not self._started:
+            ready = all(pub.get_subscription_count() > 0 for pub in self._state_publishers)
+            if not ready and now < self._start_deadline:
+                return
+            self._started = True
+            self._wall_start = now
+            self._clock_start_ns = self.sim.clock_ns
+            self.publish_state()
+            return
+        if self.mode == "realtime":
+            if not self.paused and not self.finished:
+                self._advance(self.efforts)
+            return
+        if self.finished or self.paused or now - self._published_at < self.deadline_s:
+            return
+        # Before the first command the controller is still starting: waiting, not late.
+        if self._ever_commanded and self._late_reported_tick != self.sim.tick:
+            self.late_commands += 1
+            self._late_reported_tick = self.sim.tick
+            self.get_logger().warning(
+                f"command for tick {self.sim.tick} late by over {self.deadline_s} s; re-sending state"
+            )
+            self._publish_diagnostics()
+        self.publish_state()  # the state or the command may have been lost
+
+    def _on_command(self, msg: JointState) -> None:
+        efforts = self.validator.validate(msg.name, msg.effort)
+        if self.mode == "realtime":
+            if efforts is not None:
+                self.efforts = efforts
+            return
+        if not self._started or self.finished:
+            return
+        if stamp_ns(msg.header.stamp) != self.sim.clock_ns:
+            if efforts is not None:
+                self.stale_commands += 1
+            return
+        self._ever_commanded = True
+        if efforts is not None:
+            self.efforts = efforts  # a malformed command is dropped: the last valid one holds
+        if self.paused:
+            return
+        self._advance(self.efforts)
+
+    def _advance(self, efforts: np.ndarray) -> None:
+        self.sim.step(efforts)
+        if self.duration_s > 0.0 and self.sim.clock_ns - self._clock_start_ns >= round(self.duration_s * 1e9):
+            self.publish_state()
+            self.finished = True
+            self._publish_diagnostics()
+            return
+        self.publish_state()
+
+    # --- messages -------------------------------------------------------------
+
+    def _build_messages(self) -> None:
+        self.msg_clock = Clock()
+        self.msg_joints = JointState(name=list(JOINT_NAMES))
+        self.msg_imu = Imu()
+        self.msg_imu.header.frame_id = "imu"
+        self.msg_imu.orientation_covariance[0] = 0.0
+        self.msg_contacts = JointState(name=list(CONTACT_POINTS))
+        self.msg_wrench = {f: WrenchStamped() for f in FEET}
+        for f in FEET:
+            self.msg_wrench[f].header.frame_id = "world"
+        self.msg_odom = Odometry()
+        self.msg_odom.header.frame_id = "world"
+        self.msg_odom.child_frame_id = "trunk"
+        self.msg_com = PointStamped()
+        self.msg_com.header.frame_id = "world"
+        self.msg_push = WrenchStamped()
+        self.msg_push.header.frame_id = "trunk_com"
+
+    def publish_state(self) -> None:
+        self._published_at = time.monotonic()
+        stamp = to_time(self.sim.clock_ns)
+        self.msg_clock.clock = stamp
+        self.pub_clock.publish(self.msg_clock)
+
+        s = self.sim.sense()
+        self.msg_imu.header.stamp = stamp
+        o = self.msg_imu.orientation
+        o.x, o.y, o.z, o.w = (float(v) for v in s.imu_orientation_xyzw)
+        w = self.msg_imu.angular_velocity
+        w.x, w.y, w.z = (float(v) for v in s.imu_angular_velocity_rad_s)
+        a = self.msg_imu.linear_acceleration
+        a.x, a.y, a.z = (float(v) for v in s.imu_linear_acceleration_m_s2)
+        self.pub_imu.publish(self.msg_imu)
+
+        c = self.msg_contacts
+        c.header.stamp = stamp
+        c.position = doubles(s.contact_normal_force_n > 1.0)  # the switch: 1 closed, 0 open
+        c.effort = doubles(s.contact_normal_force_n)
+        self.pub_contacts.publish(c)
+
+        j = self.msg_joints
+        j.header.stamp = stamp
+        j.position = doubles(s.joint_position_rad)
+        j.velocity = doubles(s.joint_velocity_rad_s)
+        j.effort = doubles(s.joint_effort_nm)
+        self.pub_joints.publish(j)  # last: the controller's trigger
+
+        if self.sim.tick % self.gt_decimation == 0:
+            self._publish_ground_truth(stamp)
+
+    def _publish_ground_truth(self, stamp: Time) -> None:
+        g = self.sim.ground_truth()
+        for f in FEET:
+            m = self.msg_wrench[f]
+            m.header.stamp = stamp
+            m.wrench.force.x, m.wrench.force.y, m.wrench.force.z = (float(v) for v in g.foot_force_n[f])
+            m.wrench.torque.x, m.wrench.torque.y, m.wrench.torque.z = (float(v) for v in g.foot_torque_nm[f])
+            self.pub_wrench[f].publish(m)
+        o = self.msg_odom
+        o.header.stamp = stamp
+        pose = o.pose.pose
+        pose.position.x, pose.position.y, pose.position.z = (float(v) for v in g.trunk_position_m)
+        half = 0.5 * g.trunk_pitch_rad
+        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = (
+            0.0, float(np.sin(half)), 0.0, float(np.cos(half)),
+        )
+        tw = o.twist.twist
+        tw.linear.x, tw.linear.y, tw.linear.z = (float(v) for v in g.trunk_linear_velocity_m_s)
+        tw.angular.y = g.trunk_pitch_rate_rad_s
+        self.pub_odom.publish(o)
+        self.msg_com.header.stamp = stamp
+        p = self.msg_com.point
+        p.x, p.y, p.z = (float(v) for v in g.com_position_m)
+        self.pub_com.publish(self.msg_com)
+        self.msg_push.header.stamp = stamp
+        self.msg_push.wrench.force.x = g.push_force_n
+        self.pub_push.publish(self.msg_push)
+
+    # --- pushes, services, diagnostics ----------------------------------------
+
+    def _on_push(self, msg: Float64MultiArray) -> None:
+        """data = [start_s, end_s, force_n] in sim time; a start in the past means now."""
+        try:
+            if len(msg.data) != 3:
+                raise ValueError(f"expected [start_s, end_s, force_n], got {len(msg.data)} values")
+            start, end, force = (float(v) for v in msg.data)
+            now = self.sim.clock_ns * 1e-9
+            push = Push(max(start, now), end, force)
+        except ValueError as err:
+            self.rejected_pushes += 1
+            self.get_logger().warning(f"push dropped: {err}")
+            return
+        self.sim.pushes.add(push)
+        self.get_logger().info(f"push {push.force_n} N from {push.start_s:.3f} s to {push.end_s:.3f} s")
+
+    def _on_reset(self, _req: Trigger.Request, res: Trigger.Response) -> Trigger.Response:
+        self.sim.reset()
+        self.efforts[:] = 0.0
+        res.success, res.message = True, f"reset to standing at sim time {self.sim.clock_ns * 1e-9:.3f} s"
+        if self._started and not self.finished:
+            self.publish_state()
+        return res
+
+    def _on_pause(self, _req: Trigger.Request, res: Trigger.Response) -> Trigger.Response:
+        self.paused = True
+        res.success, res.message = True, f"paused at sim time {self.sim.clock_ns * 1e-9:.3f} s"
+        return res
+
+    def _on_resume(self, _req: Trigger.Request, res: Trigger.Response) -> Trigger.Response:
+        was_paused, self.paused = self.paused, False
+        res.success, res.message = True, "resumed" if was_paused else "was not paused"
+        if was_paused and self._started and not self.finished and self.mode == "lockstep":
+            self.publish_state()  # the controller answers again; stepping goes on
+        return res
+
+    def real_time_factor(self) -> float:
+        wall = time.monotonic() - self._wall_start
+        sim = (self.sim.clock_ns - self._clock_start_ns) * 1e-9
+        return sim / wall if self._started and wall > 0 else 0.0
+
+    def _publish_diagnostics(self) -> None:
+        warnings = self.sim.warnings()
+        rejected = self.validator.rejected
+        level = DiagnosticStatus.OK
+        message = "finished" if self.finished else ("paused" if self.paused else "running")
+        if self.late_commands or self.validator.rejected_total or warnings:
+            level = DiagnosticStatus.WARN
+            message += "; late or rejected commands or simulation warnings"
+        values = {
+            "mode": self.mode,
+            "tick": self.sim.tick,
+            "sim_time_s": f"{self.sim.clock_ns * 1e-9:.3f}",
+            "real_time_factor": f"{self.real_time_factor():.3f}",
+            "control_rate_hz": f"{1e9 / self.sim.config.control_period_ns:.1f}",
+            "late_commands": self.late_commands,
+            "stale_commands": self.stale_commands,
+            "rejected_commands": self.validator.rejected_total,
+            **{f"rejected_{k}": v for k, v in sorted(rejected.items())},
+            "rejected_pushes": self.rejected_pushes,
+            "mujoco_warnings": sum(warnings.values()),
+            "finished": self.finished,
+        }
+        status = DiagnosticStatus(
+            level=level, name="mujoco_bridge: simulation", message=message, hardware_id="mujoco",
+            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()],
+        )
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = to_time(self.sim.clock_ns)
+        self.pub_diag.publish(msg)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ensure_local_dds()
+    rclpy.init(args=argv)
+    node: BridgeNode | None = None
+    try:
+        node = BridgeNode()
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while rclpy.ok() and not node.finished:
+            executor.spin_once(timeout_sec=0.1)
+        if node.finished:
+            node.get_logger().info(
+                f"done: {node.sim.clock_ns * 1e-9:.3f} s simulated, real-time factor "
+                f"{node.real_time_factor():.3f}, late commands {node.late_commands}, "
+                f"rejected commands {node.validator.rejected_total}"
+            )
+            end = time.monotonic() + 0.5  # let subscribers drain the last messages
+            while time.monotonic() < end:
+                executor.spin_once(timeout_sec=0.05)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except ValueError as err:
+        print(f"mujoco_bridge: error: {err}", file=sys.stderr)
+        return 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

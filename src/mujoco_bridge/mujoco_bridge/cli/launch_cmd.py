@@ -1,0 +1,62 @@
+"""``tfs launch [SCENARIO] [--duration S]``: the graph as separate processes."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from datetime import UTC, datetime
+from pathlib import Path
+
+from mujoco_bridge.core.launch_description import load_launch
+from mujoco_bridge.core.pushes import parse_push
+from mujoco_bridge.core.scenario import Scenario, load_scenario
+from mujoco_bridge.launcher import LaunchResult, Launcher
+
+
+def add_run_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scenario", nargs="?", default="stand", help="scenario name in ros2_ws/scenarios, or a YAML path")
+    p.add_argument("--duration", type=float, help="simulated seconds (overrides the scenario)")
+    p.add_argument("--robot", help="robot name or YAML path (overrides the scenario)")
+    p.add_argument("--terrain", help="flat | slope:DEG | profile:DEG@X,... (overrides the scenario)")
+    p.add_argument("--push", action="append", default=[], metavar="T0:T1:FX", help="extra push, sim time")
+    p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_<scenario>)")
+    p.add_argument("--timeout", type=float, help="give up after this much wall time (s)")
+
+
+def resolve_scenario(args: argparse.Namespace) -> Scenario:
+    sc = load_scenario(args.scenario)
+    changes: dict[str, object] = {}
+    if args.duration is not None:
+        changes["duration_s"] = args.duration
+    if args.robot:
+        changes["robot"] = args.robot
+    if args.terrain:
+        changes["terrain"] = args.terrain
+    if args.push:
+        changes["pushes"] = sc.pushes + tuple(parse_push(t) for t in args.push)
+    return dataclasses.replace(sc, **changes) if changes else sc  # type: ignore[arg-type]
+
+
+def default_bag_dir(scenario: str) -> Path:
+    return Path("bags") / f"{datetime.now(UTC).strftime('%Y%m%dT%H%M%SZ')}_{scenario}"
+
+
+def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = None) -> tuple[LaunchResult, Path]:
+    bag_dir = (bag or default_bag_dir(sc.name)).resolve()
+    nodes = load_launch(sc.launch_file, {**sc.launch_args(), "bag_dir": str(bag_dir)})
+    print(f"[launch] {sc.name}: {len(nodes)} nodes, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
+    result = Launcher(nodes).run(timeout_s=timeout_s)
+    return result, bag_dir
+
+
+def _run(args: argparse.Namespace) -> int:
+    sc = resolve_scenario(args)
+    result, bag = launch_scenario(sc, args.bag, args.timeout)
+    print(f"[launch] exit {result.exit_code} after {result.wall_time_s:.1f} s wall; bag {bag}")
+    return result.exit_code
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("launch", help="start a graph of nodes from a scenario")
+    add_run_options(p)
+    p.set_defaults(func=_run)

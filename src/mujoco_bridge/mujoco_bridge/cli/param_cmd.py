@@ -1,0 +1,105 @@
+"""``tfs param get|set|list NODE [NAME] [VALUE]`` through the rcl_interfaces parameter services."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+from mujoco_bridge.core.param_value import parse_cli_value
+
+SERVICE_TIMEOUT_S = 10.0
+
+
+def _with_client(node_name: str, body: Any) -> int:
+    import rclpy
+    from rclpy.parameter_client import AsyncParameterClient
+
+    rclpy.init()
+    node = rclpy.create_node("tfs_param_cli")
+    try:
+        client = AsyncParameterClient(node, node_name)
+        if not client.wait_for_services(timeout_sec=SERVICE_TIMEOUT_S):
+            print(f"tfs param: node {node_name} not found (no parameter services)", file=sys.stderr)
+            return 2
+
+        def call(future: Any) -> Any:
+            rclpy.spin_until_future_complete(node, future, timeout_sec=SERVICE_TIMEOUT_S)
+            if not future.done():
+                raise TimeoutError(f"{node_name} did not answer within {SERVICE_TIMEOUT_S:.0f} s")
+            return future.result()
+
+        return int(body(client, call))
+    except TimeoutError as err:
+        print(f"tfs param: {err}", file=sys.stderr)
+        return 2
+    finally:
+        node.destroy_node()
+        rclpy.shutdown()
+
+
+def _current(client: Any, call: Any, name: str) -> tuple[bool, Any]:
+    from rclpy.parameter import parameter_value_to_python
+    from rcl_interfaces.msg import ParameterType
+
+    values = call(client.get_parameters([name])).values
+    if not values or values[0].type == ParameterType.PARAMETER_NOT_SET:
+        return False, None
+    return True, parameter_value_to_python(values[0])
+
+
+def _get(args: argparse.Namespace) -> int:
+    def body(client: Any, call: Any) -> int:
+        found, value = _current(client, call, args.name)
+        if not found:
+            print(f"tfs param: {args.node} has no parameter {args.name}", file=sys.stderr)
+            return 1
+        print(value)
+        return 0
+
+    return _with_client(args.node, body)
+
+
+def _set(args: argparse.Namespace) -> int:
+    from rclpy.parameter import Parameter
+
+    def body(client: Any, call: Any) -> int:
+        found, current = _current(client, call, args.name)
+        if not found:
+            print(f"tfs param: {args.node} has no parameter {args.name}", file=sys.stderr)
+            return 1
+        value = parse_cli_value(args.value, current)
+        result = call(client.set_parameters([Parameter(args.name, value=value)])).results[0]
+        if not result.successful:
+            print(f"refused: {result.reason or 'no reason given'} (kept {current})", file=sys.stderr)
+            return 1
+        print(f"set {args.node} {args.name} = {value} (was {current})")
+        return 0
+
+    return _with_client(args.node, body)
+
+
+def _list(args: argparse.Namespace) -> int:
+    def body(client: Any, call: Any) -> int:
+        for name in sorted(call(client.list_parameters()).result.names):
+            print(name)
+        return 0
+
+    return _with_client(args.node, body)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("param", help="get or set a running node's parameters")
+    verbs = p.add_subparsers(dest="verb", required=True)
+    g = verbs.add_parser("get", help="print a parameter's value")
+    g.add_argument("node", help="node name, e.g. /mujoco_bridge")
+    g.add_argument("name")
+    g.set_defaults(func=_get)
+    s = verbs.add_parser("set", help="set a parameter (refused values keep the old one)")
+    s.add_argument("node")
+    s.add_argument("name")
+    s.add_argument("value", help="YAML value; nan and inf are floats")
+    s.set_defaults(func=_set)
+    ls = verbs.add_parser("list", help="list a node's parameters")
+    ls.add_argument("node")
+    ls.set_defaults(func=_list)

@@ -1,0 +1,265 @@
+"""The simulated biped: MuJoCo stepping and sensor read-out, free of ROS.
+
+One control tick is ``substeps`` physics steps with the torques held. The
+sensor read-out is what a physical robot has (IMU, joint encoders and applied
+efforts, foot contact switches with their normal force); ground truth (trunk
+pose and twist, whole-body CoM, applied push) is read separately and is for
+recording and analysis only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
+from mujoco_bridge.core.mjcf import build_model, home_qpos
+from mujoco_bridge.core.pushes import PushSchedule
+from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, RobotSpec
+from mujoco_bridge.core.terrain import Terrain
+
+CONTACT_THRESHOLD_N = 1.0  # a contact switch closes above this normal force
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Rates of the simulation; validated once here."""
+
+    control_rate_hz: float = 1000.0
+    physics_timestep_s: float = 0.0005
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.control_rate_hz) and 10.0 <= self.control_rate_hz <= 10000.0):
+            raise ValueError(f"control_rate_hz must be in [10, 10000], got {self.control_rate_hz}")
+        if not (math.isfinite(self.physics_timestep_s) and 1e-5 <= self.physics_timestep_s <= 0.01):
+            raise ValueError(f"physics_timestep_s must be in [1e-5, 0.01], got {self.physics_timestep_s}")
+        ratio = 1.0 / (self.control_rate_hz * self.physics_timestep_s)
+        if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
+            raise ValueError(
+                f"the control period must be a whole number of physics steps: "
+                f"1/{self.control_rate_hz} Hz over {self.physics_timestep_s} s is {ratio:.4f}"
+            )
+
+    @property
+    def substeps(self) -> int:
+        return round(1.0 / (self.control_rate_hz * self.physics_timestep_s))
+
+    @property
+    def control_period_ns(self) -> int:
+        return round(1e9 * self.substeps * self.physics_timestep_s)
+
+
+@dataclass
+class SensorReading:
+    """What the robot senses at one tick (arrays reused between ticks)."""
+
+    joint_position_rad: NDArray[np.float64]
+    joint_velocity_rad_s: NDArray[np.float64]
+    joint_effort_nm: NDArray[np.float64]
+    imu_orientation_xyzw: NDArray[np.float64]
+    imu_angular_velocity_rad_s: NDArray[np.float64]
+    imu_linear_acceleration_m_s2: NDArray[np.float64]
+    contact_normal_force_n: NDArray[np.float64]  # one per CONTACT_POINTS entry
+
+
+@dataclass
+class GroundTruth:
+    """Analysis-only state: never fed to a controller."""
+
+    trunk_position_m: NDArray[np.float64]  # world x, y, z of the trunk frame
+    trunk_pitch_rad: float
+    trunk_linear_velocity_m_s: NDArray[np.float64]  # world frame
+    trunk_pitch_rate_rad_s: float
+    com_position_m: NDArray[np.float64]
+    push_force_n: float
+    foot_force_n: dict[str, NDArray[np.float64]]  # world-frame ground reaction force per foot
+    foot_torque_nm: dict[str, NDArray[np.float64]]  # about the ankle, world frame
+    non_foot_contact: bool
+
+
+def _moment_sum(lever: NDArray[np.float64], force: NDArray[np.float64]) -> NDArray[np.float64]:
+    """sum_i lever_i x force_i (np.cross costs ~40 us a call, this a few)."""
+    lx, ly, lz = lever.T
+    fx, fy, fz = force.T
+    return np.array([(ly * fz - lz * fy).sum(), (lz * fx - lx * fz).sum(), (lx * fy - ly * fx).sum()])
+
+
+class BipedSim:
+    """A MuJoCo biped built from a robot file and a terrain."""
+
+    def __init__(
+        self,
+        robot: RobotSpec,
+        terrain: Terrain,
+        config: SimConfig | None = None,
+        pushes: PushSchedule | None = None,
+    ) -> None:
+        self.robot = robot
+        self.terrain = terrain
+        self.config = config or SimConfig()
+        self.pushes = pushes or PushSchedule()
+        self.model = build_model(robot, terrain, timestep_s=self.config.physics_timestep_s)
+        self.data = mujoco.MjData(self.model)
+        self._torque_limit = robot.torque_limits().astype(np.float64)
+        self._applied = np.zeros(len(JOINT_NAMES))
+        self._clock_offset_ns = 0  # keeps the clock monotonic across resets
+        self._tick = 0
+        self._index_model()
+        self._reading = SensorReading(
+            joint_position_rad=np.zeros(len(JOINT_NAMES)),
+            joint_velocity_rad_s=np.zeros(len(JOINT_NAMES)),
+            joint_effort_nm=np.zeros(len(JOINT_NAMES)),
+            imu_orientation_xyzw=np.zeros(4),
+            imu_angular_velocity_rad_s=np.zeros(3),
+            imu_linear_acceleration_m_s2=np.zeros(3),
+            contact_normal_force_n=np.zeros(len(CONTACT_POINTS)),
+        )
+        self.reset()
+
+    def _index_model(self) -> None:
+        m = self.model
+
+        def sid(kind: mujoco.mjtObj, name: str) -> int:
+            i = mujoco.mj_name2id(m, kind, name)
+            if i < 0:
+                raise ValueError(f"generated model lacks {kind.name} {name!r}")
+            return int(i)
+
+        def sensor_adr(name: str) -> int:
+            return int(m.sensor_adr[sid(mujoco.mjtObj.mjOBJ_SENSOR, name)])
+
+        joints = [sid(mujoco.mjtObj.mjOBJ_JOINT, j) for j in JOINT_NAMES]
+        self._qpos_adr = np.array([m.jnt_qposadr[j] for j in joints])
+        self._dof_adr = np.array([m.jnt_dofadr[j] for j in joints])
+        self._actuator = np.array([sid(mujoco.mjtObj.mjOBJ_ACTUATOR, j) for j in JOINT_NAMES])
+        self._root_x = int(m.jnt_qposadr[sid(mujoco.mjtObj.mjOBJ_JOINT, "root_x")])
+        self._root_z = int(m.jnt_qposadr[sid(mujoco.mjtObj.mjOBJ_JOINT, "root_z")])
+        self._root_pitch = int(m.jnt_qposadr[sid(mujoco.mjtObj.mjOBJ_JOINT, "root_pitch")])
+        self._root_dof = [
+            int(m.jnt_dofadr[sid(mujoco.mjtObj.mjOBJ_JOINT, n)]) for n in ("root_x", "root_z", "root_pitch")
+        ]
+        self._trunk = sid(mujoco.mjtObj.mjOBJ_BODY, "trunk")
+        self._quat_adr = sensor_adr("imu_quat")
+        self._gyro_adr = sensor_adr("imu_gyro")
+        self._accel_adr = sensor_adr("imu_accel")
+        self._com_adr = sensor_adr("whole_body_com")
+        self._touch_adr = np.array([sensor_adr(f"{p}_touch") for p in CONTACT_POINTS])
+        self._geom_foot = np.full(m.ngeom, -1)  # index into FEET of each contact-point geom
+        for p in CONTACT_POINTS:
+            self._geom_foot[sid(mujoco.mjtObj.mjOBJ_GEOM, p)] = FEET.index(p.split("_", 1)[0])
+        self._ankle_joint = {f: sid(mujoco.mjtObj.mjOBJ_JOINT, f"{f}_ankle") for f in FEET}
+        self._is_ground = np.array(
+            [(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "").startswith("ground") for g in range(m.ngeom)]
+        )
+        self._contact_force = np.zeros(6)
+
+    # --- time -----------------------------------------------------------------
+
+    @property
+    def tick(self) -> int:
+        """Control ticks since construction; never goes back, not even on reset."""
+        return self._tick
+
+    @property
+    def clock_ns(self) -> int:
+        """Simulated time since construction (the /clock value); monotonic across resets."""
+        return self._clock_offset_ns + round(self.data.time * 1e9)
+
+    @property
+    def episode_time_s(self) -> float:
+        return float(self.data.time)
+
+    # --- control --------------------------------------------------------------
+
+    def reset(self, qpos: NDArray[np.float64] | None = None, qvel: NDArray[np.float64] | None = None) -> None:
+        """Back to the standing posture (or the given state); the clock keeps counting."""
+        if hasattr(self, "data") and self.data.time > 0.0:
+            self._clock_offset_ns += round(self.data.time * 1e9)
+        mujoco.mj_resetData(self.model, self.data)
+        self.data.qpos[:] = home_qpos(self.robot, self.terrain) if qpos is None else qpos
+        if qvel is not None:
+            self.data.qvel[:] = qvel
+        self._applied[:] = 0.0
+        mujoco.mj_forward(self.model, self.data)
+
+    def clamp_torques(self, torques_nm: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Torque limits from the robot file, enforced here whatever the controller asks."""
+        return np.clip(torques_nm, -self._torque_limit, self._torque_limit)
+
+    def step(self, torques_nm: NDArray[np.float64]) -> None:
+        """Hold the (clamped) torques for one control period."""
+        self._applied[:] = self.clamp_torques(np.asarray(torques_nm, dtype=np.float64))
+        d = self.data
+        d.ctrl[self._actuator] = self._applied
+        for _ in range(self.config.substeps):
+            t_clock = (self._clock_offset_ns + d.time * 1e9) * 1e-9
+            d.xfrc_applied[self._trunk, 0] = self.pushes.force_at(t_clock)
+            mujoco.mj_step(self.model, d)
+        self._tick += 1
+
+    # --- read-out -------------------------------------------------------------
+
+    def sense(self) -> SensorReading:
+        """Real sensing only: IMU, joint encoders, applied efforts, contact switches."""
+        d, r = self.data, self._reading
+        r.joint_position_rad[:] = d.qpos[self._qpos_adr]
+        r.joint_velocity_rad_s[:] = d.qvel[self._dof_adr]
+        r.joint_effort_nm[:] = self._applied
+        w, x, y, z = d.sensordata[self._quat_adr : self._quat_adr + 4]
+        r.imu_orientation_xyzw[:] = (x, y, z, w)
+        r.imu_angular_velocity_rad_s[:] = d.sensordata[self._gyro_adr : self._gyro_adr + 3]
+        r.imu_linear_acceleration_m_s2[:] = d.sensordata[self._accel_adr : self._accel_adr + 3]
+        r.contact_normal_force_n[:] = d.sensordata[self._touch_adr]
+        return r
+
+    def ground_truth(self) -> GroundTruth:
+        m, d = self.model, self.data
+        n = d.ncon
+        geoms = d.contact.geom[:n]
+        on_ground = self._is_ground[geoms]
+        ground_contacts = on_ground.any(axis=1)
+        other = np.where(on_ground[:, 0], geoms[:, 1], geoms[:, 0])
+        foot_of = self._geom_foot[other]  # -1 for a geom that is not a foot contact point
+        non_foot = bool(np.any(ground_contacts & (foot_of < 0)))
+        forces = {f: np.zeros(3) for f in FEET}
+        torques = {f: np.zeros(3) for f in FEET}
+        idx = np.flatnonzero(ground_contacts & (foot_of >= 0))
+        if idx.size:
+            local = np.empty((idx.size, 3))
+            for row, i in enumerate(idx):
+                mujoco.mj_contactForce(m, d, int(i), self._contact_force)
+                local[row] = self._contact_force[:3]
+            frames = d.contact.frame[idx].reshape(-1, 3, 3)
+            # The contact normal points from geom1 to geom2: flip when the robot is geom1.
+            sign = np.where(on_ground[idx, 0], 1.0, -1.0)[:, None]
+            f_world = sign * np.einsum("nij,ni->nj", frames, local)
+            pos = d.contact.pos[idx]
+            for k, foot in enumerate(FEET):
+                mine = foot_of[idx] == k
+                if mine.any():
+                    forces[foot] = f_world[mine].sum(axis=0)
+                    torques[foot] = _moment_sum(pos[mine] - d.xanchor[self._ankle_joint[foot]], f_world[mine])
+        dof = self._root_dof
+        return GroundTruth(
+            trunk_position_m=d.xpos[self._trunk].copy(),
+            trunk_pitch_rad=float(d.qpos[self._root_pitch]),
+            trunk_linear_velocity_m_s=np.array([d.qvel[dof[0]], 0.0, d.qvel[dof[1]]]),
+            trunk_pitch_rate_rad_s=float(d.qvel[dof[2]]),
+            com_position_m=d.sensordata[self._com_adr : self._com_adr + 3].copy(),
+            push_force_n=float(d.xfrc_applied[self._trunk, 0]),
+            foot_force_n=forces,
+            foot_torque_nm=torques,
+            non_foot_contact=non_foot,
+        )
+
+    def warnings(self) -> dict[str, int]:
+        """MuJoCo warnings raised so far, by kind (empty when healthy)."""
+        out = {}
+        for i in range(int(mujoco.mjtWarning.mjNWARNING)):
+            n = int(self.data.warning[i].number)
+            if n:
+                out[mujoco.mjtWarning(i).name] = n
+        return out

@@ -1,0 +1,148 @@
+"""Starts a graph as separate processes and shuts it down cleanly.
+
+Like ``ros2 launch``: one process per node from its entry point, output
+prefixed with the node name, SIGINT/SIGTERM forwarded, and a non-zero exit if
+any node dies. A run ends when the bridge finishes its duration (exit 0):
+the others are then asked to stop with SIGINT, so the recorder closes its bag.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import FrameType
+from typing import TextIO
+
+from mujoco_bridge.core.launch_description import NodeLaunch
+from mujoco_bridge.rosenv import ensure_local_dds
+
+STOP_GRACE_S = 10.0
+
+
+def find_executable(name: str) -> str:
+    """Entry points live beside this interpreter (venv) or, after colcon, on PATH/lib."""
+    here = Path(sys.executable).parent / name
+    if here.exists():
+        return str(here)
+    found = shutil.which(name)
+    if found is None:
+        raise FileNotFoundError(f"executable {name!r} not found beside {sys.executable} or on PATH")
+    return found
+
+
+@dataclass
+class RunningNode:
+    spec: NodeLaunch
+    process: subprocess.Popen[str]
+    lines: list[str] = field(default_factory=list)
+
+
+@dataclass
+class LaunchResult:
+    exit_code: int
+    returncodes: dict[str, int | None]
+    lines: dict[str, list[str]]
+    wall_time_s: float
+
+
+class Launcher:
+    def __init__(self, nodes: Sequence[NodeLaunch], *, end_node: str = "mujoco_bridge",
+                 echo: TextIO | None = sys.stdout, env: dict[str, str] | None = None) -> None:
+        self.specs = list(nodes)
+        self.end_node = end_node
+        self.echo = echo
+        self.env = dict(os.environ if env is None else env)
+        ensure_local_dds(self.env)
+        self.env.setdefault("PYTHONUNBUFFERED", "1")
+        self.running: list[RunningNode] = []
+        self._stop_requested = False
+        self._echo_lock = threading.Lock()
+
+    def _pump(self, node: RunningNode) -> None:
+        assert node.process.stdout is not None
+        for line in node.process.stdout:
+            line = line.rstrip("\n")
+            node.lines.append(line)
+            if self.echo is not None:
+                with self._echo_lock:
+                    print(f"[{node.spec.name}] {line}", file=self.echo, flush=True)
+
+    def start(self) -> None:
+        for spec in self.specs:
+            cmd = [find_executable(spec.executable), *spec.ros_args()]
+            proc = subprocess.Popen(
+                cmd, env=self.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                start_new_session=True,  # our own signal forwarding, not the terminal's
+            )
+            node = RunningNode(spec, proc)
+            threading.Thread(target=self._pump, args=(node,), daemon=True).start()
+            self.running.append(node)
+
+    def request_stop(self, signum: int = signal.SIGINT, _frame: FrameType | None = None) -> None:
+        self._stop_requested = True
+
+    def run(self, timeout_s: float | None = None) -> LaunchResult:
+        """Start everything, wait for the end node or a failure, then stop the rest."""
+        t0 = time.monotonic()
+        previous = {s: signal.signal(s, self.request_stop) for s in (signal.SIGINT, signal.SIGTERM)}
+        failed = False
+        try:
+            self.start()
+            while not self._stop_requested:
+                if timeout_s is not None and time.monotonic() - t0 > timeout_s:
+                    self._say(f"timed out after {timeout_s:.0f} s")
+                    failed = True
+                    break
+                done = [n for n in self.running if n.process.poll() is not None]
+                if any(n.process.returncode != 0 for n in done):
+                    for n in done:
+                        if n.process.returncode != 0:
+                            self._say(f"{n.spec.name} died with exit code {n.process.returncode}")
+                    failed = True
+                    break
+                if any(n.spec.name == self.end_node for n in done):
+                    break
+                if done:
+                    self._say(f"{done[0].spec.name} exited before the run ended")
+                    failed = True
+                    break
+                time.sleep(0.05)
+            self.stop()
+        finally:
+            for s, handler in previous.items():
+                signal.signal(s, handler)
+        codes = {n.spec.name: n.process.returncode for n in self.running}
+        bad_exit = any(c not in (0, -signal.SIGINT) for c in codes.values())
+        return LaunchResult(
+            exit_code=1 if (failed or bad_exit) else (130 if self._stop_requested else 0),
+            returncodes=codes,
+            lines={n.spec.name: n.lines for n in self.running},
+            wall_time_s=time.monotonic() - t0,
+        )
+
+    def stop(self) -> None:
+        """SIGINT to every node still running (last started first), then SIGKILL after a grace."""
+        alive = [n for n in reversed(self.running) if n.process.poll() is None]
+        for n in alive:
+            n.process.send_signal(signal.SIGINT)
+        deadline = time.monotonic() + STOP_GRACE_S
+        for n in alive:
+            try:
+                n.process.wait(timeout=max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                self._say(f"{n.spec.name} ignored SIGINT for {STOP_GRACE_S:.0f} s; killing it")
+                n.process.kill()
+                n.process.wait()
+
+    def _say(self, text: str) -> None:
+        if self.echo is not None:
+            with self._echo_lock:
+                print(f"[launch] {text}", file=self.echo, flush=True)

@@ -1,0 +1,11 @@
+"""Attitude from the IMU's orientation estimate."""
+
+from __future__ import annotations
+
+import math
+
+
+def pitch_from_quaternion(x: float, y: float, z: float, w: float) -> float:
+    """Pitch (rotation about +y, rad) of a unit quaternion, ZYX convention."""
+    s = 2.0 * (w * y - z * x)
+    return math.asin(max(-1.0, min(1.0, s)))
