@@ -17,6 +17,11 @@ def parse_cli_value(text: str, current: Any = None) -> Any:
     key = text.strip().lower()
     if key in _SPECIAL_FLOATS:
         return _SPECIAL_FLOATS[key]
+    if isinstance(current, float):
+        try:
+            return float(text)  # YAML 1.1 reads 1e9 as text; a number is meant
+        except ValueError:
+            pass
     try:
         value = yaml.safe_load(text)
     except yaml.YAMLError:

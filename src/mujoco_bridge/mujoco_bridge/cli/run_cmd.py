@@ -1,0 +1,38 @@
+"""``tfs run``: the main job. For now: the standing graph, recorded, summarised from its bag."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from mujoco_bridge.bag.reader import BagError
+from mujoco_bridge.cli.launch_cmd import add_run_options, launch_scenario, resolve_scenario
+from mujoco_bridge.run_summary import format_summary, summarize
+
+
+def _run(args: argparse.Namespace) -> int:
+    sc = resolve_scenario(args)
+    result, bag = launch_scenario(sc, args.bag, args.timeout)
+    if result.exit_code != 0:
+        print(f"tfs run: the graph failed (exit {result.exit_code}); bag so far: {bag}", file=sys.stderr)
+        return result.exit_code
+    try:
+        summary = summarize(bag, sc.duration_s)
+    except BagError as err:
+        print(f"tfs run: {err}", file=sys.stderr)
+        return 1
+    summary["wall_time_s"] = result.wall_time_s
+    print(format_summary(summary))
+    if args.json:
+        args.json.write_text(json.dumps(summary, indent=2))
+    print(f"bag: {bag}")
+    return 0 if summary["complete"] else 1
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("run", help="the main job: run the graph, record it, print a summary")
+    add_run_options(p)
+    p.add_argument("--json", type=Path, help="also write the summary as JSON")
+    p.set_defaults(func=_run)

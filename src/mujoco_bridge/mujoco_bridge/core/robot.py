@@ -1,0 +1,255 @@
+"""Robot parameter files: loading and validation.
+
+A robot is a YAML file (see ``robots/nusbip.yaml``). It is validated once,
+here, and turned into frozen dataclasses; everything downstream trusts them.
+Sign conventions (reading-notes section 1): hinge axes +y, x forward, z up;
+hip positive = thigh backward, knee positive = flexion (0 = full extension,
+a hard stop), foot pitch = hip + knee + ankle.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from mujoco_bridge.core.errors import ConfigError
+
+JOINT_NAMES: tuple[str, ...] = (
+    "left_hip",
+    "left_knee",
+    "left_ankle",
+    "right_hip",
+    "right_knee",
+    "right_ankle",
+)
+CONTACT_POINTS: tuple[str, ...] = (
+    "left_heel_inner",
+    "left_heel_outer",
+    "left_toe_inner",
+    "left_toe_outer",
+    "right_heel_inner",
+    "right_heel_outer",
+    "right_toe_inner",
+    "right_toe_outer",
+)
+FEET: tuple[str, ...] = ("left", "right")
+JOINT_TYPES: tuple[str, ...] = ("hip", "knee", "ankle")
+
+ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
+
+# Per-field value rule, read from dataclass field metadata: "pos" (> 0),
+# "nonneg" (>= 0) or "any" (finite).
+_POS = {"rule": "pos"}
+_NONNEG = {"rule": "nonneg"}
+_ANY = {"rule": "any"}
+
+
+@dataclass(frozen=True)
+class LinkSpec:
+    """A rigid link of the sagittal model."""
+
+    mass_kg: float = field(metadata=_POS)
+    length_m: float = field(metadata=_POS)
+    inertia_kg_m2: float = field(metadata=_POS)  # about the pitch axis through the CoM
+    com_offset_m: float = field(metadata=_NONNEG)  # CoM distance from the proximal joint along the link
+
+
+@dataclass(frozen=True)
+class FootSpec:
+    """The foot: a sole from heel to toe, the ankle ``height_m`` above it."""
+
+    mass_kg: float = field(metadata=_POS)
+    inertia_kg_m2: float = field(metadata=_POS)
+    toe_length_m: float = field(metadata=_POS)  # sole length ahead of the ankle
+    heel_length_m: float = field(metadata=_POS)  # sole length behind the ankle
+    height_m: float = field(metadata=_POS)  # ankle axis above the sole
+    width_m: float = field(metadata=_POS)  # lateral spacing of inner/outer contact points
+    com_offset_x_m: float = field(metadata=_ANY)  # CoM ahead of the ankle
+    com_height_m: float = field(metadata=_NONNEG)  # CoM above the sole
+    contact_radius_m: float = field(metadata=_POS)  # radius of the contact spheres
+
+
+@dataclass(frozen=True)
+class JointSpec:
+    """One joint type (same for both legs)."""
+
+    range_rad: tuple[float, float]
+    torque_limit_nm: float = field(metadata=_POS)
+    damping_nm_s_rad: float = field(metadata=_NONNEG)
+    armature_kg_m2: float = field(metadata=_NONNEG)
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """A validated robot: links, foot, joints keyed "hip"/"knee"/"ankle", gains."""
+
+    name: str
+    source: str
+    trunk: LinkSpec
+    thigh: LinkSpec
+    shank: LinkSpec
+    foot: FootSpec
+    joints: dict[str, JointSpec]
+    gains: dict[str, float]
+    hip_spacing_m: float = 0.2  # lateral distance between the hip axes
+
+    def joint(self, name: str) -> JointSpec:
+        """``"left_knee"`` -> ``joints["knee"]``."""
+        side, _, kind = name.partition("_")
+        if side not in FEET or kind not in self.joints:
+            raise KeyError(name)
+        return self.joints[kind]
+
+    def torque_limits(self) -> np.ndarray:
+        """Torque limits (N m) in JOINT_NAMES order."""
+        return np.array([self.joint(n).torque_limit_nm for n in JOINT_NAMES])
+
+    def total_mass_kg(self) -> float:
+        """Trunk plus two legs."""
+        leg = self.thigh.mass_kg + self.shank.mass_kg + self.foot.mass_kg
+        return self.trunk.mass_kg + 2.0 * leg
+
+
+def load_robot(name_or_path: str) -> RobotSpec:
+    """Load a robot by bare name (``robots/NAME.yaml`` in this package) or by path."""
+    text = str(name_or_path)
+    is_name = "/" not in text and "\\" not in text and not text.endswith((".yaml", ".yml"))
+    path = ROBOTS_DIR / f"{text}.yaml" if is_name else Path(text)
+    source = str(path)
+    try:
+        raw = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        if is_name:
+            known = sorted(p.stem for p in ROBOTS_DIR.glob("*.yaml"))
+            raise ConfigError(source, "<file>", f"no robot named {text!r} (known: {known})") from exc
+        raise ConfigError(source, "<file>", f"cannot read: {exc.strerror or exc}") from exc
+    try:
+        data = yaml.safe_load(raw)
+    except yaml.YAMLError as exc:
+        reason = " ".join(str(exc).split())  # one line, as ConfigError promises
+        raise ConfigError(source, "<yaml>", f"not valid YAML: {reason}") from exc
+    return robot_from_dict(data, source)
+
+
+def robot_from_dict(data: Any, source: str) -> RobotSpec:
+    """Validate a parsed robot file; raise ConfigError naming the dotted field."""
+    top = _mapping(data, source, "<root>")
+    required = {"name", "trunk", "thigh", "shank", "foot", "joints", "hip_spacing_m"}
+    _check_keys(top, required, {"gains"}, source, "")
+    name = top["name"]
+    if not isinstance(name, str) or not name.strip():
+        raise ConfigError(source, "name", "must be a non-empty string")
+    links = {k: _numeric_dataclass(LinkSpec, top[k], source, k) for k in ("trunk", "thigh", "shank")}
+    foot = _numeric_dataclass(FootSpec, top["foot"], source, "foot")
+    joints_raw = _mapping(top["joints"], source, "joints")
+    _check_keys(joints_raw, set(JOINT_TYPES), set(), source, "joints")
+    joints = {k: _joint(joints_raw[k], source, f"joints.{k}") for k in JOINT_TYPES}
+    gains = _gains(top.get("gains"), source)
+    spec = RobotSpec(
+        name=name,
+        source=source,
+        trunk=links["trunk"],
+        thigh=links["thigh"],
+        shank=links["shank"],
+        foot=foot,
+        joints=joints,
+        gains=gains,
+        hip_spacing_m=_number(top["hip_spacing_m"], source, "hip_spacing_m", "pos"),
+    )
+    _check_geometry(spec)
+    return spec
+
+
+def _mapping(value: Any, source: str, path: str) -> dict[str, Any]:
+    if not isinstance(value, dict):
+        raise ConfigError(source, path, f"must be a mapping, got {type(value).__name__}")
+    return value
+
+
+def _check_keys(
+    data: dict[str, Any], required: set[str], optional: set[str], source: str, prefix: str
+) -> None:
+    def dotted(key: object) -> str:
+        return f"{prefix}.{key}" if prefix else str(key)
+
+    for key in sorted(required - data.keys()):
+        raise ConfigError(source, dotted(key), "missing")
+    for key in sorted(data.keys() - required - optional, key=str):
+        expected = sorted(required | optional)
+        raise ConfigError(source, dotted(key), f"unknown field (expected one of {expected})")
+
+
+def _number(value: Any, source: str, path: str, rule: str) -> float:
+    # bool is an int subclass; a YAML `yes` is almost certainly a typo here.
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ConfigError(source, path, f"must be a number, got {value!r}")
+    out = float(value)
+    if not math.isfinite(out):
+        raise ConfigError(source, path, f"must be finite, got {out}")
+    if rule == "pos" and out <= 0.0:
+        raise ConfigError(source, path, f"must be > 0, got {out}")
+    if rule == "nonneg" and out < 0.0:
+        raise ConfigError(source, path, f"must be >= 0, got {out}")
+    return out
+
+
+def _numeric_dataclass(cls: type, value: Any, source: str, path: str) -> Any:
+    data = _mapping(value, source, path)
+    specs = fields(cls)
+    _check_keys(data, {f.name for f in specs}, set(), source, path)
+    kwargs = {f.name: _number(data[f.name], source, f"{path}.{f.name}", f.metadata["rule"]) for f in specs}
+    return cls(**kwargs)
+
+
+def _joint(value: Any, source: str, path: str) -> JointSpec:
+    data = _mapping(value, source, path)
+    names = {f.name for f in fields(JointSpec)}
+    _check_keys(data, names, set(), source, path)
+    rng = data["range_rad"]
+    if not isinstance(rng, list | tuple) or len(rng) != 2:
+        raise ConfigError(source, f"{path}.range_rad", f"must be [low, high], got {rng!r}")
+    low = _number(rng[0], source, f"{path}.range_rad[0]", "any")
+    high = _number(rng[1], source, f"{path}.range_rad[1]", "any")
+    if not low < high:
+        raise ConfigError(source, f"{path}.range_rad", f"low must be < high, got [{low}, {high}]")
+    # The knee's lower limit is the full-extension hard stop: without it the
+    # stance knee buckles (found by a probe), and the patterns assume knee >= 0.
+    if path.endswith(".knee") and low != 0.0:
+        reason = f"knee range must start at 0 (full extension), got {low}"
+        raise ConfigError(source, f"{path}.range_rad", reason)
+    rules: dict[str, str] = {f.name: f.metadata.get("rule", "any") for f in fields(JointSpec)}
+    nums = {k: _number(data[k], source, f"{path}.{k}", rules[k]) for k in names - {"range_rad"}}
+    return JointSpec(range_rad=(low, high), **nums)
+
+
+def _gains(value: Any, source: str) -> dict[str, float]:
+    if value is None:
+        return {}
+    data = _mapping(value, source, "gains")
+    out = {}
+    for key, val in data.items():
+        if not isinstance(key, str):
+            raise ConfigError(source, f"gains.{key}", "gain names must be strings")
+        out[key] = _number(val, source, f"gains.{key}", "any")
+    return out
+
+
+def _check_geometry(spec: RobotSpec) -> None:
+    """Cross-field checks: CoMs inside their links, contact spheres fit the foot."""
+    src = spec.source
+    for name in ("trunk", "thigh", "shank"):
+        link: LinkSpec = getattr(spec, name)
+        if link.com_offset_m > link.length_m:
+            raise ConfigError(src, f"{name}.com_offset_m", f"beyond the link length {link.length_m}")
+    foot = spec.foot
+    if not -foot.heel_length_m <= foot.com_offset_x_m <= foot.toe_length_m:
+        raise ConfigError(src, "foot.com_offset_x_m", "must lie between the heel and the toe")
+    if foot.com_height_m > foot.height_m:
+        raise ConfigError(src, "foot.com_height_m", f"above the ankle height {foot.height_m}")
+    if foot.contact_radius_m >= min(foot.height_m, foot.heel_length_m, foot.toe_length_m, foot.width_m / 2):
+        raise ConfigError(src, "foot.contact_radius_m", "too large for the foot")

@@ -1,0 +1,46 @@
+"""Starting the project's graphs from tests, as separate processes."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+
+
+def node_process(executable: str, *params: str, log: Path) -> subprocess.Popen[bytes]:
+    """One node with ``-p name:=value`` parameters, its output in ``log``."""
+    args = [str(BIN / executable), "--ros-args"]
+    for p in params:
+        args += ["-p", p]
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    return subprocess.Popen(args, stdout=log.open("wb"), stderr=subprocess.STDOUT, env=env, cwd=REPO)
+
+
+def stop(proc: subprocess.Popen[bytes], timeout_s: float = 10.0) -> int:
+    if proc.poll() is None:
+        proc.send_signal(2)
+        try:
+            proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+    return proc.returncode
+
+
+def wait_until(condition: Callable[[], bool], timeout_s: float, spin: Callable[[], None]) -> bool:
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        spin()
+        if condition():
+            return True
+    return False
+
+
+def tfs(*args: str, timeout_s: float = 60.0) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([str(BIN / "tfs"), *args], capture_output=True, text=True, timeout=timeout_s, cwd=REPO)
