@@ -1,0 +1,156 @@
+"""Crash-safe rosbag2 (MCAP, cdr) writer on top of ``rosbags.rosbag2.Writer``."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from io import StringIO
+from pathlib import Path
+from types import TracebackType
+from typing import Any, Literal, Self
+
+from rosbags.interfaces import Connection
+from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.rosbag2.metadata import parse_qos
+from rosbags.typesys import Stores, get_typestore
+from rosbags.typesys.store import Typestore
+from ruamel.yaml import YAML
+
+#: Metadata format version rosbag2 writes on Jazzy (offered_qos_profiles as a list).
+ROSBAG2_VERSION: Literal[9] = 9
+
+
+def qos_yaml(profiles: Sequence[Mapping[str, Any]]) -> str:
+    """Dump offered QoS profiles (rosbag2 v9 dicts: ``history: keep_last`` ...) as a YAML string."""
+    if not profiles:
+        return ""
+    stream = StringIO()
+    yaml = YAML(typ="safe")
+    yaml.default_flow_style = False
+    yaml.dump([dict(p) for p in profiles], stream)
+    return stream.getvalue().strip()
+
+
+class BagWriter:
+    """rosbag2 directory writer (one ``.mcap``, serialization cdr, ros2msg schemas).
+
+    Crash safety: whenever the newest log time is ``flush_period_ns`` past the last
+    flush, the pending MCAP chunk is closed and the file flushed to the OS, so a
+    SIGKILL loses at most ``flush_period_ns`` of recorded time. The killed bag has no
+    ``metadata.yaml`` and no MCAP summary; ``recover_bag`` rebuilds it.
+    """
+
+    def __init__(self, bag_dir: Path, flush_period_ns: int = 500_000_000) -> None:
+        """Create ``bag_dir`` (must not exist) and open the MCAP file."""
+        if flush_period_ns <= 0:
+            raise ValueError(f"flush_period_ns must be > 0, got {flush_period_ns}")
+        self.bag_dir = Path(bag_dir)
+        self.flush_period_ns = int(flush_period_ns)
+        self._typestore = get_typestore(Stores.ROS2_JAZZY)
+        self._writer = Writer(self.bag_dir, version=ROSBAG2_VERSION, storage_plugin=StoragePlugin.MCAP)
+        self._writer.open()
+        self._connections: list[Connection] = []
+        self._last_flush_ns: int | None = None
+        self._closed = False
+
+    @property
+    def typestore(self) -> Typestore:
+        """The ROS2_JAZZY typestore used for schemas and ``write_msg``."""
+        return self._typestore
+
+    @property
+    def mcap_path(self) -> Path:
+        """Path of the MCAP file being written."""
+        return self.bag_dir / f"{self.bag_dir.name}.mcap"
+
+    def add_topic(
+        self,
+        topic: str,
+        msgtype: str,
+        offered_qos_profiles: str | None = None,
+        *,
+        msgdef: str | None = None,
+        rihs01: str | None = None,
+    ) -> int:
+        """Register a topic; returns the handle for ``write_raw``/``write_msg``.
+
+        ``offered_qos_profiles`` is a YAML list of QoS dicts (as rosbag2 stores it).
+        ``msgdef``/``rihs01`` bypass the typestore (used by recovery for unknown types).
+        """
+        qos = parse_qos(offered_qos_profiles) if offered_qos_profiles else []
+        if msgdef is None and msgtype not in self._typestore.fielddefs:
+            raise ValueError(f"{topic}: message type {msgtype!r} is unknown to the ROS2_JAZZY typestore")
+        conn = self._writer.add_connection(
+            topic,
+            msgtype,
+            typestore=self._typestore,
+            msgdef=msgdef,
+            rihs01=rihs01,
+            serialization_format="cdr",
+            offered_qos_profiles=qos,
+        )
+        self._connections.append(conn)
+        return len(self._connections) - 1
+
+    def write_raw(self, handle: int, timestamp_ns: int, cdr: bytes | memoryview) -> None:
+        """Write an already CDR-serialized message (e.g. from an rclpy ``raw=True`` subscription)."""
+        self._writer.write(self._connections[handle], int(timestamp_ns), cdr)
+        self._maybe_flush(int(timestamp_ns))
+
+    def write_msg(self, handle: int, timestamp_ns: int, msg: object) -> None:
+        """Serialize a rosbags typestore message object and write it."""
+        msgtype = self._connections[handle].msgtype
+        self.write_raw(handle, timestamp_ns, self._typestore.serialize_cdr(msg, msgtype))
+
+    def _maybe_flush(self, timestamp_ns: int) -> None:
+        last = self._last_flush_ns
+        if last is None or timestamp_ns < last:
+            # First message, or time went backwards (sim reset): restart the period here.
+            self._last_flush_ns = timestamp_ns
+        elif timestamp_ns - last >= self.flush_period_ns:
+            self.flush()
+            self._last_flush_ns = timestamp_ns
+
+    def flush(self) -> None:
+        """Close the pending MCAP chunk and hand the bytes to the OS.
+
+        This is the one place that uses rosbags internals. Checked against rosbags
+        0.11.9 ``rosbag2/storage_mcap.py``: ``McapWriter`` keeps messages (and the
+        schema/channel records) in ``self.chunk`` (a ``PendingChunk`` whose ``msgs``
+        maps channel id -> index entries) until it exceeds 1 MiB or ``close()``;
+        ``close_chunk()`` appends the chunk and its message indexes to ``self.bio``
+        (a buffered file) and records the chunk index for the summary. There is no
+        public API for this. Not fsync'ed: SIGKILL safety needs only the page cache.
+        """
+        storage = self._writer.storage
+        if storage is None:
+            return
+        chunk = storage.chunk  # type: ignore[attr-defined]
+        if chunk.msgs:  # a chunk without messages would carry bogus start/end times
+            storage.close_chunk()  # type: ignore[attr-defined]
+        storage.bio.flush()  # type: ignore[attr-defined]
+
+    def close(self) -> None:
+        """Write the MCAP summary/footer and ``metadata.yaml`` (idempotent)."""
+        if self._closed:
+            return
+        self._closed = True
+        self._writer.close()
+
+    def abort(self) -> None:
+        """Close the file without summary or metadata (as a crash would leave it)."""
+        if not self._closed:
+            self._closed = True
+            self._writer.abort()
+
+    def __enter__(self) -> Self:
+        """Context manager: the bag is already open."""
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        """Close the bag, also on error, so what was recorded stays readable."""
+        self.close()

@@ -1,0 +1,229 @@
+"""``/recorder``: records graph topics into a crash-safe rosbag2 (MCAP) bag.
+
+Thin rclpy plumbing around ``mujoco_bridge.bag.BagWriter``. Callbacks only take the
+raw CDR bytes and a clock reading; nothing is deserialized and nothing is published
+on the control path (only rclpy's default /rosout and /parameter_events exist).
+
+Log time of a message is the node clock at receipt (sim time when use_sim_time is
+true, so /clock drives it). With use_sim_time, messages that arrive before the
+first /clock (node clock still 0) are held in a bounded queue and written at the
+first valid clock reading, so they sort at the start of the sim timeline instead of
+at epoch 0; if no /clock ever arrives they are written at their wall receipt time
+on shutdown (then the whole bag is wall-clocked).
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+import re
+import signal
+import sys
+import time
+from collections import deque
+from datetime import UTC, datetime
+from pathlib import Path
+from types import FrameType
+from typing import Any
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.clock import Clock, ClockType
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
+
+from mujoco_bridge.bag import BagWriter, qos_yaml
+from mujoco_bridge.rosenv import ensure_local_dds
+
+DISCOVERY_PERIOD_S = 0.2  # wall time between graph polls
+HISTORY_DEPTH = 1000  # deep enough that a busy executor never drops best-effort samples
+WALL_FLUSH_S = 1.0  # also flush on wall time so an idle (paused-sim) recorder has nothing pending
+PRE_CLOCK_LIMIT = 10_000  # messages held while waiting for the first /clock
+
+
+def _ns_to_dict(ns: int) -> dict[str, int]:
+    return {"sec": ns // 1_000_000_000, "nsec": ns % 1_000_000_000}
+
+
+def qos_to_dict(qos: QoSProfile) -> dict[str, Any]:
+    """An offered QoS profile as rosbag2 (v9 metadata) writes it."""
+    return {
+        "history": qos.history.name.lower(),
+        "depth": int(qos.depth),
+        "reliability": qos.reliability.name.lower(),
+        "durability": qos.durability.name.lower(),
+        "deadline": _ns_to_dict(qos.deadline.nanoseconds),
+        "lifespan": _ns_to_dict(qos.lifespan.nanoseconds),
+        "liveliness": qos.liveliness.name.lower(),
+        "liveliness_lease_duration": _ns_to_dict(qos.liveliness_lease_duration.nanoseconds),
+        "avoid_ros_namespace_conventions": bool(qos.avoid_ros_namespace_conventions),
+    }
+
+
+def subscription_qos(offered: list[QoSProfile]) -> QoSProfile:
+    """A QoS that matches every publisher (like rosbag2's adaptive QoS), with a deep history."""
+    best_effort = any(q.reliability == ReliabilityPolicy.BEST_EFFORT for q in offered)
+    latched = bool(offered) and all(q.durability == DurabilityPolicy.TRANSIENT_LOCAL for q in offered)
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=HISTORY_DEPTH,
+        reliability=ReliabilityPolicy.BEST_EFFORT if best_effort else ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+    )
+
+
+def default_bag_dir(scenario: str, now: datetime | None = None) -> Path:
+    """``bags/<UTC %Y%m%dT%H%M%SZ>_<scenario>`` relative to the working directory."""
+    stamp = (now or datetime.now(UTC)).strftime("%Y%m%dT%H%M%SZ")
+    safe = re.sub(r"[^A-Za-z0-9_.-]", "_", scenario) or "run"
+    return Path("bags") / f"{stamp}_{safe}"
+
+
+def check_flush_period(value: object) -> str | None:
+    """Reason why ``value`` is not a valid flush_period_s, or None if it is."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return f"flush_period_s must be a double, got {value!r}"
+    if math.isnan(value) or not 0.0 < value <= 1.0:
+        return f"flush_period_s must be in (0, 1] s, got {value!r}"
+    return None
+
+
+class Recorder(Node):
+    """Subscribes (raw) to matching topics as they appear and writes them to a bag."""
+
+    def __init__(self, context: Context | None = None) -> None:
+        super().__init__("recorder", context=context)
+        self.writer: BagWriter | None = None
+        # Registered before declaring, so command-line overrides are validated too.
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        ro = ParameterDescriptor(read_only=True)
+        self.declare_parameter("bag_dir", "", ro)
+        self.declare_parameter("scenario", "run", ro)
+        self.declare_parameter("topics", Parameter.Type.STRING_ARRAY, ro)
+        flush_desc = ParameterDescriptor(description="max recorded time lost on a crash; (0, 1] s")
+        self.declare_parameter("flush_period_s", 0.5, flush_desc)
+        bag_dir = self.get_parameter("bag_dir").value
+        scenario = self.get_parameter("scenario").value
+        topics_param = self.get_parameter_or("topics", Parameter("topics", value=[])).value
+        self.wanted: set[str] = set(topics_param or [])
+        self.bag_dir = Path(bag_dir) if bag_dir else default_bag_dir(scenario)
+        period_ns = int(self.get_parameter("flush_period_s").value * 1e9)
+        self.writer = BagWriter(self.bag_dir, flush_period_ns=period_ns)
+        print(f"recording to {self.bag_dir.resolve()}", flush=True)
+
+        self.sim_time = bool(self.get_parameter("use_sim_time").value)
+        self._subs: dict[str, Any] = {}
+        self._ignored: set[str] = set()
+        self._pending: deque[tuple[int, int, bytes]] = deque(maxlen=PRE_CLOCK_LIMIT)
+        self._last_wall_flush = time.monotonic()
+        # Steady clock: discovery must run even while sim time is paused or absent.
+        self.create_timer(DISCOVERY_PERIOD_S, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._poll()
+
+    def _on_set_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        for p in params:
+            if p.name == "flush_period_s":
+                reason = check_flush_period(p.value)
+                if reason:
+                    return SetParametersResult(successful=False, reason=reason)
+                if self.writer is not None:
+                    self.writer.flush_period_ns = int(p.value * 1e9)
+        return SetParametersResult(successful=True)
+
+    def _matches(self, topic: str) -> bool:
+        if self.wanted:
+            return topic in self.wanted
+        return not any(part.startswith("_") for part in topic.split("/"))  # hidden topics, as rosbag2
+
+    def _poll(self) -> None:
+        """Subscribe to newly seen topics; flush on wall time if sim time stands still."""
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self._subs or topic in self._ignored or not self._matches(topic):
+                continue
+            pubs = self.get_publishers_info_by_topic(topic)
+            if pubs:  # without a publisher there is no offered QoS to match yet
+                self._subscribe(topic, types, [p.qos_profile for p in pubs])
+        if time.monotonic() - self._last_wall_flush >= WALL_FLUSH_S and self.writer is not None:
+            self.writer.flush()
+            self._last_wall_flush = time.monotonic()
+
+    def _subscribe(self, topic: str, types: list[str], offered: list[QoSProfile]) -> None:
+        msgtype = types[0]
+        if len(types) > 1:
+            self.get_logger().warning(f"{topic}: several types {types}; recording {msgtype}")
+        assert self.writer is not None
+        try:
+            pkg, _, name = msgtype.split("/")
+            cls = getattr(importlib.import_module(f"{pkg}.msg"), name)
+            handle = self.writer.add_topic(topic, msgtype, qos_yaml([qos_to_dict(q) for q in offered]))
+        except (ValueError, ImportError, AttributeError) as err:
+            self.get_logger().warning(f"not recording {topic} ({msgtype}): {err}")
+            self._ignored.add(topic)
+            return
+
+        def on_msg(raw: bytes, h: int = handle) -> None:
+            self._on_msg(h, raw)
+
+        self._subs[topic] = self.create_subscription(cls, topic, on_msg, subscription_qos(offered), raw=True)
+        self.get_logger().info(f"recording {topic} [{msgtype}]")
+
+    def _on_msg(self, handle: int, raw: bytes) -> None:
+        assert self.writer is not None
+        now = self.get_clock().now().nanoseconds
+        if self.sim_time and now == 0:  # no /clock yet, see module docstring
+            self._pending.append((handle, time.time_ns(), raw))
+            return
+        while self._pending:
+            h, _wall, data = self._pending.popleft()
+            self.writer.write_raw(h, now, data)
+        self.writer.write_raw(handle, now, raw)
+
+    def close(self) -> Path:
+        """Write out held messages, close the bag (metadata.yaml) and return its path."""
+        assert self.writer is not None
+        while self._pending:  # no /clock ever came: wall receipt times are all we have
+            h, wall, data = self._pending.popleft()
+            self.writer.write_raw(h, wall, data)
+        self.writer.close()
+        return self.bag_dir.resolve()
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of ``recorder``: record until SIGINT/SIGTERM, then close the bag; exit 0."""
+    ensure_local_dds()
+    # Own handlers: rclpy's would shut the context down under us before the bag is closed.
+    rclpy.init(args=sys.argv if argv is None else argv, signal_handler_options=SignalHandlerOptions.NO)
+    stop = False
+
+    def on_signal(signum: int, frame: FrameType | None) -> None:
+        nonlocal stop
+        stop = True
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    try:
+        node = Recorder()
+    except Exception as err:  # bad parameter or existing bag_dir: one line, no traceback
+        print(f"recorder: error: {err}", file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    try:
+        while not stop:
+            executor.spin_once(timeout_sec=0.1)
+    finally:
+        path = node.close()
+        print(f"bag closed: {path}", flush=True)
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
