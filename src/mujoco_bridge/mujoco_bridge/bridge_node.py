@@ -10,49 +10,38 @@ valid command instead.
 
 from __future__ import annotations
 
-import array
 import sys
 import time
 from typing import Any
 
 import numpy as np
 import rclpy
-from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import PointStamped, WrenchStamped
-from nav_msgs.msg import Odometry
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
-from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import Imu, JointState
+from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
 
 from mujoco_bridge.bridge_params import BRIDGE_PARAMS
 from mujoco_bridge.core.commands import CommandValidator
 from mujoco_bridge.core.pushes import Push, PushSchedule, parse_push
-from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, load_robot
+from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.core.sim import BipedSim, SimConfig
 from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.rosenv import ensure_local_dds
+from mujoco_bridge.state_msgs import (
+    GROUND_TRUTH_TOPICS,
+    JOINT_COMMANDS,
+    RELIABLE_QOS,
+    STATE_TOPICS,
+    StateMessages,
+    stamp_ns,
+    to_time,
+)
 
-RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-CLOCK_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-
-
-def to_time(ns: int) -> Time:
-    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
-
-
-def stamp_ns(t: Time) -> int:
-    return int(t.sec) * 1_000_000_000 + int(t.nanosec)
-
-
-def doubles(values: Any) -> array.array:
-    """rclpy takes array('d') for float64[] fields without a per-element check."""
-    return array.array("d", np.asarray(values, dtype=np.float64).tobytes())
+START_SETTLE_S = 1.0
 
 
 class BridgeNode(Node):
@@ -84,30 +73,20 @@ class BridgeNode(Node):
         self._wall_start = 0.0
         self._clock_start_ns = 0
 
-        sensor = qos_profile_sensor_data
-        self.pub_clock = self.create_publisher(Clock, "/clock", CLOCK_QOS)
-        self.pub_joints = self.create_publisher(JointState, "/joint_states", sensor)
-        self.pub_imu = self.create_publisher(Imu, "/imu", sensor)
-        self.pub_contacts = self.create_publisher(JointState, "/foot_contacts", sensor)
-        self.pub_wrench = {
-            f: self.create_publisher(WrenchStamped, f"/{f}_foot/wrench", sensor) for f in FEET
+        self.messages = StateMessages(self.sim)
+        self.pub = {
+            t.name: self.create_publisher(t.msg_type, t.name, t.qos)
+            for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS)
         }
-        self.pub_odom = self.create_publisher(Odometry, "/ground_truth/odom", sensor)
-        self.pub_com = self.create_publisher(PointStamped, "/ground_truth/com", sensor)
-        self.pub_push = self.create_publisher(WrenchStamped, "/ground_truth/push", sensor)
-        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE)
-        self._state_publishers = [
-            self.pub_clock, self.pub_joints, self.pub_imu, self.pub_contacts, *self.pub_wrench.values(),
-            self.pub_odom, self.pub_com, self.pub_push,
-        ]
-        self.create_subscription(JointState, "/joint_commands", self._on_command, RELIABLE)
-        self.create_subscription(Float64MultiArray, "/push", self._on_push, RELIABLE)
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
+        self.create_subscription(JointState, JOINT_COMMANDS.name, self._on_command, JOINT_COMMANDS.qos)
+        self.create_subscription(Float64MultiArray, "/push", self._on_push, RELIABLE_QOS)
         self.create_service(Trigger, "~/reset", self._on_reset)
         self.create_service(Trigger, "~/pause", self._on_pause)
         self.create_service(Trigger, "~/resume", self._on_resume)
-        self._build_messages()
 
         self._start_deadline = time.monotonic() + p["start_wait_s"]
+        self._ready_since: float | None = None
         self.create_timer(0.01 if self.mode == "lockstep" else 1.0 / p["control_rate_hz"], self._on_timer)
         self.create_timer(1.0, self._publish_diagnostics)
         self.get_logger().info(
@@ -127,9 +106,15 @@ class BridgeNode(Node):
     def _on_timer(self) -> None:
         now = time.monotonic()
         if not self._started:
-            ready = all(pub.get_subscription_count() > 0 for pub in self._state_publishers)
-            if not ready and now < self._start_deadline:
-                return
+            if now < self._start_deadline:
+                if not all(pub.get_subscription_count() > 0 for pub in self.pub.values()):
+                    return
+                if self._ready_since is None:
+                    self._ready_since = now
+                # A recorder subscribes to the other nodes' topics too, after ours; creating
+                # those subscriptions stalls it, and a stall while we stream loses messages.
+                if now - self._ready_since < START_SETTLE_S:
+                    return
             self._started = True
             self._wall_start = now
             self._clock_start_ns = self.sim.clock_ns
@@ -181,83 +166,13 @@ class BridgeNode(Node):
 
     # --- messages -------------------------------------------------------------
 
-    def _build_messages(self) -> None:
-        self.msg_clock = Clock()
-        self.msg_joints = JointState(name=list(JOINT_NAMES))
-        self.msg_imu = Imu()
-        self.msg_imu.header.frame_id = "imu"
-        self.msg_imu.orientation_covariance[0] = 0.0
-        self.msg_contacts = JointState(name=list(CONTACT_POINTS))
-        self.msg_wrench = {f: WrenchStamped() for f in FEET}
-        for f in FEET:
-            self.msg_wrench[f].header.frame_id = "world"
-        self.msg_odom = Odometry()
-        self.msg_odom.header.frame_id = "world"
-        self.msg_odom.child_frame_id = "trunk"
-        self.msg_com = PointStamped()
-        self.msg_com.header.frame_id = "world"
-        self.msg_push = WrenchStamped()
-        self.msg_push.header.frame_id = "trunk_com"
-
     def publish_state(self) -> None:
         self._published_at = time.monotonic()
-        stamp = to_time(self.sim.clock_ns)
-        self.msg_clock.clock = stamp
-        self.pub_clock.publish(self.msg_clock)
-
-        s = self.sim.sense()
-        self.msg_imu.header.stamp = stamp
-        o = self.msg_imu.orientation
-        o.x, o.y, o.z, o.w = (float(v) for v in s.imu_orientation_xyzw)
-        w = self.msg_imu.angular_velocity
-        w.x, w.y, w.z = (float(v) for v in s.imu_angular_velocity_rad_s)
-        a = self.msg_imu.linear_acceleration
-        a.x, a.y, a.z = (float(v) for v in s.imu_linear_acceleration_m_s2)
-        self.pub_imu.publish(self.msg_imu)
-
-        c = self.msg_contacts
-        c.header.stamp = stamp
-        c.position = doubles(s.contact_normal_force_n > 1.0)  # the switch: 1 closed, 0 open
-        c.effort = doubles(s.contact_normal_force_n)
-        self.pub_contacts.publish(c)
-
-        j = self.msg_joints
-        j.header.stamp = stamp
-        j.position = doubles(s.joint_position_rad)
-        j.velocity = doubles(s.joint_velocity_rad_s)
-        j.effort = doubles(s.joint_effort_nm)
-        self.pub_joints.publish(j)  # last: the controller's trigger
-
+        for topic, msg in self.messages.state():
+            self.pub[topic.name].publish(msg)
         if self.sim.tick % self.gt_decimation == 0:
-            self._publish_ground_truth(stamp)
-
-    def _publish_ground_truth(self, stamp: Time) -> None:
-        g = self.sim.ground_truth()
-        for f in FEET:
-            m = self.msg_wrench[f]
-            m.header.stamp = stamp
-            m.wrench.force.x, m.wrench.force.y, m.wrench.force.z = (float(v) for v in g.foot_force_n[f])
-            m.wrench.torque.x, m.wrench.torque.y, m.wrench.torque.z = (float(v) for v in g.foot_torque_nm[f])
-            self.pub_wrench[f].publish(m)
-        o = self.msg_odom
-        o.header.stamp = stamp
-        pose = o.pose.pose
-        pose.position.x, pose.position.y, pose.position.z = (float(v) for v in g.trunk_position_m)
-        half = 0.5 * g.trunk_pitch_rad
-        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = (
-            0.0, float(np.sin(half)), 0.0, float(np.cos(half)),
-        )
-        tw = o.twist.twist
-        tw.linear.x, tw.linear.y, tw.linear.z = (float(v) for v in g.trunk_linear_velocity_m_s)
-        tw.angular.y = g.trunk_pitch_rate_rad_s
-        self.pub_odom.publish(o)
-        self.msg_com.header.stamp = stamp
-        p = self.msg_com.point
-        p.x, p.y, p.z = (float(v) for v in g.com_position_m)
-        self.pub_com.publish(self.msg_com)
-        self.msg_push.header.stamp = stamp
-        self.msg_push.wrench.force.x = g.push_force_n
-        self.pub_push.publish(self.msg_push)
+            for topic, msg in self.messages.ground_truth():
+                self.pub[topic.name].publish(msg)
 
     # --- pushes, services, diagnostics ----------------------------------------
 

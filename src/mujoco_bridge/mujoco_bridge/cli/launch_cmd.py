@@ -10,7 +10,7 @@ from pathlib import Path
 from mujoco_bridge.core.launch_description import load_launch
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.scenario import Scenario, load_scenario
-from mujoco_bridge.launcher import LaunchResult, Launcher
+from mujoco_bridge.launcher import Launcher, LaunchResult
 
 
 def add_run_options(p: argparse.ArgumentParser) -> None:

@@ -19,6 +19,8 @@ COMMAND_MODULES = (
     "mujoco_bridge.cli.param_cmd",
     "mujoco_bridge.cli.bag_cmd",
     "tfs_pattern_gen.cli.optimize_cmd",
+    "tfs_controller.cli.walk_cmd",
+    "tfs_controller.cli.sweep_cmd",
 )
 
 

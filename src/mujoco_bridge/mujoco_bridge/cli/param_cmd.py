@@ -39,8 +39,8 @@ def _with_client(node_name: str, body: Any) -> int:
 
 
 def _current(client: Any, call: Any, name: str) -> tuple[bool, Any]:
-    from rclpy.parameter import parameter_value_to_python
     from rcl_interfaces.msg import ParameterType
+    from rclpy.parameter import parameter_value_to_python
 
     values = call(client.get_parameters([name])).values
     if not values or values[0].type == ParameterType.PARAMETER_NOT_SET:
