@@ -59,7 +59,8 @@ class StandingController:
     ) -> NDArray[np.float64]:
         tau = self._kp * (self.posture - joint_position_rad) - self._kd * joint_velocity_rad_s
         # The hips hold the trunk: its reaction is what tilts the trunk back upright.
-        pitch_term = self.gains.kp_pitch_nm_rad * trunk_pitch_rad + self.gains.kd_pitch_nm_s_rad * trunk_pitch_rate_rad_s
+        g = self.gains
+        pitch_term = g.kp_pitch_nm_rad * trunk_pitch_rad + g.kd_pitch_nm_s_rad * trunk_pitch_rate_rad_s
         tau[0] += 0.5 * pitch_term
         tau[3] += 0.5 * pitch_term
         return tau
