@@ -1,0 +1,1 @@
+"""``tfs`` sub-commands provided by tfs_pattern_gen."""

@@ -1,0 +1,145 @@
+"""``tfs optimize``: generate a basic walking pattern with the GAOFSF method (thesis 3.2-3.3)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tfs_pattern_gen.core.fitness import GENE_NAMES, evaluate, load_bounds, load_config
+from tfs_pattern_gen.core.ga import OptimResult, ga_config_from_yaml, run_cmaes, run_ga
+from tfs_pattern_gen.core.pattern_file import save_pattern
+
+DEFAULT_OMEGA_H = 4.36  # NUSBIP-I natural-frequency estimate (section 4.2)
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``optimize`` command to the ``tfs`` parser."""
+    p = subparsers.add_parser("optimize", help="GAOFSF pattern optimisation (GA or CMA-ES)")
+    p.add_argument("--robot", required=True, help="robot name or YAML path (e.g. nusbip)")
+    p.add_argument("--terrain", required=True, help="flat, slope:DEG or profile:... (slope at x = 0 used)")
+    p.add_argument("--objective", required=True, choices=("op1", "op2"))
+    p.add_argument("--step-length", type=float, required=True, metavar="M", help="desired step length L0 (m)")
+    p.add_argument("--speed", type=float, required=True, metavar="M_S", help="desired average speed (m/s)")
+    p.add_argument("--omega-h", type=float, default=None, metavar="W",
+                   help=f"stride frequency (rad/s); default pi * speed / step length, or {DEFAULT_OMEGA_H}")
+    p.add_argument("--optimizer", choices=("ga", "cmaes"), default="ga")
+    p.add_argument("--pop", type=int, default=None, help="population size (default 150, table 4.2)")
+    p.add_argument("--gens", type=int, default=None, help="generations (default 250, table 4.2)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--weights", default=None, help="weights section of config/gaofsf.yaml (e.g. op2_down)")
+    p.add_argument("--out", required=True, type=Path, metavar="PATTERN.yaml")
+    p.add_argument("--json", type=Path, default=None, metavar="RUN.json")
+    p.set_defaults(func=run)
+
+
+def _plot(path: Path, result: OptimResult, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    gens = np.arange(len(result.history_best))
+    ax.plot(gens, result.history_best, label="best fitness")
+    ax.plot(gens, result.history_mean, label="mean fitness", alpha=0.7)
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness")
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the optimisation; write the pattern YAML, its convergence plot and RUN.json."""
+    from mujoco_bridge.core.errors import ConfigError
+    from mujoco_bridge.core.robot import load_robot
+    from mujoco_bridge.core.terrain import parse_terrain
+
+    robot = load_robot(args.robot)
+    terrain = parse_terrain(args.terrain)
+    slope = terrain.slope_at(0.0)
+    if not args.step_length > 0:
+        raise ConfigError("--step-length", "value", "must be > 0")
+    if not args.speed > 0:
+        raise ConfigError("--speed", "value", "must be > 0")
+    omega = args.omega_h if args.omega_h is not None else math.pi * args.speed / args.step_length
+    if not omega > 0:
+        raise ConfigError("--omega-h", "value", "must be > 0")
+    ga_cfg = ga_config_from_yaml(pop_size=args.pop, generations=args.gens)
+    cfg = load_config(args.objective, section=args.weights, step_length_m=args.step_length,
+                      speed_m_s=args.speed)
+    bounds = load_bounds(args.objective, omega)
+
+    def fitness_fn(pop: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        res = evaluate(pop, omega, robot, slope, cfg)
+        return res.fitness, res.penalty
+
+    def progress(g: int, best: float, mean: float, penalty: float) -> None:
+        print(f"gen {g:4d}  best {best:9.2f}  mean {mean:9.2f}  penalty {penalty:8.3f}", file=sys.stderr)
+
+    start = time.perf_counter()
+    if args.optimizer == "ga":
+        result = run_ga(fitness_fn, bounds.lower, bounds.upper, ga_cfg, np.random.default_rng(args.seed), progress)
+    else:
+        result = run_cmaes(fitness_fn, bounds.lower, bounds.upper, ga_cfg.pop_size, ga_cfg.generations,
+                           args.seed, progress)
+    wall = time.perf_counter() - start
+    best = evaluate(result.best_x, omega, robot, slope, cfg)
+    td_err = float(best.touchdown_error_s[0])
+    length = float(best.step_length_m[0])
+    data: dict[str, Any] = {
+        "name": args.out.stem,
+        "source": f"tfs optimize (GAOFSF {args.objective}, {args.optimizer}, seed {args.seed})",
+        "robot": robot.name,
+        "terrain": args.terrain,
+        "slope_rad": float(slope),
+        "objective": args.objective,
+        "omega_h_rad_s": float(omega),
+        "chromosome": [round(float(v), 6) for v in result.best_x],
+        "genes": list(GENE_NAMES),
+        "target_step_length_m": args.step_length,
+        "target_speed_m_s": args.speed,
+        "fitness": float(best.fitness[0]),
+        "objective_value": float(best.objective[0]),
+        "penalty": float(best.penalty[0]),
+        "f": {f"f{i + 1}": float(v) for i, v in enumerate(best.f[0])},
+        "s": {f"s{i + 1}": float(v) for i, v in enumerate(best.s[0])},
+        "weights_w": list(cfg.w),
+        "weights_p": list(cfg.p),
+        "c_max": cfg.c_max,
+        "step_length_m": length,
+        "touchdown_error_s": td_err,
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    save_pattern(args.out, data)
+    _plot(args.out.with_suffix(".png"), result, f"{args.objective} {args.optimizer} seed {args.seed}")
+    run_info = {
+        "fitness": float(best.fitness[0]),
+        "penalty": float(best.penalty[0]),
+        "step_length_m": length,
+        "touchdown_error_s": td_err,
+        "evaluations": result.evaluations,
+        "wall_time_s": wall,
+        "optimizer": args.optimizer,
+        "seed": args.seed,
+        "pattern": str(args.out),
+    }
+    if args.json is not None:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(run_info, indent=2), encoding="utf-8")
+    print(
+        f"fitness {run_info['fitness']:.2f}  penalty {run_info['penalty']:.4f}  step {length:.4f} m  "
+        f"touch-down error {td_err:+.4f} s  evaluations {result.evaluations}  wall {wall:.1f} s",
+        file=sys.stderr,
+    )
+    return 0

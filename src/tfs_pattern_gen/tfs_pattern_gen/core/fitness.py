@@ -1,0 +1,225 @@
+"""GAOFSF objectives, penalties and fitness (thesis eqs 3.12-3.27), for a whole population.
+
+Everything is computed from one `plan_step` call on the (P, 19) population.
+Readings of points the printed equations leave open (each also noted where
+it is coded):
+
+* The "walking step" is the single-support step ``s in [0, Ts]``; the centre
+  line X = 0 is the vertical through the stance ankle, crossed by the CG at
+  ``s = t_x``. Before / after ``t_x`` are the "-" / "+" parts (eqs 3.13, 3.16, 3.17).
+* eq 3.14: the line is taken through ``(0, tau_min)`` and ``(Ts, tau_max)``
+  (the printed slope has a sign lost); ``t_m`` is its zero.
+* eq 3.22 (s2): the printed ``max(H_r - H_l - H_min, 0)`` can never fire for a
+  swing foot above ground; its stated intent (swing height above H_min except
+  at the phase switch) is ``max(H_min - height, 0)``, summed over the samples,
+  samples within ``switch_window`` of lift-off / planned touch-down excluded.
+* eqs 3.24-3.25: "within a small specified value" -> dead bands
+  ``max(|L - L0| - tol, 0)``, ``max(|t2 - t_d| - tol, 0)``; a touch-down never
+  reached in the window counts as the window's end.
+* Units are chosen so the thesis weights (tables 4.2, 4.5, 4.6) balance the
+  terms (section 3.2.2: "about equally important"): velocities (eq 3.16) in
+  cm/s, s2 and s4 in mm, s3 in cm/s, s5 and the t_m terms of s1 in ms, the rest SI (FitnessConfig.*_unit).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from numpy.typing import ArrayLike, NDArray
+
+from tfs_pattern_gen.core.planned_motion import PlannedStep, RobotLike, plan_step
+from tfs_pattern_gen.core.tfs import SL_A, SL_B, SL_C
+
+CONFIG_PATH = Path(__file__).resolve().parent.parent / "config" / "gaofsf.yaml"
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class FitnessConfig:
+    """Objective code, targets and weights (defaults: config/gaofsf.yaml)."""
+
+    objective: str = "op1"  # "op1" (symmetry) or "op2" (robustness)
+    step_length_m: float = 0.33
+    speed_m_s: float = 0.45  # V_B1 = V_B2
+    speed_after_m_s: float | None = None  # V_B2 for asymmetric patterns (op1 f3)
+    w: tuple[float, ...] = (10.0, 10.0, 10.0)
+    p: tuple[float, ...] = (60.0, 20.0, 20.0, 20.0, 70.0)
+    c_max: float = 1400.0
+    h_min_m: float = 0.02
+    a_min: float = 0.0
+    a_max: float = 1.0
+    b_min: float = 0.0
+    b_max: float = 0.05
+    step_tol_m: float = 0.005
+    touchdown_tol_s: float = 0.005
+    switch_window: float = 0.15  # fraction of Ts at each end of the step left out of s2 and s3
+    n_samples: int = 80
+    extend: float = 0.3
+    # Unit factors (SI value x factor) so the thesis weights balance the terms:
+    velocity_unit: float = 100.0  # eq 3.16 in cm/s
+    s2_unit: float = 1000.0  # eq 3.22 in mm (summed over samples)
+    s3_unit: float = 100.0  # eq 3.23 in cm/s
+    s1_f2_unit: float = 1000.0  # the f2 (t_m) terms of eq 3.20 in ms
+    s4_unit: float = 1000.0  # eq 3.24 in mm
+    s5_unit: float = 1000.0  # eq 3.25 in ms
+
+    def __post_init__(self) -> None:
+        if self.objective not in ("op1", "op2"):
+            raise ValueError(f"objective must be op1 or op2, got {self.objective!r}")
+
+
+@dataclass(frozen=True)
+class FitnessResult:
+    """Per-individual values, arrays (P,) or (P, k)."""
+
+    fitness: Array
+    objective: Array  # f = sum w_i f_i (eq 3.12)
+    penalty: Array  # P = sum p_i s_i (eq 3.26)
+    f: Array  # (P, 3)
+    s: Array  # (P, 5)
+    step_length_m: Array
+    touchdown_error_s: Array
+
+
+def load_config(
+    objective: str, path: Path | None = None, section: str | None = None, **overrides: Any
+) -> FitnessConfig:
+    """Thesis weights for an objective code from the YAML, with keyword overrides.
+
+    ``section`` picks another weight set (e.g. ``op2_down``, table 4.6); default: the objective's.
+    """
+    data = yaml.safe_load((path or CONFIG_PATH).read_text(encoding="utf-8"))
+    name = section or objective
+    if name not in data["fitness"]:
+        raise ValueError(f"no weight section {name!r} in {path or CONFIG_PATH}")
+    values = dict(data["fitness"]["common"])
+    values.update(data["fitness"][name])
+    values.update({k: v for k, v in overrides.items() if v is not None})
+    for key in ("w", "p"):
+        values[key] = tuple(float(v) for v in values[key])
+    return FitnessConfig(objective=objective, **values)
+
+
+def _split_masks(plan: PlannedStep) -> tuple[NDArray[np.bool_], NDArray[np.bool_], Array]:
+    """Samples of the step before / after the CG crosses X = 0."""
+    ts = plan.step_period_s
+    cross = np.where(np.isfinite(plan.cg_cross_s), plan.cg_cross_s, 0.5 * ts)
+    step = plan.in_step[None, :]
+    before = step & (plan.s[None, :] < cross[:, None])
+    after = step & ~before
+    return before, after, cross
+
+
+def _velocity_deviation(v: Array, before: NDArray, after: NDArray, vb1: float, vb2: float) -> Array:
+    """eq 3.16: RMS deviation from V_B1 before X = 0 plus from V_B2 after."""
+    def rms(mask: NDArray, target: float) -> Array:
+        n = np.maximum(mask.sum(axis=1), 1)
+        return np.sqrt((np.where(mask, (v - target) ** 2, 0.0)).sum(axis=1) / n)
+    return rms(before, vb1) + rms(after, vb2)
+
+
+
+def objectives(plan: PlannedStep, cfg: FitnessConfig) -> Array:
+    """f_1..f_3 of the objective code, (P, 3)."""
+    before, after, _ = _split_masks(plan)
+    tau = plan.ankle_torque
+    vb1 = cfg.speed_m_s
+    vb2 = cfg.speed_after_m_s if cfg.speed_after_m_s is not None else vb1
+    if cfg.objective == "op1":
+        # eq 3.13: angular momentum of the stance-ankle torque before / after X = 0.
+        s_minus = np.where(before, tau, 0.0).sum(axis=1) * plan.dt
+        s_plus = np.where(after, tau, 0.0).sum(axis=1) * plan.dt
+        f1 = np.abs(np.abs(s_plus) - np.abs(s_minus))
+        # eq 3.14: zero of the line through (0, tau_min) and (Ts, tau_max).
+        step = plan.in_step[None, :]
+        tmin = np.where(step, tau, np.inf).min(axis=1)
+        tmax = np.where(step, tau, -np.inf).max(axis=1)
+        ts = plan.step_period_s
+        span = np.where(tmax - tmin > 0, tmax - tmin, 1.0)
+        t_m = -tmin * ts / span
+        f2 = np.abs(t_m - 0.5 * ts)
+        f3 = cfg.velocity_unit * _velocity_deviation(plan.trunk_vel_x, before, after, vb1, vb2)  # eq 3.16
+    else:
+        f1 = cfg.velocity_unit * _velocity_deviation(plan.trunk_vel_x, before, after, vb1, vb1)  # eq 3.16, V_B1 = V_B2
+        first = np.argmax(plan.in_step)
+        last = np.nonzero(plan.in_step)[0][-1]
+        # eq 3.17: CG distance from X = 0 at the start and the end of the step.
+        f2 = np.abs(np.abs(plan.cg_pos[:, 0, last]) - np.abs(plan.cg_pos[:, 0, first]))
+        f3 = np.abs(_mean_zmp(plan) - plan.foot_center_x)  # eq 3.18
+    return np.stack([f1, f2, f3], axis=1)
+
+
+def _mean_zmp(plan: PlannedStep) -> Array:
+    step = plan.in_step[None, :]
+    return np.where(step, plan.zmp_x, 0.0).sum(axis=1) / plan.in_step.sum()
+
+
+def penalties(plan: PlannedStep, f: Array, cfg: FitnessConfig) -> Array:
+    """s_1..s_5 (eqs 3.20-3.25), (P, 5)."""
+    if cfg.objective == "op1":  # eq 3.20: symmetry level
+        s1 = (np.maximum(f[:, 0] - cfg.a_max, 0) + np.maximum(cfg.a_min - f[:, 0], 0)
+              + cfg.s1_f2_unit * (np.maximum(f[:, 1] - cfg.b_max, 0) + np.maximum(cfg.b_min - f[:, 1], 0)))
+    else:  # eq 3.21: mean ZMP inside the stance foot-print
+        s1 = np.maximum(np.abs(_mean_zmp(plan) - plan.foot_center_x) - 0.5 * plan.foot_length_x, 0)
+    ts = plan.step_period_s
+    inner = plan.in_step & (plan.s > cfg.switch_window * ts) & (plan.s < (1 - cfg.switch_window) * ts)
+    # eq 3.22 (intent; see module docstring), summed over the samples as the thesis's loop does.
+    s2 = cfg.s2_unit * np.where(inner[None, :], np.maximum(cfg.h_min_m - plan.swing_height, 0), 0).sum(axis=1)
+    # eq 3.23: swing foot moving backward, away from lift-off / touch-down.
+    s3 = cfg.s3_unit * np.where(inner[None, :], np.maximum(-plan.swing_vel_t, 0), 0).max(axis=1)
+    # eq 3.24, dead band step_tol.
+    length = np.where(np.isfinite(plan.step_length_m), plan.step_length_m, 0.0)
+    s4 = cfg.s4_unit * np.maximum(np.abs(length - cfg.step_length_m) - cfg.step_tol_m, 0)
+    # eq 3.25: |t2 - t_d|, t_d at the window end when the foot never lands.
+    td_err = np.where(np.isfinite(plan.touchdown_error_s), plan.touchdown_error_s, plan.s[-1] - ts)
+    s5 = cfg.s5_unit * np.maximum(np.abs(td_err) - cfg.touchdown_tol_s, 0)
+    return np.stack([s1, s2, s3, s4, s5], axis=1)
+
+
+def evaluate(
+    x: ArrayLike, omega_h: float, robot: RobotLike, slope_rad: float, cfg: FitnessConfig
+) -> FitnessResult:
+    """Fitness eq 3.27 for a population (P, 19): ``C_max - f - P``, or 0 for a standing-still pattern."""
+    x = np.atleast_2d(np.asarray(x, dtype=float))
+    plan = plan_step(x, omega_h, robot, slope_rad, cfg.n_samples, cfg.extend)
+    f = objectives(plan, cfg)
+    s = penalties(plan, f, cfg)
+    obj = f @ np.asarray(cfg.w, dtype=float)  # eq 3.12
+    pen = s @ np.asarray(cfg.p, dtype=float)  # eq 3.26
+    still = (np.abs(x[:, SL_A]).sum(1) == 0) | (np.abs(x[:, SL_B]).sum(1) == 0) | (np.abs(x[:, SL_C]).sum(1) == 0)
+    fitness = np.where(still, 0.0, cfg.c_max - obj - pen)  # eq 3.27
+    fitness = np.where(np.isfinite(fitness), fitness, 0.0)
+    return FitnessResult(fitness, obj, pen, f, s, plan.step_length_m, plan.touchdown_error_s)
+
+
+@dataclass(frozen=True)
+class GeneBounds:
+    """Per-gene search bounds; t1, t2 given as fractions of Ts in the YAML."""
+
+    lower: Array
+    upper: Array
+    names: tuple[str, ...] = field(default=())
+
+
+GENE_NAMES = tuple([f"A{i}" for i in range(1, 6)] + [f"B{i}" for i in range(1, 6)]
+                   + [f"C{i}" for i in range(1, 6)] + ["c_h", "c_k", "t1", "t2"])
+
+
+def load_bounds(objective: str, omega_h: float, path: Path | None = None) -> GeneBounds:
+    """Gene bounds for an objective code; t1/t2 converted to seconds at omega_h."""
+    data = yaml.safe_load((path or CONFIG_PATH).read_text(encoding="utf-8"))
+    b = dict(data["bounds"]["common"])
+    b.update(data["bounds"].get(objective, {}) or {})
+    lo, hi = np.empty(19), np.empty(19)
+    for i, name in enumerate(GENE_NAMES):
+        lo[i], hi[i] = (float(v) for v in b[name])
+    ts = np.pi / omega_h
+    lo[17:] *= ts
+    hi[17:] *= ts
+    if np.any(lo > hi):
+        raise ValueError("gene bounds: lower > upper")
+    return GeneBounds(lo, hi, GENE_NAMES)

@@ -1,0 +1,101 @@
+"""Frontal-plane (lateral) TFS references, thesis chapters 6-7.
+
+Plain functions of time within one step (``t`` in ``[0, T]``, ``T`` the step
+period), vectorised over numpy arrays.
+
+Eq 6.10 / 6.11, second half. As printed, the second piece is
+``c2 + R2 sum D2i sin(i w2 (t - Tm))``, which starts at c2, yet the printed
+continuity condition ``c1 + R1 sum D1i = c2 + R2 sum D2i`` (and the text: "to
+ensure continuity at t = T/2", fig. 6.6) needs the second piece to start at
+its peak and return to c2 at t = T. We therefore write the second piece
+mirrored, ``c2 + R2 sum D2i sin(i w2 (T - t))``: it is c2 at T and
+``c2 + R2 sum D2i sin(i pi / 2)`` at Tm. For the single-term eq 6.11 this is
+exactly the printed condition; with odd higher terms (i = 2k + 1) the sines
+are (-1)^k, which `continuity_gap_6_10` accounts for.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+
+def lateral_tfs_6_8(t: ArrayLike, d: ArrayLike, step_period_s: float, r: float = 1.0, c: float = 0.0) -> NDArray:
+    """Hip roll reference ``R sum_i D_i sin(i w t) + c``, ``w = pi / T`` (eq 6.8)."""
+    t = np.asarray(t, dtype=float)
+    d = np.asarray(d, dtype=float)
+    i = np.arange(1, d.size + 1)
+    w = np.pi / step_period_s
+    return r * (d * np.sin(np.multiply.outer(t, i * w))).sum(-1) + c
+
+
+def _odd_sines(coef: NDArray, arg: NDArray) -> NDArray:
+    """sum_j coef_j sin((2j + 1) arg): only odd orders in eq 6.10 (i = 2k + 1)."""
+    orders = 2 * np.arange(coef.size) + 1
+    return (coef * np.sin(np.multiply.outer(arg, orders))).sum(-1)
+
+
+def lateral_tfs_6_10(
+    t: ArrayLike,
+    step_period_s: float,
+    t_m: float,
+    d1: ArrayLike,
+    d2: ArrayLike,
+    c1: float,
+    r1: float,
+    c2: float,
+    r2: float,
+) -> NDArray:
+    """Two-piece lateral reference joined at ``Tm`` (eq 6.10; d1, d2 the odd-order amplitudes).
+
+    ``w1 = pi / (2 Tm)`` on ``[0, Tm]``, ``w2 = pi / (2 (T - Tm))`` on ``[Tm, T]``
+    (second piece mirrored, see the module docstring).
+    """
+    t = np.asarray(t, dtype=float)
+    d1 = np.atleast_1d(np.asarray(d1, dtype=float))
+    d2 = np.atleast_1d(np.asarray(d2, dtype=float))
+    w1 = np.pi / (2.0 * t_m)
+    w2 = np.pi / (2.0 * (step_period_s - t_m))
+    first = c1 + r1 * _odd_sines(d1, w1 * t)
+    second = c2 + r2 * _odd_sines(d2, w2 * (step_period_s - t))
+    return np.where(t <= t_m, first, second)
+
+
+def continuity_gap_6_10(d1: ArrayLike, d2: ArrayLike, c1: float, r1: float, c2: float, r2: float) -> float:
+    """Jump of eq 6.10 at Tm (0 when the continuity condition holds)."""
+    d1 = np.atleast_1d(np.asarray(d1, dtype=float))
+    d2 = np.atleast_1d(np.asarray(d2, dtype=float))
+    half = np.array(np.pi / 2.0)
+    return float(c2 + r2 * _odd_sines(d2, half) - (c1 + r1 * _odd_sines(d1, half)))
+
+
+def lateral_tfs_6_11(
+    t: ArrayLike, step_period_s: float, d1: float, c1: float, r1: float, c2: float, r2: float
+) -> NDArray:
+    """Fundamental-only lateral reference (eq 6.11): ``w1 = w2 = pi / T``, joined at T/2."""
+    half = 0.5 * step_period_s
+    return lateral_tfs_6_10(t, step_period_s, half, [d1], [d1], c1, r1, c2, r2)
+
+
+def r1_for_continuity(d1: float, c1: float, c2: float, r2: float) -> float:
+    """R1 from ``c1 + R1 D1 = c2 + R2 D1`` (eq 6.11), used when c1 is adjusted (sec. 6.3.1)."""
+    if d1 == 0.0:
+        raise ValueError("D1 must be non-zero")
+    return (c2 + r2 * d1 - c1) / d1
+
+
+def lateral_position_7_1(t: ArrayLike, r_y: float, omega: float, phi: float) -> NDArray:
+    """Lateral position profile ``y = R_y sin(w t) + phi t`` (eq 7.1)."""
+    t = np.asarray(t, dtype=float)
+    return r_y * np.sin(omega * t) + phi * t
+
+
+def lateral_velocity_7_2(t: ArrayLike, r_y: float, omega: float, phi: float) -> NDArray:
+    """Desired lateral velocity ``R_y w cos(w t) + phi`` (eq 7.2, d/dt of eq 7.1)."""
+    t = np.asarray(t, dtype=float)
+    return r_y * omega * np.cos(omega * t) + phi
+
+
+def damping_torque_7_3(y_dot_desired: ArrayLike, y_dot: ArrayLike, k_d: float) -> NDArray:
+    """Stance-ankle roll reaction torque ``k_d (y_dot_hat - y_dot)`` (eq 7.3)."""
+    return k_d * (np.asarray(y_dot_desired, float) - np.asarray(y_dot, float))
