@@ -9,7 +9,9 @@ from pathlib import Path
 
 from mujoco_bridge.core.launch_description import load_launch
 from mujoco_bridge.core.pushes import parse_push
+from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import Scenario, load_scenario
+from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.launcher import Launcher, LaunchResult
 
 
@@ -34,7 +36,11 @@ def resolve_scenario(args: argparse.Namespace) -> Scenario:
         changes["terrain"] = args.terrain
     if args.push:
         changes["pushes"] = sc.pushes + tuple(parse_push(t) for t in args.push)
-    return dataclasses.replace(sc, **changes) if changes else sc  # type: ignore[arg-type]
+    sc = dataclasses.replace(sc, **changes) if changes else sc  # type: ignore[arg-type]
+    # Fail here, in one line, rather than in a node process after the graph started.
+    load_robot(sc.robot)
+    parse_terrain(sc.terrain)
+    return sc
 
 
 def default_bag_dir(scenario: str) -> Path:
