@@ -41,7 +41,8 @@ def test_gains_scale_with_the_robot_and_refuse_bad_values() -> None:
 def test_the_robot_stands_five_seconds_upright_on_derived_gains() -> None:
     robot = load_robot("nusbip")
     sim = BipedSim(robot, parse_terrain("flat"))
-    ctrl = StandingController(StandingGains.for_robot(robot.total_mass_kg(), robot.thigh.length_m + robot.shank.length_m))
+    leg_m = robot.thigh.length_m + robot.shank.length_m
+    ctrl = StandingController(StandingGains.for_robot(robot.total_mass_kg(), leg_m))
     for _ in range(5000):
         s = sim.sense()
         x, y, z, w = s.imu_orientation_xyzw
