@@ -29,6 +29,7 @@ from mujoco_bridge.core.pushes import Push, PushSchedule, parse_push
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.core.sim import BipedSim, SimConfig
 from mujoco_bridge.core.terrain import parse_terrain
+from mujoco_bridge.hot_path import HotPathSpinner
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.rosenv import ensure_local_dds
 from mujoco_bridge.state_msgs import (
@@ -79,7 +80,9 @@ class BridgeNode(Node):
             for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS)
         }
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
-        self.create_subscription(JointState, JOINT_COMMANDS.name, self._on_command, JOINT_COMMANDS.qos)
+        self.sub_commands = self.create_subscription(
+            JointState, JOINT_COMMANDS.name, self._on_command, JOINT_COMMANDS.qos
+        )
         self.create_subscription(Float64MultiArray, "/push", self._on_push, RELIABLE_QOS)
         self.create_service(Trigger, "~/reset", self._on_reset)
         self.create_service(Trigger, "~/pause", self._on_pause)
@@ -255,8 +258,9 @@ def main(argv: list[str] | None = None) -> int:
         node = BridgeNode()
         executor = SingleThreadedExecutor()
         executor.add_node(node)
+        spinner = HotPathSpinner(node, [node.sub_commands], executor)
         while rclpy.ok() and not node.finished:
-            executor.spin_once(timeout_sec=0.1)
+            spinner.spin_once(timeout_s=0.1)
         if node.finished:
             node.get_logger().info(
                 f"done: {node.sim.clock_ns * 1e-9:.3f} s simulated, real-time factor "

@@ -34,9 +34,11 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from rclpy.signals import SignalHandlerOptions
 
 from mujoco_bridge.bag import BagWriter, qos_yaml
+from mujoco_bridge.hot_path import HotPathSpinner
 from mujoco_bridge.rosenv import ensure_local_dds
 
 DISCOVERY_PERIOD_S = 0.2  # wall time between graph polls
@@ -117,6 +119,8 @@ class Recorder(Node):
 
         self.sim_time = bool(self.get_parameter("use_sim_time").value)
         self._subs: dict[str, Any] = {}
+        self.hot: list[Any] = []  # every recorded subscription: served first by the spin loop
+        self._sim_now_ns = 0
         self._ignored: set[str] = set()
         self._pending: deque[tuple[int, int, bytes]] = deque(maxlen=PRE_CLOCK_LIMIT)
         self._last_wall_flush = time.monotonic()
@@ -165,15 +169,23 @@ class Recorder(Node):
             self._ignored.add(topic)
             return
 
+        is_clock = topic == "/clock" and msgtype == "rosgraph_msgs/msg/Clock"
+
         def on_msg(raw: bytes, h: int = handle) -> None:
+            if is_clock:  # our own clock: log times need no time-source round trip
+                stamp = deserialize_message(raw, cls).clock
+                self._sim_now_ns = stamp.sec * 1_000_000_000 + stamp.nanosec
             self._on_msg(h, raw)
 
         self._subs[topic] = self.create_subscription(cls, topic, on_msg, subscription_qos(offered), raw=True)
+        self.hot.append(self._subs[topic])
         self.get_logger().info(f"recording {topic} [{msgtype}]")
 
     def _on_msg(self, handle: int, raw: bytes) -> None:
         assert self.writer is not None
-        now = self.get_clock().now().nanoseconds
+        # Sim time from our own /clock subscription: the node's time source is served only
+        # between hot-path spins, which would smear log times by up to 10 ms.
+        now = self._sim_now_ns if self.sim_time else time.time_ns()
         if self.sim_time and now == 0:  # no /clock yet, see module docstring
             self._pending.append((handle, time.time_ns(), raw))
             return
@@ -213,9 +225,10 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     executor = SingleThreadedExecutor()
     executor.add_node(node)
+    spinner = HotPathSpinner(node, node.hot, executor)
     try:
         while not stop:
-            executor.spin_once(timeout_sec=0.1)
+            spinner.spin_once(timeout_s=0.1)
     finally:
         path = node.close()
         print(f"bag closed: {path}", flush=True)

@@ -19,7 +19,7 @@ def bridge_report(bag: Path | str) -> dict[str, str]:
     """The newest /diagnostics status of the bridge in the bag (rates, late commands, RTF)."""
     last: dict[str, str] = {}
     for _topic, _type, _t, msg in open_messages(bag, ["/diagnostics"]):
-        for status in msg.status:
+        for status in msg.status:  # type: ignore[attr-defined]
             if status.name.startswith("mujoco_bridge"):
                 last = {kv.key: kv.value for kv in status.values}
     return last

@@ -15,11 +15,12 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import Imu, JointState
 
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
+from mujoco_bridge.hot_path import HotPathSpinner
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.rosenv import ensure_local_dds
 from tfs_controller.controller_params import CONTROLLER_PARAMS
 from tfs_controller.core.imu import pitch_from_quaternion
-from tfs_controller.core.standing import StandingController, StandingGains
+from tfs_controller.core.standing import JOINTS_PER_LEG, StandingController, StandingGains
 from tfs_controller.core.tick_sync import TickSync
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
@@ -39,8 +40,10 @@ class ControllerNode(Node):
         self.pub_cmd = self.create_publisher(JointState, "/joint_commands", RELIABLE)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE)
         sensor = qos_profile_sensor_data
-        self.create_subscription(JointState, "/joint_states", lambda m: self._on_part("joints", m), sensor)
-        self.create_subscription(Imu, "/imu", lambda m: self._on_part("imu", m), sensor)
+        self.hot_subscriptions = [
+            self.create_subscription(JointState, "/joint_states", lambda m: self._on_part("joints", m), sensor),
+            self.create_subscription(Imu, "/imu", lambda m: self._on_part("imu", m), sensor),
+        ]
         self.create_timer(1.0, self._publish_diagnostics)
 
     def _gains_from(self, p: dict[str, Any]) -> StandingGains:
@@ -50,12 +53,14 @@ class ControllerNode(Node):
         def pick(value: float, derived: float) -> float:
             return value if value > 0.0 else derived
 
+        kp = [pick(p[f"kp_{j}_nm_rad"], auto.kp_nm_rad[i]) for i, j in enumerate(JOINTS_PER_LEG)]
+        kd = [pick(p[f"kd_{j}_nm_s_rad"], auto.kd_nm_s_rad[i]) for i, j in enumerate(JOINTS_PER_LEG)]
         return StandingGains(
-            tuple(pick(p[f"kp_{j}_nm_rad"], auto.kp_nm_rad[i]) for i, j in enumerate(("hip", "knee", "ankle"))),
-            tuple(pick(p[f"kd_{j}_nm_s_rad"], auto.kd_nm_s_rad[i]) for i, j in enumerate(("hip", "knee", "ankle"))),
+            (kp[0], kp[1], kp[2]),
+            (kd[0], kd[1], kd[2]),
             pick(p["kp_pitch_nm_rad"], auto.kp_pitch_nm_rad),
             pick(p["kd_pitch_nm_s_rad"], auto.kd_pitch_nm_s_rad),
-        )  # type: ignore[arg-type]
+        )
 
     def _on_params(self, changes: dict[str, Any]) -> None:
         merged = {**self._params, **changes}
@@ -103,7 +108,9 @@ def main(argv: list[str] | None = None) -> int:
         node = ControllerNode()
         executor = SingleThreadedExecutor()
         executor.add_node(node)
-        executor.spin()
+        spinner = HotPathSpinner(node, node.hot_subscriptions, executor)
+        while rclpy.ok():
+            spinner.spin_once(timeout_s=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except ValueError as err:

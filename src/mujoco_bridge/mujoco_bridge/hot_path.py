@@ -1,0 +1,61 @@
+"""A spin loop that serves the control-tick subscriptions first.
+
+rclpy's executor rebuilds its wait set over every entity of the node (the six
+parameter services, timers, the time source...) on each spin, which costs
+about 0.5 ms: more than the physics of a tick. In lockstep only one or two
+subscriptions carry the tick, so this loop waits on those alone, takes their
+messages directly, and lets the executor serve everything else (services,
+parameters, timers) every ``housekeeping_period_s``. Callbacks are the ones
+the subscriptions were created with, so behaviour is the executor's.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+
+from rclpy.executors import Executor
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+from rclpy.node import Node
+from rclpy.subscription import Subscription
+
+
+class HotPathSpinner:
+    def __init__(self, node: Node, hot: Sequence[Subscription], executor: Executor,
+                 housekeeping_period_s: float = 0.01) -> None:
+        """``hot`` may grow later (a recorder subscribing to new topics): it is read each spin."""
+        self.node = node
+        self.hot = hot
+        self.executor = executor
+        self.period_s = housekeeping_period_s
+        self._wait_set = None
+        self._wait_set_size = -1
+        self._last_housekeeping = 0.0
+
+    def spin_once(self, timeout_s: float) -> None:
+        """Wait up to ``timeout_s`` (never longer than the housekeeping period) for a hot message."""
+        now = time.monotonic()
+        if now - self._last_housekeeping >= self.period_s:
+            self._last_housekeeping = now
+            self.executor.spin_once(timeout_sec=0.0)
+        if not self.hot:
+            time.sleep(min(timeout_s, self.period_s))
+            return
+        if self._wait_set_size != len(self.hot):
+            self._wait_set_size = len(self.hot)
+            self._wait_set = _rclpy.WaitSet(self._wait_set_size, 0, 0, 0, 0, 0, self.node.context.handle)
+        ws = self._wait_set
+        ws.clear_entities()
+        for sub in self.hot:
+            with sub.handle:
+                ws.add_subscription(sub.handle)
+        ws.wait(int(min(timeout_s, self.period_s) * 1e9))
+        ready = ws.get_ready_entities("subscription")
+        if not ready:
+            return
+        for sub in self.hot:
+            if sub.handle.pointer in ready:
+                with sub.handle:
+                    taken = sub.handle.take_message(sub.msg_type, sub.raw)
+                if taken is not None:
+                    sub.callback(taken[0])
