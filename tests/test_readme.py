@@ -1,0 +1,28 @@
+"""The README's interface table covers every parameter and topic the nodes declare."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from mujoco_bridge.bridge_params import BRIDGE_PARAMS
+from mujoco_bridge.state_msgs import GROUND_TRUTH_TOPICS, JOINT_COMMANDS, STATE_TOPICS
+from tfs_controller.controller_params import CONTROLLER_PARAMS
+
+README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+
+
+def test_every_parameter_is_documented() -> None:
+    names = [s.name for s in (*BRIDGE_PARAMS, *CONTROLLER_PARAMS)]
+    names += ["bag_dir", "scenario", "topics", "flush_period_s", "use_sim_time"]
+    missing = [n for n in names if f"`{n}`" not in README]
+    assert not missing, f"README lacks parameters {missing}"
+
+
+def test_every_topic_is_documented() -> None:
+    topics = [t.name for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, JOINT_COMMANDS)] + ["/push", "/diagnostics"]
+    missing = [t for t in topics if f"`{t}`" not in README]
+    assert not missing, f"README lacks topics {missing}"
+
+
+def test_readme_shows_the_two_commands() -> None:
+    assert "make run" in README and "make test" in README
