@@ -76,8 +76,8 @@ def graph(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Probe]:
     finally:
         probe.node.destroy_node()
         rclpy.shutdown()
-        assert stop(controller) == 0
-        assert stop(bridge) == 0, Path(logs / "bridge.log").read_text()
+        codes = {"controller": stop(controller), "bridge": stop(bridge)}  # both stopped before judging
+    assert codes == {"controller": 0, "bridge": 0}, (logs / "controller.log").read_text()[-2000:]
 
 
 def test_lockstep_steps_on_every_command_without_late_ones(graph: Probe) -> None:

@@ -12,12 +12,11 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
@@ -29,9 +28,8 @@ from mujoco_bridge.core.pushes import Push, PushSchedule, parse_push
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.core.sim import BipedSim, SimConfig
 from mujoco_bridge.core.terrain import parse_terrain
-from mujoco_bridge.hot_path import HotPathSpinner
+from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from mujoco_bridge.rosenv import ensure_local_dds
 from mujoco_bridge.state_msgs import (
     GROUND_TRUTH_TOPICS,
     JOINT_COMMANDS,
@@ -250,37 +248,19 @@ class BridgeNode(Node):
         self.pub_diag.publish(msg)
 
 
+def _report_and_drain(node: BridgeNode, spin: Callable[[float], None]) -> None:
+    node.get_logger().info(
+        f"done: {node.sim.clock_ns * 1e-9:.3f} s simulated, real-time factor "
+        f"{node.real_time_factor():.3f}, late commands {node.late_commands}, "
+        f"rejected commands {node.validator.rejected_total}"
+    )
+    spin(0.5)  # let subscribers (the recorder) take the last messages
+
+
 def main(argv: list[str] | None = None) -> int:
-    ensure_local_dds()
-    rclpy.init(args=argv)
-    node: BridgeNode | None = None
-    try:
-        node = BridgeNode()
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        spinner = HotPathSpinner(node, [node.sub_commands], executor)
-        while rclpy.ok() and not node.finished:
-            spinner.spin_once(timeout_s=0.1)
-        if node.finished:
-            node.get_logger().info(
-                f"done: {node.sim.clock_ns * 1e-9:.3f} s simulated, real-time factor "
-                f"{node.real_time_factor():.3f}, late commands {node.late_commands}, "
-                f"rejected commands {node.validator.rejected_total}"
-            )
-            end = time.monotonic() + 0.5  # let subscribers drain the last messages
-            while time.monotonic() < end:
-                executor.spin_once(timeout_sec=0.05)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except ValueError as err:
-        print(f"mujoco_bridge: error: {err}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return 0
+    return run_node(
+        "mujoco_bridge", BridgeNode, lambda n: [n.sub_commands], lambda n: n.finished, _report_and_drain, argv
+    )
 
 
 if __name__ == "__main__":

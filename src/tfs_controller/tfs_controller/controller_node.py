@@ -7,17 +7,14 @@ import sys
 from typing import Any
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import Imu, JointState
 
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
-from mujoco_bridge.hot_path import HotPathSpinner
+from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from mujoco_bridge.rosenv import ensure_local_dds
 from tfs_controller.controller_params import CONTROLLER_PARAMS
 from tfs_controller.core.imu import pitch_from_quaternion
 from tfs_controller.core.standing import JOINTS_PER_LEG, StandingController, StandingGains
@@ -101,27 +98,7 @@ class ControllerNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    ensure_local_dds()
-    rclpy.init(args=argv)
-    node: ControllerNode | None = None
-    try:
-        node = ControllerNode()
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        spinner = HotPathSpinner(node, node.hot_subscriptions, executor)
-        while rclpy.ok():
-            spinner.spin_once(timeout_s=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except ValueError as err:
-        print(f"tfs_controller: error: {err}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return 0
+    return run_node("tfs_controller", ControllerNode, lambda n: n.hot_subscriptions, argv=argv)
 
 
 if __name__ == "__main__":

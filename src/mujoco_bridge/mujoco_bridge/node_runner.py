@@ -1,0 +1,74 @@
+"""The ``main()`` every project node shares: start, spin the hot path, stop cleanly.
+
+rclpy's own signal handler shuts the context down under a running callback
+(a publish then raises), so nodes install their own: SIGINT/SIGTERM only set
+a flag, the loop ends, and the node is destroyed in order; exit 0. A bad
+parameter or robot file at start is one line on stderr and exit 2.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+from collections.abc import Callable, Sequence
+from types import FrameType
+from typing import TypeVar
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+from rclpy.subscription import Subscription
+
+from mujoco_bridge.hot_path import HotPathSpinner
+from mujoco_bridge.rosenv import ensure_local_dds
+
+N = TypeVar("N", bound=Node)
+
+
+def run_node(
+    name: str,
+    make_node: Callable[[], N],
+    hot: Callable[[N], Sequence[Subscription]],
+    finished: Callable[[N], bool] = lambda _node: False,
+    on_finished: Callable[[N, Callable[[float], None]], None] | None = None,
+    argv: list[str] | None = None,
+) -> int:
+    """Run ``make_node()`` until a signal or ``finished(node)``; then ``on_finished(node, spin)``."""
+    ensure_local_dds()
+    rclpy.init(args=sys.argv if argv is None else argv, signal_handler_options=SignalHandlerOptions.NO)
+    stop = False
+
+    def on_signal(_signum: int, _frame: FrameType | None) -> None:
+        nonlocal stop
+        stop = True
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    try:
+        node = make_node()
+    except ValueError as err:  # ConfigError included: names the file and field
+        print(f"{name}: error: {err}", file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    spinner = HotPathSpinner(node, hot(node), executor)
+    try:
+        while not stop and not finished(node):
+            spinner.spin_once(timeout_s=0.1)
+        if not stop and on_finished is not None:
+            on_finished(node, lambda seconds: _spin_for(spinner, seconds))
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+def _spin_for(spinner: HotPathSpinner, seconds: float) -> None:
+    import time
+
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        spinner.spin_once(timeout_s=0.02)
