@@ -19,7 +19,7 @@ setup(
     tests_require=["pytest"],
     entry_points={
         "console_scripts": [
-
+            "tfs_pattern_gen = tfs_pattern_gen.pattern_gen_node:main",
         ],
     },
 )

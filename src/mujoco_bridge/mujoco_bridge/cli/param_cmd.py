@@ -48,12 +48,27 @@ def _current(client: Any, call: Any, name: str) -> tuple[bool, Any]:
     return True, parameter_value_to_python(values[0])
 
 
+def _resolve(client: Any, call: Any, node: str, name: str) -> str | None:
+    """The parameter's full name: ``omega_h`` finds ``omega_h_rad_s`` when that is the only
+    parameter of the node named so plus a unit suffix (names carry their units)."""
+    names = list(call(client.list_parameters()).result.names)
+    if name in names:
+        return name
+    candidates = [n for n in names if n.startswith(name + "_")]
+    if len(candidates) == 1:
+        print(f"({name} is {candidates[0]})", file=sys.stderr)
+        return candidates[0]
+    hint = f"; did you mean one of {', '.join(sorted(candidates))}?" if candidates else ""
+    print(f"tfs param: {node} has no parameter {name}{hint}", file=sys.stderr)
+    return None
+
+
 def _get(args: argparse.Namespace) -> int:
     def body(client: Any, call: Any) -> int:
-        found, value = _current(client, call, args.name)
-        if not found:
-            print(f"tfs param: {args.node} has no parameter {args.name}", file=sys.stderr)
+        name = _resolve(client, call, args.node, args.name)
+        if name is None:
             return 1
+        _found, value = _current(client, call, name)
         print(value)
         return 0
 
@@ -64,16 +79,16 @@ def _set(args: argparse.Namespace) -> int:
     from rclpy.parameter import Parameter
 
     def body(client: Any, call: Any) -> int:
-        found, current = _current(client, call, args.name)
-        if not found:
-            print(f"tfs param: {args.node} has no parameter {args.name}", file=sys.stderr)
+        name = _resolve(client, call, args.node, args.name)
+        if name is None:
             return 1
+        _found, current = _current(client, call, name)
         value = parse_cli_value(args.value, current)
-        result = call(client.set_parameters([Parameter(args.name, value=value)])).results[0]
+        result = call(client.set_parameters([Parameter(name, value=value)])).results[0]
         if not result.successful:
             print(f"refused: {result.reason or 'no reason given'} (kept {current})", file=sys.stderr)
             return 1
-        print(f"set {args.node} {args.name} = {value} (was {current})")
+        print(f"set {args.node} {name} = {value} (was {current})")
         return 0
 
     return _with_client(args.node, body)

@@ -1,0 +1,97 @@
+"""/tfs_pattern_gen: owns the gait pattern and its online parameters (message plumbing only).
+
+Publishes, latched, on start and after every accepted parameter change:
+- ``/tfs_pattern`` (std_msgs/Float64MultiArray, layout ``tfs_pattern_v1``):
+  the pattern's parameters, which the controller plays phase-continuously;
+- ``/tfs_pattern/cycle`` (trajectory_msgs/JointTrajectory): the reference of one
+  gait cycle (joint targets, rates, accelerations every 10 ms), for users and tools.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+from typing import Any
+
+import numpy as np
+from builtin_interfaces.msg import Duration
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from mujoco_bridge.core.terrain import parse_terrain
+from mujoco_bridge.node_runner import run_node
+from mujoco_bridge.ros_params import declare_params
+from tfs_pattern_gen.core.pattern_file import load_pattern
+from tfs_pattern_gen.core.pattern_msg import FIELDS, LAYOUT_LABEL, pattern_to_array
+from tfs_pattern_gen.core.tfs import I_CH, I_CK, JOINT_NAMES, TfsPattern
+from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAMS
+
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+CYCLE_SAMPLE_S = 0.01
+
+
+class PatternGenNode(Node):
+    def __init__(self) -> None:
+        super().__init__("tfs_pattern_gen")
+        files = declare_params(self, PATTERN_FILE_PARAMS)
+        loaded = load_pattern(files["pattern"])
+        self.slope_rad = parse_terrain(files["terrain"]).slope_at(0.0)
+        base = loaded.pattern
+        x = base.chromosome
+        from_file = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,
+                     "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
+        specs = tuple(dataclasses.replace(s, default=from_file.get(s.name, s.default)) for s in ONLINE_PARAMS)
+        p = declare_params(self, specs, self._on_change)
+        self.pattern = self._apply(base, p)
+        self.frontal = {"frontal_r": p["frontal_r"], "frontal_c_rad": p["frontal_c_rad"]}
+        self.pub_pattern = self.create_publisher(Float64MultiArray, "/tfs_pattern", LATCHED)
+        self.pub_cycle = self.create_publisher(JointTrajectory, "/tfs_pattern/cycle", LATCHED)
+        self.changes = 0
+        self.publish()
+        self.get_logger().info(f"pattern {loaded.name}: omega_h {self.pattern.omega_h_rad_s} rad/s")
+
+    @staticmethod
+    def _apply(pattern: TfsPattern, values: dict[str, Any]) -> TfsPattern:
+        keys = {"omega_h_rad_s": "omega_h_rad_s", "R_I": "R_I", "R_II": "R_II", "c_h_rad": "c_h", "c_k_rad": "c_k"}
+        return pattern.with_changes(**{keys[k]: float(v) for k, v in values.items() if k in keys})
+
+    def _on_change(self, changes: dict[str, Any]) -> None:
+        """Accepted by the ParamSpec ranges; the pattern itself may still refuse (ValueError)."""
+        if not hasattr(self, "pub_pattern"):
+            return  # start-up values, applied in __init__
+        self.pattern = self._apply(self.pattern, changes)
+        self.frontal.update({k: v for k, v in changes.items() if k in self.frontal})
+        self.changes += 1
+        self.publish()
+        self.get_logger().info(f"pattern changed: {changes}")
+
+    def publish(self) -> None:
+        msg = Float64MultiArray()
+        msg.layout.dim = [MultiArrayDimension(label=LAYOUT_LABEL, size=len(FIELDS), stride=len(FIELDS))]
+        msg.data = pattern_to_array(self.pattern, self.slope_rad)
+        self.pub_pattern.publish(msg)
+        self.pub_cycle.publish(self._cycle())
+
+    def _cycle(self) -> JointTrajectory:
+        t = np.arange(0.0, self.pattern.cycle_period_s, CYCLE_SAMPLE_S)
+        ref = self.pattern.at_time(t, self.slope_rad)
+        traj = JointTrajectory(joint_names=list(JOINT_NAMES))
+        traj.header.stamp = self.get_clock().now().to_msg()
+        for i, ti in enumerate(t):
+            sec = int(ti)
+            traj.points.append(JointTrajectoryPoint(
+                positions=ref.q[:, i].tolist(), velocities=ref.qd[:, i].tolist(),
+                accelerations=ref.qdd[:, i].tolist(),
+                time_from_start=Duration(sec=sec, nanosec=round((ti - sec) * 1e9)),
+            ))
+        return traj
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_node("tfs_pattern_gen", PatternGenNode, lambda n: [], argv=argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,22 @@
+"""Parameters of /tfs_pattern_gen. Start values of the online ones come from the pattern file."""
+
+from __future__ import annotations
+
+from mujoco_bridge.core.param_spec import ParamSpec
+
+PATTERN_FILE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("pattern", "x_sym", "pattern name (shipped) or path to a pattern YAML", read_only=True),
+    ParamSpec("terrain", "flat", "terrain spec; the slope at x = 0 sets the swing-ankle tilt", read_only=True),
+)
+
+# Online (thesis ch. 5): changed at once, phase kept (tfs_pattern_gen.core.tfs, "Online changes").
+# NaN defaults mean "the pattern file's value"; they are replaced before declaring.
+ONLINE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("omega_h_rad_s", 4.36, "stride frequency omega_h (step period pi/omega_h)", "rad/s", 1.0, 12.0),
+    ParamSpec("R_I", 1.0, "stance-leg amplitude scale (step length)", "", 0.1, 2.0),
+    ParamSpec("R_II", 1.0, "swing-leg amplitude scale (step length)", "", 0.1, 2.0),
+    ParamSpec("c_h_rad", 0.0, "hip offset c_h (posture, slopes)", "rad", -0.8, 0.8),
+    ParamSpec("c_k_rad", 0.0, "knee lock angle c_k (posture, slopes)", "rad", 0.0, 1.2),
+    ParamSpec("frontal_r", 1.0, "frontal (lateral) TFS amplitude scale, eqs 6.8/6.10 (3D robots)", "", 0.0, 3.0),
+    ParamSpec("frontal_c_rad", 0.0, "frontal TFS offset, eqs 6.8/6.10 (3D robots)", "rad", -0.5, 0.5),
+)
