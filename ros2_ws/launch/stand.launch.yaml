@@ -8,6 +8,8 @@ launch:
   - arg: {name: pushes, default: ""}
   - arg: {name: bag_dir, default: ""}
   - arg: {name: scenario, default: stand}
+  # the bridge waits this long (wall time) for the recorder to subscribe
+  - arg: {name: start_wait_s, default: "10.0"}
 
   - node:
       pkg: mujoco_bridge
@@ -28,6 +30,7 @@ launch:
         - {name: terrain, value: "$(var terrain)"}
         - {name: duration_s, value: "$(var duration_s)"}
         - {name: pushes, value: "$(var pushes)"}
+        - {name: start_wait_s, value: "$(var start_wait_s)"}
 
   - node:
       pkg: tfs_controller

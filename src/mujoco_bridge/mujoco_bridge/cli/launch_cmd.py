@@ -23,6 +23,7 @@ def add_run_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--push", action="append", default=[], metavar="T0:T1:FX", help="extra push, sim time")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_<scenario>)")
     p.add_argument("--timeout", type=float, help="give up after this much wall time (s)")
+    p.add_argument("--no-record", action="store_true", help="leave the recorder out (nothing is recorded)")
 
 
 def resolve_scenario(args: argparse.Namespace) -> Scenario:
@@ -47,9 +48,15 @@ def default_bag_dir(scenario: str) -> Path:
     return Path("bags") / f"{datetime.now(UTC).strftime('%Y%m%dT%H%M%SZ')}_{scenario}"
 
 
-def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = None) -> tuple[LaunchResult, Path]:
+def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = None,
+                    record: bool = True) -> tuple[LaunchResult, Path]:
     bag_dir = (bag or default_bag_dir(sc.name)).resolve()
-    nodes = load_launch(sc.launch_file, {**sc.launch_args(), "bag_dir": str(bag_dir)})
+    args = {**sc.launch_args(), "bag_dir": str(bag_dir)}
+    if not record:
+        args["start_wait_s"] = "0.0"  # no recorder to wait for
+    nodes = load_launch(sc.launch_file, args)
+    if not record:
+        nodes = [n for n in nodes if n.executable != "recorder"]
     print(f"[launch] {sc.name}: {len(nodes)} nodes, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
     result = Launcher(nodes).run(timeout_s=timeout_s)
     return result, bag_dir
@@ -57,8 +64,9 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
 
 def _run(args: argparse.Namespace) -> int:
     sc = resolve_scenario(args)
-    result, bag = launch_scenario(sc, args.bag, args.timeout)
-    print(f"[launch] exit {result.exit_code} after {result.wall_time_s:.1f} s wall; bag {bag}")
+    result, bag = launch_scenario(sc, args.bag, args.timeout, record=not args.no_record)
+    where = "nothing recorded" if args.no_record else f"bag {bag}"
+    print(f"[launch] exit {result.exit_code} after {result.wall_time_s:.1f} s wall; {where}")
     return result.exit_code
 
 

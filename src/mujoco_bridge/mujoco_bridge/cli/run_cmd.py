@@ -14,6 +14,9 @@ from mujoco_bridge.run_summary import format_summary, summarize
 
 def _run(args: argparse.Namespace) -> int:
     sc = resolve_scenario(args)
+    if args.no_record:
+        print("tfs run: the summary is computed from the bag; --no-record is for tfs launch", file=sys.stderr)
+        return 2
     result, bag = launch_scenario(sc, args.bag, args.timeout)
     if result.exit_code != 0:
         print(f"tfs run: the graph failed (exit {result.exit_code}); bag so far: {bag}", file=sys.stderr)

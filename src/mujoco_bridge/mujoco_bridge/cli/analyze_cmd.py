@@ -1,0 +1,48 @@
+"""``tfs analyze BAG``: plots, summary JSON and a Markdown report from recorded topics only."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from mujoco_bridge.bag.reader import BagError
+from mujoco_bridge.core.errors import ConfigError
+
+
+def _run(args: argparse.Namespace) -> int:
+    from mujoco_bridge.analysis.report import analyze, write_json  # matplotlib only when used
+
+    out = Path(args.out) if args.out else Path(args.bag).resolve().parent / f"{Path(args.bag).resolve().name}_analysis"
+    try:
+        res = analyze(args.bag, out, robot=args.robot, reference_topic=args.reference)
+    except (BagError, ConfigError) as err:  # one line, no traceback
+        print(f"tfs analyze: error: {err}", file=sys.stderr)
+        return 2
+    s = res.summary
+    if args.json:
+        write_json(args.json, s)
+    print(f"{s['bag']}: {s['sim_time_s']} s, {s['touchdowns']} touch-downs, {s['steps']} steps, "
+          f"distance {s['distance_m']} m, fell {s['fell']}"
+          + (f" at {s['fall_time_s']} s" if s["fell"] else ""))
+    if s["steps"]:
+        print(f"steady step {s['steady_step_length_m']} m / {s['steady_step_period_s']} s "
+              f"({s['steady_speed_mps']} m/s); touch-down speed fixed point {s['fixed_point_speed_mps']} m/s, "
+              f"largest Floquet multiplier {s['floquet_multiplier']}")
+    for note in res.notes:
+        print(f"note: {note}")
+    print(f"report: {res.report}  ({len(res.plots)} plots; load {res.timings_s['load']:.2f} s, "
+          f"events {res.timings_s['events']:.2f} s, plots {res.timings_s.get('plots', 0.0):.2f} s)")
+    return 0
+
+
+def register(subparsers: Any) -> None:
+    """Add ``analyze`` to the ``tfs`` parser."""
+    p = subparsers.add_parser("analyze", help="plots, summary and report of a recorded run (bag only)")
+    p.add_argument("bag", help="bag directory")
+    p.add_argument("--out", help="output directory (default: <bag>_analysis next to the bag)")
+    p.add_argument("--json", help="write the summary JSON here")
+    p.add_argument("--robot", default="nusbip", help="robot name or YAML (the bag does not store it)")
+    p.add_argument("--reference", help="reference JointState topic (default: one named *reference*/*pattern*)")
+    p.set_defaults(func=_run)
