@@ -23,6 +23,7 @@ class InprocRecorder:
         self.bag_dir = Path(bag_dir)
         self.writer = BagWriter(self.bag_dir, flush_period_ns)
         self._handle: dict[str, int] = {}
+        self._exact_len: dict[tuple[str, int], int] = {}
         for topic in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, JOINT_COMMANDS, *extra_topics):
             self.add_topic(topic)
 
@@ -32,7 +33,26 @@ class InprocRecorder:
             self._handle[topic.name] = self.writer.add_topic(topic.name, topic.type_name, qos)
 
     def record(self, topic: Topic, msg: Any, stamp_ns: int) -> None:
-        self.writer.write_raw(self._handle[topic.name], stamp_ns, serialize_message(msg))
+        raw = serialize_message(msg)
+        exact = self._exact_len.get((topic.name, len(raw)))
+        if exact is None:
+            exact = self._learn_exact_len(topic, raw)
+        self.writer.write_raw(self._handle[topic.name], stamp_ns, raw[:exact])
+
+    def _learn_exact_len(self, topic: Topic, raw: bytes) -> int:
+        """rclpy's serialize_message returns a few bytes of slack after a message with an
+        empty float64[] (the buffer's size estimate, not the data), which strict CDR readers
+        such as rosbags refuse; DDS delivers the exact size. A topic's messages keep their
+        shape (names and array lengths), so the exact size found once per raw size holds."""
+        typestore = self.writer.typestore
+        for cut in range(0, 9):
+            try:
+                typestore.deserialize_cdr(raw[: len(raw) - cut], topic.type_name)
+            except Exception:  # any decode failure means: not this length
+                continue
+            self._exact_len[(topic.name, len(raw))] = len(raw) - cut
+            return len(raw) - cut
+        raise ValueError(f"{topic.name}: cannot find the CDR size of a {topic.type_name}")
 
     def close(self) -> None:
         self.writer.close()

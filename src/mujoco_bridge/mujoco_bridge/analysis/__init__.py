@@ -1,0 +1,1 @@
+"""Offline analysis of recorded runs: arrays, gait events, plots, reports, video."""

@@ -1,0 +1,287 @@
+"""Gait events from recorded topics: touch-downs, steps, X = 0 instants, the return map.
+
+Everything is computed from what the bag holds: foot contact switches
+(/foot_contacts), joint angles and trunk pose (for the ankle positions), the
+whole-body CoM and the trunk velocity (ground truth).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from mujoco_bridge.analysis.kinematics import Skeleton, skeleton, trunk_pitch
+from mujoco_bridge.analysis.series import BagSeries, TopicSeries
+from mujoco_bridge.bag.reader import BagError
+from mujoco_bridge.core.mjcf import standing_hip_height
+from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, RobotSpec
+
+Array = NDArray[np.float64]
+
+MIN_SWING_S = 0.05  # a foot must be off this long before a new contact counts as a touch-down (chatter)
+FALL_HIP_FRACTION = 0.6  # fallen once the hip drops below this share of its standing height
+FALL_PITCH_RAD = 0.8
+MIN_FZ_N = 5.0  # below this the centre of pressure is undefined
+
+
+@dataclass
+class Run:
+    """A bag's topics resampled onto the /joint_states time base (all arrays length N)."""
+
+    robot: RobotSpec
+    t: Array
+    joints: dict[str, Array]
+    hip: Array  # (N, 2) world x, z of the hip axis
+    pitch: Array
+    vx: Array  # forward trunk velocity
+    com: Array  # (N, 2)
+    contact: dict[str, Array]  # foot -> bool (any of its 4 switches)
+    contact_switches: Array  # (N, 8) bool, CONTACT_POINTS order
+    point_force: Array  # (N, 8) normal force per contact point
+    force: dict[str, Array]  # foot -> (N, 3) world ground reaction force
+    torque: dict[str, Array]  # foot -> (N, 3) about the ankle
+    skel: Skeleton
+    reference: dict[str, Array] = field(default_factory=dict)  # joint -> reference angle, when recorded
+    reference_topic: str | None = None
+
+
+def _on(t: Array, ts: TopicSeries, values: Array) -> Array:
+    """``values`` (sampled at ts.t) on the time base ``t``; exact copy when the stamps agree."""
+    if ts.t.size == t.size and np.array_equal(ts.t, t):
+        return values
+    if values.ndim == 1:
+        return np.interp(t, ts.t, values)
+    return np.stack([np.interp(t, ts.t, values[:, k]) for k in range(values.shape[1])], axis=1)
+
+
+def _unique_times(ts: TopicSeries) -> TopicSeries:
+    """Drop repeated stamps (a replay recorded twice, a reset) so interpolation stays defined."""
+    keep = np.concatenate([[True], np.diff(ts.t) > 0])
+    if keep.all():
+        return ts
+    return TopicSeries(ts.topic, ts.msgtype, ts.t[keep], {k: v[keep] for k, v in ts.fields.items()}, ts.names)
+
+
+def is_reference_topic(topic: str, msgtype: str) -> bool:
+    """A JointState topic from the pattern generator (its name mentions reference or pattern)."""
+    return msgtype == "sensor_msgs/msg/JointState" and ("reference" in topic or "pattern" in topic)
+
+
+def find_reference_topic(bs: BagSeries) -> str | None:
+    """The first reference topic in the bag, if any."""
+    return next((n for n, typ in sorted(bs.types.items()) if is_reference_topic(n, typ)), None)
+
+
+def build_run(bs: BagSeries, robot: RobotSpec, reference_topic: str | None = None) -> Run:
+    """Align the topics the analysis needs; BagError names the first one missing."""
+    js = _unique_times(bs.require("/joint_states"))
+    if len(js) < 2:
+        raise BagError(bs.path, "fewer than 2 /joint_states messages: nothing to analyse")
+    t = js.t
+    missing = [n for n in JOINT_NAMES if n not in js.names]
+    if missing:
+        raise BagError(bs.path, f"/joint_states lacks joints {missing}")
+    joints = {n: js.column("position", n) for n in JOINT_NAMES}
+    odom = _unique_times(bs.require("/ground_truth/odom"))
+    hip = _on(t, odom, odom["position"][:, [0, 2]])
+    pitch = _on(t, odom, trunk_pitch(odom["orientation"]))
+    vx = _on(t, odom, odom["linear"][:, 0])
+    com_ts = bs.get("/ground_truth/com")
+    com = _on(t, _unique_times(com_ts), com_ts["point"][:, [0, 2]]) if com_ts is not None else hip.copy()
+    fc = _unique_times(bs.require("/foot_contacts"))
+    switches = _on(t, fc, fc["position"]) > 0.5
+    forces = _on(t, fc, fc["effort"])
+    idx = {n: i for i, n in enumerate(fc.names)}
+    contact = {f: switches[:, [idx[p] for p in CONTACT_POINTS if p.startswith(f + "_")]].any(axis=1)
+               for f in FEET}
+    point_force = np.stack([forces[:, idx[p]] for p in CONTACT_POINTS], axis=1)
+    force, torque = {}, {}
+    for f in FEET:
+        w = bs.get(f"/{f}_foot/wrench")
+        if w is None:
+            force[f] = torque[f] = np.full((t.size, 3), np.nan)
+        else:
+            w = _unique_times(w)
+            force[f], torque[f] = _on(t, w, w["force"]), _on(t, w, w["torque"])
+    ordered = np.stack([switches[:, idx[p]] for p in CONTACT_POINTS], axis=1)
+    run = Run(robot, t, joints, hip, pitch, vx, com, contact, ordered, point_force, force, torque,
+              skeleton(robot, hip, pitch, joints))
+    ref_name = reference_topic or find_reference_topic(bs)
+    ref = bs.get(ref_name) if ref_name else None
+    if ref is not None and ref["position"].shape[1]:
+        ref = _unique_times(ref)
+        run.reference = {n: _on(t, ref, ref.column("position", n)) for n in JOINT_NAMES if n in ref.names}
+        run.reference_topic = ref_name
+    return run
+
+
+@dataclass
+class Step:
+    """One step: from the touch-down of ``foot`` (its stance begins) to the next touch-down."""
+
+    foot: str
+    i0: int  # sample index of the touch-down
+    i1: int  # sample index of the next touch-down (exclusive end)
+    t0: float
+    t1: float
+    v_touchdown: float  # forward trunk velocity at the touch-down
+    length_m: float  # the next touch-down foot's ankle ahead of this stance ankle, at t1
+    x0_time: float | None  # CoM over the stance ankle (None if it never got there)
+
+
+@dataclass
+class Gait:
+    """Events of a run."""
+
+    touchdowns: list[tuple[int, str]]  # (sample index, foot), time order
+    steps: list[Step]
+    fall_index: int | None
+
+
+def _edge_touchdowns(run: Run) -> list[tuple[int, str]]:
+    """Fallback detector: rising edges of a foot's contact after MIN_SWING_S off the ground."""
+    out = []
+    dt = float(np.median(np.diff(run.t))) if run.t.size > 1 else 1e-3
+    min_off = max(1, math.ceil(MIN_SWING_S / dt - 1e-9))
+    for f in FEET:
+        c = run.contact[f].astype(np.int8)
+        rises = np.flatnonzero(np.diff(c) == 1) + 1
+        falls = np.flatnonzero(np.diff(c) == -1) + 1
+        for r in rises:
+            before = falls[falls < r]
+            # off since the start of the bag counts as off since sample 0
+            off_since = before[-1] if before.size else (0 if c[0] == 0 else None)
+            if off_since is not None and r - off_since >= min_off:
+                out.append((int(r), f))
+    return sorted(out)
+
+
+def touchdowns(run: Run) -> list[tuple[int, str]]:
+    """Touch-downs (sample index, foot), detected as the walking controller detects them.
+
+    The controller's own debounced SupportTracker is replayed over the recorded
+    switches, so the bag's touch-downs are the episode's, tick for tick. The
+    initial stance foot is the one ahead at the start (an episode starts at its
+    touch-down). Without tfs_controller a plain edge detector stands in.
+    """
+    try:
+        from tfs_controller.core.support import SupportTracker
+    except ImportError:
+        return _edge_touchdowns(run)
+    ahead = run.skel.legs["right"].ankle[0, 0] >= run.skel.legs["left"].ankle[0, 0]
+    tracker = SupportTracker(stance=FEET.index("right" if ahead else "left"))
+    idx = {f: [i for i, p in enumerate(CONTACT_POINTS) if p.startswith(f + "_")] for f in FEET}
+    switches = np.zeros((run.t.size, len(CONTACT_POINTS)))
+    for f in FEET:
+        switches[:, idx[f]] = run.contact_switches[:, idx[f]]
+    dt = np.diff(run.t, prepend=run.t[0] - (run.t[1] - run.t[0] if run.t.size > 1 else 1e-3))
+    out = []
+    for i in range(run.t.size):
+        if tracker.update(switches[i], float(dt[i])):
+            out.append((i, FEET[tracker.stance]))
+    return out
+
+
+def fall_index(run: Run) -> int | None:
+    """First sample where the hip is too low above the lowest sole corner or the trunk too tilted.
+
+    The thresholds are the walking episode's (hip below 0.6 of its standing
+    height, |pitch| > 0.8 rad); the bag has no terrain, so the ground is
+    taken at the lowest sole corner.
+    """
+    ground = np.min([np.minimum(leg.heel[:, 1], leg.toe[:, 1]) for leg in run.skel.legs.values()], axis=0)
+    low = run.hip[:, 1] - ground < FALL_HIP_FRACTION * standing_hip_height(run.robot)
+    bad = low | (np.abs(run.pitch) > FALL_PITCH_RAD)
+    hits = np.flatnonzero(bad)
+    return int(hits[0]) if hits.size else None
+
+
+def gait_events(run: Run) -> Gait:
+    """Touch-downs, the steps between them (cut at a fall) and their X = 0 instants."""
+    fall = fall_index(run)
+    tds = [(i, f) for i, f in touchdowns(run) if fall is None or i < fall]
+    steps = []
+    for (i0, foot), (i1, nxt) in itertools.pairwise(tds):
+        if nxt == foot:
+            continue  # the same foot twice (a bounce): not a step
+        stance_x = run.skel.legs[foot].ankle[i0:i1, 0]
+        rel = run.com[i0:i1, 0] - stance_x
+        cross = np.flatnonzero((rel[:-1] < 0.0) & (rel[1:] >= 0.0))
+        x0 = None
+        if cross.size:
+            k = int(cross[0])  # linear interpolation between the two samples around the crossing
+            a, b = rel[k], rel[k + 1]
+            x0 = float(run.t[i0 + k] + (run.t[i0 + k + 1] - run.t[i0 + k]) * (-a / (b - a)))
+        length = float(run.skel.legs[nxt].ankle[i1, 0] - run.skel.legs[foot].ankle[i1, 0])
+        steps.append(Step(foot, i0, i1, float(run.t[i0]), float(run.t[i1]), float(run.vx[i0]), length, x0))
+    return Gait(tds, steps, fall)
+
+
+@dataclass
+class ReturnMap:
+    """Touch-down speed of step i+1 against step i, with a linear fit near the fixed point."""
+
+    v: Array  # touch-down speeds, one per step
+    fixed_point: float | None
+    multiplier: float | None  # slope of the fit: the largest Floquet multiplier estimate
+    fit_points: int
+
+
+def return_map(steps: list[Step], min_points: int = 3) -> ReturnMap:
+    """Fit v[i+1] = a v[i] + b over the pairs nearest the fixed point b / (1 - a).
+
+    A first fit over all pairs locates the fixed point; the second uses the
+    half of the pairs nearest it (at least ``min_points``), where the map is
+    closest to linear. A fit through pairs that hardly spread (a converged
+    limit cycle) has no defined slope: the fixed point is then their mean.
+    """
+    v = np.array([s.v_touchdown for s in steps])
+    if v.size < min_points + 1:
+        return ReturnMap(v, None, None, 0)
+    x, y = v[:-1], v[1:]
+
+    def fit(sel: NDArray[np.bool_]) -> tuple[float, float] | None:
+        if np.ptp(x[sel]) < 1e-4:
+            return None
+        a, b = np.polyfit(x[sel], y[sel], 1)
+        return float(a), float(b)
+
+    everything = np.ones(x.size, dtype=bool)
+    first = fit(everything)
+    if first is None or abs(1.0 - first[0]) < 1e-9:
+        return ReturnMap(v, float(np.mean(y)), None, int(x.size))
+    star = first[1] / (1.0 - first[0])
+    n = max(min_points, x.size // 2)
+    near = np.zeros(x.size, dtype=bool)
+    near[np.argsort(np.abs(x - star))[:n]] = True
+    second = fit(near) or first
+    a, b = second
+    star = b / (1.0 - a) if abs(1.0 - a) > 1e-9 else star
+    return ReturnMap(v, float(star), float(a), int(near.sum()))
+
+
+def centre_of_pressure(run: Run) -> tuple[Array, Array]:
+    """Net centre of pressure x on the ground (NaN in flight) and the total vertical force.
+
+    Per foot, the CoP on the sole plane follows from the wrench about the ankle:
+    tau_y = (p_z - a_z) F_x - (p_x - a_x) F_z, with p_z the height of the
+    foot's lowest sole corner. Feet combine as a force-weighted mean, which is
+    the net CoP when both stand on one level.
+    """
+    num = np.zeros(run.t.size)
+    fz_total = np.zeros(run.t.size)
+    for f in FEET:
+        leg = run.skel.legs[f]
+        fx, fz = run.force[f][:, 0], run.force[f][:, 2]
+        tau_y = run.torque[f][:, 1]
+        sole_z = np.minimum(leg.heel[:, 1], leg.toe[:, 1]) - run.robot.foot.contact_radius_m
+        ok = np.nan_to_num(fz) > MIN_FZ_N
+        px = np.where(ok, leg.ankle[:, 0] + ((sole_z - leg.ankle[:, 1]) * fx - tau_y) / np.where(ok, fz, 1.0), 0.0)
+        num += np.where(ok, px * fz, 0.0)
+        fz_total += np.where(ok, fz, 0.0)
+    cop = np.where(fz_total > MIN_FZ_N, num / np.where(fz_total > 0, fz_total, 1.0), np.nan)
+    return cop, fz_total

@@ -1,0 +1,188 @@
+"""``analyze``: a bag in, plots + summary JSON + a one-page Markdown report out."""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mujoco_bridge.analysis import plots
+from mujoco_bridge.analysis.events import (
+    Gait,
+    ReturnMap,
+    Run,
+    build_run,
+    centre_of_pressure,
+    gait_events,
+    is_reference_topic,
+    return_map,
+)
+from mujoco_bridge.analysis.series import load_bag
+from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
+
+ANALYSIS_TOPICS = ("/joint_states", "/foot_contacts", "/ground_truth/odom", "/ground_truth/com",
+                   "/left_foot/wrench", "/right_foot/wrench")
+
+
+def _f(x: float | None, nd: int = 4) -> float | None:
+    """JSON-safe rounded float (NaN/inf become null)."""
+    if x is None or not math.isfinite(x):
+        return None
+    return round(float(x), nd)
+
+
+def gait_summary(run: Run, gait: Gait, rm: ReturnMap) -> dict[str, Any]:
+    """The walking summary from recorded topics.
+
+    Field names follow tfs_controller.episode.EpisodeResult (fell, fall_time_s,
+    sim_time_s, touchdowns, touchdown_times_s, touchdown_speeds_mps,
+    distance_m) so a bag's summary compares field by field with what the
+    episode computed while running; the rest is analysis only.
+    """
+    end = gait.fall_index if gait.fall_index is not None else run.t.size - 1
+    cop, _ = centre_of_pressure(run)
+    ft = run.robot.foot
+    outside, mu_max = [], 0.0
+    for s in gait.steps:
+        rel = cop[s.i0:s.i1] - run.skel.legs[s.foot].ankle[s.i0:s.i1, 0]
+        rel = rel[np.isfinite(rel)]
+        outside.extend(((rel > ft.toe_length_m) | (rel < -ft.heel_length_m)).tolist())
+        f = run.force[s.foot][s.i0:s.i1]
+        ok = f[:, 2] > 0.05 * run.robot.total_mass_kg() * 9.81
+        if ok.any():
+            mu_max = max(mu_max, float(np.max(np.abs(f[ok, 0]) / f[ok, 2])))
+    steady = gait.steps[len(gait.steps) // 2:]  # the second half: past the start-up transient
+    period = float(np.mean([s.t1 - s.t0 for s in steady])) if steady else None
+    length = float(np.mean([s.length_m for s in steady])) if steady else None
+    return {
+        "fell": gait.fall_index is not None,
+        "fall_time_s": _f(float(run.t[gait.fall_index])) if gait.fall_index is not None else None,
+        "sim_time_s": _f(float(run.t[-1] - run.t[0])),
+        "touchdowns": len(gait.touchdowns),
+        "touchdown_times_s": [_f(float(run.t[i])) for i, _ in gait.touchdowns],
+        "touchdown_feet": [f for _, f in gait.touchdowns],
+        "touchdown_speeds_mps": [_f(float(run.vx[i])) for i, _ in gait.touchdowns],
+        "distance_m": _f(float(run.hip[end, 0] - run.hip[0, 0])),
+        "steps": len(gait.steps),
+        "x0_times_s": [_f(s.x0_time) for s in gait.steps],
+        "step_lengths_m": [_f(s.length_m) for s in gait.steps],
+        "steady_step_period_s": _f(period),
+        "steady_step_length_m": _f(length),
+        "steady_speed_mps": _f(length / period) if length is not None and period else None,
+        "fixed_point_speed_mps": _f(rm.fixed_point),
+        "floquet_multiplier": _f(rm.multiplier),
+        "return_map_fit_points": rm.fit_points,
+        "zmp_outside_support_share": _f(float(np.mean(outside))) if outside else None,
+        "max_required_friction": _f(mu_max) if gait.steps else None,
+        "reference_topic": run.reference_topic,
+    }
+
+
+@dataclass
+class Analysis:
+    """What ``analyze`` produced."""
+
+    summary: dict[str, Any]
+    plots: dict[str, Path] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)
+    report: Path | None = None
+    timings_s: dict[str, float] = field(default_factory=dict)
+
+
+def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str = "nusbip",
+            reference_topic: str | None = None, make_plots: bool = True) -> Analysis:
+    """Load, find the gait events, summarise; with ``out_dir``, also write the plots and report.md.
+
+    Raises BagError (one line) for a bag that cannot be read or is no robot run.
+    """
+    t0 = time.perf_counter()
+    spec = load_robot(robot)
+
+    def wanted(topic: str, msgtype: str) -> bool:
+        return topic in ANALYSIS_TOPICS or topic == reference_topic or is_reference_topic(topic, msgtype)
+
+    bs = load_bag(bag, wanted)
+    t1 = time.perf_counter()
+    run = build_run(bs, spec, reference_topic)
+    gait = gait_events(run)
+    rm = return_map(gait.steps)
+    summary = {"bag": str(bs.path), "robot": spec.name, **gait_summary(run, gait, rm)}
+    summary.update(_episode_fields(bag))
+    t2 = time.perf_counter()
+    result = Analysis(summary, timings_s={"load": t1 - t0, "events": t2 - t1})
+    if not gait.steps:
+        result.notes.append("no steps: the run has fewer than two touch-downs (standing, or fell at once)")
+    if out_dir is not None and make_plots:
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        makers = {
+            "velocity": lambda p: plots.plot_velocity(run, gait, p),
+            "stick": lambda p: plots.plot_stick(run, gait, p),
+            "joints": lambda p: plots.plot_joints(run, gait, p),
+            "return_map": lambda p: plots.plot_return_map(rm, p),
+            "zmp": lambda p: plots.plot_zmp(run, gait, p),
+            "grf": lambda p: plots.plot_grf(run, gait, p),
+        }
+        for name, make in makers.items():
+            res = make(out / f"{name}.png")
+            if isinstance(res, Path):
+                result.plots[name] = res
+            else:
+                result.notes.append(res)
+        result.report = write_report(out / "report.md", result)
+        result.timings_s["plots"] = time.perf_counter() - t2
+    return result
+
+
+def _episode_fields(bag: Path | str) -> dict[str, Any]:
+    """Fields computed by tfs_controller.gait_summary, when that module exists (same code, no copy)."""
+    try:
+        from tfs_controller import gait_summary  # type: ignore[attr-defined]
+    except ImportError:
+        return {}
+    fn = getattr(gait_summary, "summarize_bag", None)
+    return dict(fn(bag)) if callable(fn) else {}
+
+
+_CAPTIONS = {
+    "velocity": "Forward trunk velocity; touch-downs (solid, by foot) and X = 0 instants (dash-dot).",
+    "stick": "Stick diagram, evenly sampled in time: dense sticks = slow motion.",
+    "joints": "Joint angles (solid) against the pattern reference (dashed) and trunk pitch.",
+    "return_map": "Return map of touch-down speed; the slope near the fixed point estimates the largest "
+                  "Floquet multiplier (|slope| < 1: the limit cycle is stable).",
+    "zmp": "Centre of pressure (ZMP) under the stance foot, relative to the ankle; dashed: the sole.",
+    "grf": "Ground reaction force vectors over one stance and the friction coefficient it needs.",
+}
+
+
+def write_report(path: Path, a: Analysis) -> Path:
+    """One Markdown page: key numbers, notes, then the plots."""
+    s = a.summary
+    rows = [("bag", f"`{s['bag']}`"), ("robot", s["robot"]), ("simulated time", f"{s['sim_time_s']} s"),
+            ("fell", f"{s['fell']}" + (f" at {s['fall_time_s']} s" if s["fell"] else "")),
+            ("touch-downs / steps", f"{s['touchdowns']} / {s['steps']}"), ("distance", f"{s['distance_m']} m"),
+            ("steady step length / period", f"{s['steady_step_length_m']} m / {s['steady_step_period_s']} s"),
+            ("steady speed", f"{s['steady_speed_mps']} m/s"),
+            ("fixed point (touch-down speed)", f"{s['fixed_point_speed_mps']} m/s"),
+            ("largest Floquet multiplier (est.)", f"{s['floquet_multiplier']}"),
+            ("ZMP outside the sole (share of stance)", f"{s['zmp_outside_support_share']}"),
+            ("max required friction |Fx|/Fz", f"{s['max_required_friction']}"),
+            ("reference topic", f"{s['reference_topic']}")]
+    lines = [f"# Run report: {Path(s['bag']).name}", "", "| quantity | value |", "|---|---|"]
+    lines += [f"| {k} | {v} |" for k, v in rows]
+    if a.notes:
+        lines += ["", "Notes:", ""] + [f"- {n}" for n in a.notes]
+    for name, p in a.plots.items():
+        lines += ["", f"![{name}]({p.name})", "", f"*{_CAPTIONS[name]}*"]
+    lines += ["", f"Joints: {', '.join(JOINT_NAMES)}. Summary JSON fields as `tfs analyze --json`.", ""]
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path
+
+
+def write_json(path: Path | str, summary: dict[str, Any]) -> None:
+    Path(path).write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")

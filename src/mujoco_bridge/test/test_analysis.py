@@ -1,0 +1,172 @@
+"""``tfs analyze`` / ``tfs render`` on bags recorded in the tests themselves (no DDS)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from mujoco_bridge.analysis.kinematics import skeleton
+from mujoco_bridge.analysis.series import load_bag
+from mujoco_bridge.analysis.synthetic import ScriptedWalk, record_scripted_walk, record_standing
+from mujoco_bridge.bag.reader import open_messages
+from mujoco_bridge.cli import analyze_cmd
+from mujoco_bridge.core.mjcf import build_model
+from mujoco_bridge.core.robot import FEET, JOINT_NAMES, load_robot
+from mujoco_bridge.core.terrain import parse_terrain
+
+ROBOT = load_robot("nusbip")
+
+
+def _analyze(*argv: str) -> int:
+    parser = argparse.ArgumentParser(prog="tfs")
+    analyze_cmd.register(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args(["analyze", *argv])
+    return int(args.func(args))
+
+
+@pytest.fixture(scope="module")
+def walk_bag(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, ScriptedWalk]:
+    bag = tmp_path_factory.mktemp("walk") / "bag"
+    return bag, record_scripted_walk(bag, ROBOT, ScriptedWalk(duration_s=3.6))
+
+
+@pytest.fixture(scope="module")
+def stand_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    bag = tmp_path_factory.mktemp("stand") / "bag"
+    record_standing(bag, duration_s=0.3)
+    return bag
+
+
+def test_kinematics_match_mujoco() -> None:
+    model = build_model(ROBOT, parse_terrain("flat"))
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        q = np.r_[rng.uniform(-1, 1), rng.uniform(0.5, 1.0), rng.uniform(-0.5, 0.5), rng.uniform(-0.8, 0.8, 6)]
+        data.qpos[:] = q
+        mujoco.mj_kinematics(model, data)
+        sk = skeleton(ROBOT, q[None, :2], q[None, 2], {n: q[None, 3 + i] for i, n in enumerate(JOINT_NAMES)})
+        for f in FEET:
+            for body, pts in ((f"{f}_shank", sk.legs[f].knee), (f"{f}_foot", sk.legs[f].ankle)):
+                xpos = data.body(body).xpos
+                assert np.allclose(pts[0], xpos[[0, 2]], atol=1e-9), body
+
+
+def test_raw_decoding_matches_rosbags(stand_bag: Path) -> None:
+    bs = load_bag(stand_bag)
+    js = bs.require("/joint_states")
+    msgs = [m for _, _, _, m in open_messages(stand_bag, ["/joint_states"])]
+    assert js.names == list(JOINT_NAMES)
+    for fld in ("position", "velocity", "effort"):
+        assert np.array_equal(js[fld], np.array([getattr(m, fld) for m in msgs]))
+    odom = bs.require("/ground_truth/odom")
+    ref = np.array([[m.pose.pose.position.z, m.pose.pose.orientation.y, m.twist.twist.linear.x]
+                    for _, _, _, m in open_messages(stand_bag, ["/ground_truth/odom"])])
+    assert np.array_equal(np.c_[odom["position"][:, 2], odom["orientation"][:, 1], odom["linear"][:, 0]], ref)
+    # /foot_contacts has an empty velocity array: its payload carries serializer slack after the last field
+    fc = bs.require("/foot_contacts")
+    assert fc["position"].shape == (len(msgs), 8) and fc["velocity"].shape == (len(msgs), 0)
+    assert set(np.unique(fc["position"])) <= {0.0, 1.0} and fc["effort"].sum() > 0
+
+
+def test_analyze_scripted_walk(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Path) -> None:
+    bag, walk = walk_bag
+    assert _analyze(str(bag), "--out", str(tmp_path / "out"), "--json", str(tmp_path / "s.json")) == 0
+    s = json.loads((tmp_path / "s.json").read_text())
+    assert s["touchdowns"] == len(walk.touchdowns_s) and s["steps"] == len(walk.touchdowns_s) - 1
+    # the controller's tracker confirms a touch-down 3 ticks (2 ms after the first closed tick)
+    assert np.allclose(s["touchdown_times_s"], walk.touchdowns_s, atol=0.0025)
+    assert np.allclose(s["touchdown_speeds_mps"], walk.touchdown_speeds, atol=2e-3)
+    assert s["fixed_point_speed_mps"] == pytest.approx(walk.fixed_point, abs=2e-3)
+    assert s["floquet_multiplier"] == pytest.approx(walk.multiplier, abs=0.02)
+    assert np.allclose(s["x0_times_s"], np.array(walk.touchdowns_s[:-1]) + walk.step_period_s / 2, atol=2e-3)
+    assert s["steady_step_length_m"] == pytest.approx(walk.step_length_m, abs=5e-3)
+    assert not s["fell"] and s["reference_topic"] == "/pattern/reference"
+    assert s["zmp_outside_support_share"] < 0.01  # only the ticks the tracker takes to confirm a touch-down
+    for name in ("velocity", "stick", "joints", "return_map", "zmp", "grf"):
+        assert (tmp_path / "out" / f"{name}.png").stat().st_size > 10_000
+    assert "![stick](stick.png)" in (tmp_path / "out" / "report.md").read_text()
+
+
+def test_analyze_standing_skips_step_plots(stand_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert _analyze(str(stand_bag), "--out", str(tmp_path), "--json", str(tmp_path / "s.json")) == 0
+    s = json.loads((tmp_path / "s.json").read_text())
+    counts = load_bag(stand_bag).counts
+    assert s["touchdowns"] == 0 and s["steps"] == 0 and not s["fell"]
+    assert s["sim_time_s"] == pytest.approx((counts["/joint_states"] - 1) * 1e-3)
+    out = capsys.readouterr().out
+    assert "ZMP plot skipped" in out and "return map skipped" in out
+    assert sorted(p.name for p in tmp_path.glob("*.png")) == ["joints.png", "stick.png", "velocity.png"]
+
+
+def test_analyze_matches_walking_episode(tmp_path: Path) -> None:
+    episode = pytest.importorskip("tfs_controller.episode")
+    from tfs_pattern_gen.core.pattern_file import load_pattern
+
+    bag = tmp_path / "ep"
+    res = episode.run_episode(ROBOT, parse_terrain("flat"), load_pattern("x_sym").pattern, 0.8, 2.5, bag_dir=bag)
+    assert _analyze(str(bag), "--out", str(tmp_path / "out"), "--json", str(tmp_path / "s.json")) == 0
+    s = json.loads((tmp_path / "s.json").read_text())
+    assert s["touchdowns"] == res.touchdowns
+    assert np.allclose(s["touchdown_times_s"], res.touchdown_times_s, atol=1e-6)
+    assert np.allclose(s["touchdown_speeds_mps"], res.touchdown_speeds_mps, atol=1e-4)
+    assert s["fell"] == res.fell
+    if res.fell:  # the episode checks every FALL_CHECK_TICKS ticks
+        assert abs(s["fall_time_s"] - res.fall_time_s) <= 0.006
+    assert s["distance_m"] == pytest.approx(res.distance_m, abs=0.01)
+
+
+def _one_line_error(capsys: pytest.CaptureFixture[str]) -> str:
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("tfs analyze: error: ") and "\n" not in err and "Traceback" not in err
+    return err
+
+
+def test_bad_bags_get_one_line(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Path,
+                               capsys: pytest.CaptureFixture[str]) -> None:
+    assert _analyze(str(tmp_path / "missing")) == 2
+    assert "no such bag" in _one_line_error(capsys)
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    (empty / "empty_0.mcap").write_bytes(b"")
+    assert _analyze(str(empty)) == 2
+    assert "empty" in _one_line_error(capsys)
+    torn = tmp_path / "torn"
+    shutil.copytree(walk_bag[0], torn)
+    mcap = next(torn.glob("*.mcap"))
+    mcap.write_bytes(mcap.read_bytes()[: mcap.stat().st_size // 2])
+    assert _analyze(str(torn)) == 2
+    assert "truncated" in _one_line_error(capsys)
+    other = tmp_path / "other"  # a bag, but no robot run in it
+    from rosgraph_msgs.msg import Clock
+
+    from mujoco_bridge.inproc_recorder import InprocRecorder
+    from mujoco_bridge.state_msgs import CLOCK
+
+    with InprocRecorder(other) as rec:
+        rec.record(CLOCK, Clock(), 1)
+    assert _analyze(str(other)) == 2
+    assert "/joint_states" in _one_line_error(capsys)
+
+
+def test_render_few_frames(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Path) -> None:
+    from mujoco_bridge.analysis.render import gl_backend
+
+    if gl_backend() is None:
+        pytest.skip("no headless GL backend (egl/osmesa)")
+    out = tmp_path / "run.mp4"
+    code = ("import argparse,sys; from mujoco_bridge.cli import render_cmd; p=argparse.ArgumentParser();"
+            "render_cmd.register(p.add_subparsers()); a=p.parse_args(sys.argv[1:]); sys.exit(a.func(a))")
+    proc = subprocess.run([sys.executable, "-c", code, "render", str(walk_bag[0]), "--out", str(out),
+                           "--fps", "6", "--duration", "1.0"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "7 frames" in proc.stdout
+    assert out.stat().st_size > 1000 and (tmp_path / "run_strip.png").stat().st_size > 1000
