@@ -1,0 +1,84 @@
+"""Gait summary functions on synthetic arrays."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tfs_controller.cli.sweep_cmd import converging_range, steps_to_converge
+from tfs_controller.core.support import FOOT_SWITCHES, LEFT, RIGHT
+from tfs_controller.gait_summary import (
+    GaitArrays,
+    cost_of_transport,
+    limit_cycle_period,
+    summarize_arrays,
+    touchdowns,
+    velocity_min_phase,
+)
+
+
+def test_limit_cycle_period() -> None:
+    assert limit_cycle_period([0.7] * 12) == 1
+    assert limit_cycle_period([0.7, 0.71] * 6) == 1  # within 3 %
+    assert limit_cycle_period([0.6, 0.8] * 6) == 2  # odd and even differ, each steady
+    assert limit_cycle_period(list(np.linspace(0.4, 0.9, 12))) is None  # drifting
+    assert limit_cycle_period([0.7] * 9) is None  # too few steps
+
+
+def test_velocity_min_phase_and_cost_of_transport() -> None:
+    step = np.concatenate([np.linspace(1.0, 0.5, 30), np.linspace(0.5, 1.0, 70)])  # min at 30 %
+    vx = np.tile(step, 5)
+    td = np.arange(0, 501, 100)
+    assert velocity_min_phase(vx, td) == pytest.approx(0.29, abs=0.02)
+    effort = np.full((10, 6), 2.0)
+    qd = np.full((10, 6), -0.5)
+    # 6 joints x 1 W x 10 ticks x 0.1 s = 6 J over m g d = 1 x 9.81 x 1.
+    assert cost_of_transport(effort, qd, np.full(10, 0.1), 1.0, 1.0) == pytest.approx(6.0 / 9.81)
+    assert cost_of_transport(effort, qd, np.full(10, 0.1), 1.0, 0.0) is None
+
+
+def _synthetic(steps: int = 14, period: int = 700) -> GaitArrays:
+    n = steps * period + 200
+    t = np.arange(n) * 0.001
+    sw = np.zeros((n, 8))
+    stance = RIGHT
+    for i in range(n):
+        k, r = divmod(i, period)
+        leg = RIGHT if k % 2 == 0 else LEFT  # right lands at k = 0 (the start), then left, ...
+        sw[i, list(FOOT_SWITCHES[leg])] = 1
+        if r < 50:  # double support just after a touch-down
+            sw[i, list(FOOT_SWITCHES[1 - leg])] = 1
+    del stance
+    vx = 0.5 + 0.2 * np.cos(2 * np.pi * (t % 0.7) / 0.7)  # fastest at touch-down, slowest mid-step
+    x = np.cumsum(vx) * 0.001
+    return GaitArrays(t, sw, x, np.full(n, 0.6), vx, np.full(n, 0.01), np.zeros((n, 6)), np.zeros((n, 6)))
+
+
+def test_touchdowns_and_summary_on_a_synthetic_gait() -> None:
+    a = _synthetic()
+    idx, legs = touchdowns(a.t_s, a.switches)
+    assert list(legs[:3]) == [LEFT, RIGHT, LEFT]
+    assert np.allclose(np.diff(idx), 700, atol=3)
+    s = summarize_arrays(a, mass_kg=36.0, duration_s=float(a.t_s[-1] + 0.001))
+    assert not s["fell"] and s["steps"] == 14
+    assert s["step_period_s"] == pytest.approx(0.7, abs=0.005)
+    assert s["step_length_m"] == pytest.approx(0.35, abs=0.01)
+    assert s["limit_cycle_period_steps"] == 1
+    assert s["velocity_min_phase"] == pytest.approx(0.5, abs=0.02)
+    assert s["trunk_pitch_max_abs_rad"] == pytest.approx(0.01)
+    assert s["mean_speed_mps"] == pytest.approx(0.5, abs=0.02)
+
+
+def test_a_short_run_counts_as_a_fall() -> None:
+    a = _synthetic(steps=4)
+    s = summarize_arrays(a, mass_kg=36.0, duration_s=30.0)
+    assert s["fell"] and s["fall_time_s"] == pytest.approx(a.t_s[-1] + 0.001)
+
+
+def test_sweep_helpers() -> None:
+    assert steps_to_converge([1.0, 0.8, 0.75, 0.7] + [0.7] * 10, 1) == 3
+    assert steps_to_converge([0.7] * 12, 1) == 0
+    assert steps_to_converge([0.7] * 12, None) is None
+    rows = [{"v0_mps": v, "converged": c} for v, c in
+            [(0.2, False), (0.3, True), (0.4, False), (0.5, True), (0.6, True), (0.7, True), (0.8, False)]]
+    assert converging_range(rows) == [0.5, 0.7]

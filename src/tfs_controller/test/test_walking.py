@@ -1,0 +1,155 @@
+"""Walking controller: sign conventions, reaction-torque structure (eqs 4.3-4.4), support switching."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from mujoco_bridge.core.robot import load_robot
+from tfs_controller.core.gains import COEFFICIENT_NAMES, WalkingGains, derive_gains, gains_for_robot
+from tfs_controller.core.support import FOOT_SWITCHES, LEFT, RIGHT, SupportConfig, SupportTracker
+from tfs_controller.core.walking import WalkingController, touchdown_phase
+from tfs_pattern_gen.core.pattern_file import load_pattern
+
+UPRIGHT = np.array([0.0, 0.0, 0.0, 1.0])
+
+
+def _quat(pitch: float) -> np.ndarray:
+    return np.array([0.0, math.sin(pitch / 2), 0.0, math.cos(pitch / 2)])
+
+
+@pytest.fixture(scope="module")
+def ctrl() -> WalkingController:
+    robot = load_robot("nusbip")
+    return WalkingController(load_pattern("x_sym").pattern, derive_gains(robot))
+
+
+def test_trunk_leaning_forward_gives_a_stance_hip_torque_that_pushes_it_back(ctrl: WalkingController) -> None:
+    z = np.zeros(6)
+    tau = ctrl.reaction_torques(z, z, 0.1, 0.0, z, z, RIGHT)
+    # A positive hip torque turns the trunk by -y (backwards): the stance hip carries it.
+    assert tau[3] == pytest.approx(0.1 * ctrl.gains.stance_pitch_kp_nm_rad)
+    assert np.allclose(tau[[0, 1, 2, 4, 5]], 0.0)
+    tau_rate = ctrl.reaction_torques(z, z, 0.0, 0.5, z, z, RIGHT)
+    assert tau_rate[3] == pytest.approx(0.5 * ctrl.gains.stance_pitch_kd_nm_s_rad)
+
+
+def test_stance_hip_subtracts_the_swing_hip_torque(ctrl: WalkingController) -> None:
+    z = np.zeros(6)
+    q_ref = np.array([-0.3, 0.2, 0.1, 0.0, 0.0, 0.0])  # left is the swing leg
+    tau = ctrl.reaction_torques(z, z, 0.05, 0.0, q_ref, z, RIGHT)
+    g = ctrl.gains
+    assert tau[0] == pytest.approx(g.swing_hip_kp_nm_rad * -0.3)  # eq 4.4
+    assert tau[1] == pytest.approx(g.swing_knee_kp_nm_rad * 0.2)
+    assert tau[2] == pytest.approx(g.swing_ankle_kp_nm_rad * 0.1)
+    # eq 4.3: the net hip torque on the trunk is the pitch term alone.
+    assert tau[0] + tau[3] == pytest.approx(g.stance_pitch_kp_nm_rad * 0.05)
+
+
+def test_stance_knee_drives_hip_angle_and_stance_ankle_drives_knee_angle(ctrl: WalkingController) -> None:
+    z = np.zeros(6)
+    g = ctrl.gains
+    # Stance hip behind its pattern: the knee's reaction must turn the thigh by +y, so tau_knee < 0.
+    q_ref = np.zeros(6)
+    q_ref[3] = 0.1
+    tau = ctrl.reaction_torques(z, z, 0.0, 0.0, q_ref, z, RIGHT)
+    assert tau[4] == pytest.approx(-g.stance_knee_kp_nm_rad * 0.1)
+    assert tau[5] == 0.0
+    # Stance knee below its pattern: the ankle's reaction turns the shank by +y, so tau_ankle < 0.
+    q_ref = np.zeros(6)
+    q_ref[4] = 0.2
+    tau = ctrl.reaction_torques(z, z, 0.0, 0.0, q_ref, z, RIGHT)
+    assert tau[5] == pytest.approx(-g.stance_ankle_kp_nm_rad * 0.2)
+    assert tau[4] == 0.0
+    # Mirror: with the left leg in stance the same law acts on joints 0-2.
+    q_ref = np.zeros(6)
+    q_ref[0] = 0.1
+    tau = ctrl.reaction_torques(z, z, 0.0, 0.0, q_ref, z, LEFT)
+    assert tau[1] == pytest.approx(-g.stance_knee_kp_nm_rad * 0.1)
+
+
+def test_torques_reads_pitch_from_the_imu_quaternion() -> None:
+    robot = load_robot("nusbip")
+    c = WalkingController(load_pattern("x_sym").pattern, derive_gains(robot))
+    q, _ = c.table.sample(c.phase)
+    sw = np.zeros(8)
+    sw[list(FOOT_SWITCHES[RIGHT])] = 1
+    a = c.torques(q, np.zeros(6), _quat(0.2), np.zeros(3), sw, 0.001)
+    c2 = WalkingController(load_pattern("x_sym").pattern, derive_gains(robot))
+    b = c2.torques(q, np.zeros(6), UPRIGHT, np.zeros(3), sw, 0.001)
+    assert a[0] + a[3] - (b[0] + b[3]) == pytest.approx(0.2 * c.gains.stance_pitch_kp_nm_rad, rel=1e-3)
+
+
+def _feed(tracker: SupportTracker, left: int, right: int, ticks: int) -> list[bool]:
+    sw = np.zeros(8)
+    sw[list(FOOT_SWITCHES[LEFT])] = left
+    sw[list(FOOT_SWITCHES[RIGHT])] = right
+    return [tracker.update(sw, 0.001) for _ in range(ticks)]
+
+
+def test_support_switch_needs_airborne_then_a_debounced_touch() -> None:
+    cfg = SupportConfig(touch_ticks=3, airborne_ticks=10, min_swing_s=0.15)
+    t = SupportTracker(RIGHT, cfg)
+    assert not any(_feed(t, 1, 1, 300))  # double support after touch-down: no switch
+    assert not any(_feed(t, 0, 1, 5))  # lifted too briefly
+    assert not any(_feed(t, 1, 1, 50))  # ... so this contact is no touch-down
+    assert not any(_feed(t, 0, 1, 200))  # swing
+    assert not any(_feed(t, 1, 1, 2))  # bounce shorter than the debounce
+    assert not any(_feed(t, 0, 1, 20))
+    events = _feed(t, 1, 1, 5)
+    assert events == [False, False, True, False, False]
+    assert t.stance == LEFT and t.touchdowns == 1
+
+
+def test_support_switch_ignores_a_scuff_right_after_lift_off() -> None:
+    t = SupportTracker(RIGHT, SupportConfig(touch_ticks=3, airborne_ticks=10, min_swing_s=0.15))
+    _feed(t, 0, 1, 20)  # airborne, but only 20 ms into the swing
+    assert not any(_feed(t, 1, 1, 10))
+    assert t.stance == RIGHT
+
+
+def test_phase_resynchronises_at_touch_down_and_waits_for_a_late_foot() -> None:
+    robot = load_robot("nusbip")
+    pattern = load_pattern("x_sym").pattern
+    c = WalkingController(pattern, derive_gains(robot))
+    assert c.phase == pytest.approx(touchdown_phase(pattern, RIGHT))
+    q, z = np.zeros(6), np.zeros(6)
+    right_only = np.zeros(8)
+    right_only[list(FOOT_SWITCHES[RIGHT])] = 1
+    for _ in range(1500):  # longer than a step: the left foot never lands
+        c.torques(q, z, UPRIGHT, np.zeros(3), right_only, 0.001)
+    assert c.waiting
+    assert c.phase == pytest.approx(touchdown_phase(pattern, LEFT), abs=1e-5)
+    both = np.ones(8)
+    for _ in range(3):
+        c.torques(q, z, UPRIGHT, np.zeros(3), both, 0.001)
+    assert c.stance == LEFT and not c.waiting
+    assert c.phase == pytest.approx(touchdown_phase(pattern, LEFT))
+
+
+def test_standing_mode_uses_the_standing_law() -> None:
+    robot = load_robot("nusbip")
+    c = WalkingController(load_pattern("x_sym").pattern, derive_gains(robot), mode="stand")
+    tau = c.torques(np.zeros(6), np.zeros(6), _quat(0.1), np.zeros(3), np.ones(8), 0.001)
+    assert tau[0] == pytest.approx(tau[3]) and tau[0] > 0  # both hips push the trunk back
+    c.walk(RIGHT)
+    assert c.mode == "walk"
+
+
+def test_gain_rule_scales_with_the_robot_and_robot_file_gains_override() -> None:
+    robot = load_robot("nusbip")
+    g = derive_gains(robot)
+    assert len(COEFFICIENT_NAMES) == 12
+    assert all(v > 0 for v in g.to_dict().values())
+    heavy = robot.__class__(**{**robot.__dict__, "trunk": robot.trunk.__class__(
+        **{**robot.trunk.__dict__, "mass_kg": 2 * robot.trunk.mass_kg})})
+    assert derive_gains(heavy).stance_pitch_kp_nm_rad > g.stance_pitch_kp_nm_rad
+    assert derive_gains(heavy).swing_hip_kp_nm_rad == pytest.approx(g.swing_hip_kp_nm_rad)
+    own = robot.__class__(**{**robot.__dict__, "gains": {"swing_hip_kp_nm_rad": 123.0}})
+    mixed = gains_for_robot(own)
+    assert mixed.swing_hip_kp_nm_rad == 123.0
+    assert mixed.swing_knee_kp_nm_rad == g.swing_knee_kp_nm_rad
+    with pytest.raises(ValueError):
+        WalkingGains.from_mapping({"nope": 1.0}, g)

@@ -1,0 +1,235 @@
+"""Sagittal walking controller: top-down reaction torques (thesis section 4.1).
+
+Stance leg, eq 4.3, in world coordinates. Every stance torque is written as
+the reaction it applies to the link *above* the joint, because that link is
+the one it moves when the foot is on the ground:
+
+- hip: holds the trunk pitch (world, from the IMU) upright, minus the swing
+  hip's torque, whose reaction also acts on the trunk;
+- knee: drives the stance *hip* angle to the pattern (theta_2 = theta_1 +
+  q_11 in the thesis: with the trunk upright the hip angle is the thigh's
+  world angle);
+- ankle: drives the stance *knee* angle to the pattern (theta_3 = theta_2 + q_12).
+
+Swing leg, eq 4.4: joint PD to the pattern (hip, knee, ankle).
+
+Signs (mujoco_bridge conventions, reading-notes section 1): a positive joint
+torque turns the child link by +y and the parent by -y; +y pitch of the trunk
+is a forward lean, of a thigh/shank a backward swing of its lower end. So
+the reaction on the upper link is minus the joint torque, and the joint
+torque is minus the thesis's reaction PD (``tau = -tau'``):
+
+    tau_hip_st   =  Kp1 pitch + Kd1 pitch_rate - tau_hip_sw          (eq 4.3, line 1)
+    tau_knee_st  = -(Kp2 (q^_hip - q_hip) + Kd2 (qd^_hip - qd_hip))  (eq 4.3, line 2)
+    tau_ankle_st = -(Kp3 (q^_knee - q_knee) + Kd3 (qd^_knee - qd_knee))  (eq 4.3, line 3)
+
+Pattern phase and touch-down (thesis 4.1, 4.4: "the initial CG magnitude for
+the subsequent step" and the constraint t_d = t2). The pattern's timeline is
+played by its phase; the stance leg is decided by the contact switches
+(core.support), never by the clock. At each touch-down the phase is reset to
+that leg's planned touch-down (t2 for the right foot, t5 = t2 + Ts for the
+left), so every step starts from the pattern's touch-down posture whatever
+the step's actual duration. If the swing foot has not landed when the phase
+reaches its planned touch-down, the phase waits there (the swing leg holds its
+landing posture) until it does. This is our reading of the thesis, which
+gives the touch-down constraint but not the rule for a late or early foot.
+
+Inputs are only what a robot senses: joint angles and rates, IMU orientation
+and gyro, the eight contact switches; plus the pattern.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tfs_controller.core.gains import WalkingGains
+from tfs_controller.core.imu import pitch_from_quaternion
+from tfs_controller.core.standing import StandingController, StandingGains
+from tfs_controller.core.support import LEFT, RIGHT, SupportConfig, SupportTracker
+from tfs_pattern_gen.core.tfs import I_T2, TfsPattern
+
+HIP, KNEE, ANKLE = 0, 1, 2
+PHASE_SAMPLES = 4096  # pattern table resolution: 0.35 ms of a 1.44 s cycle
+
+
+def leg_slice(leg: int) -> slice:
+    """Joint indices of a leg in JOINT_NAMES order (left 0-2, right 3-5)."""
+    return slice(3 * leg, 3 * leg + 3)
+
+
+def touchdown_phase(pattern: TfsPattern, leg: int) -> float:
+    """Planned touch-down phase of ``leg``: t2 / T (right) or (t2 + Ts) / T (left)."""
+    t2 = float(pattern.effective_chromosome()[I_T2])
+    phase = t2 / pattern.cycle_period_s
+    return phase if leg == RIGHT else (phase + 0.5) % 1.0
+
+
+class PatternTable:
+    """The pattern sampled once over its phase; linear interpolation per tick.
+
+    Evaluating the TFS costs ~150 us a call, four times a physics tick, so
+    the controller reads a table instead (rebuilt on any pattern change).
+    """
+
+    def __init__(self, pattern: TfsPattern, slope_rad: float = 0.0, samples: int = PHASE_SAMPLES) -> None:
+        self.pattern = pattern
+        self.slope_rad = slope_rad
+        grid = np.arange(samples + 1) / samples
+        traj = pattern.at_phase(grid[:-1], slope_rad)
+        # Append phase 1 = phase 0 so interpolation wraps.
+        self._q = np.concatenate([traj.q, traj.q[:, :1]], axis=1)
+        self._qd = np.concatenate([traj.qd, traj.qd[:, :1]], axis=1)
+        self._n = samples
+
+    def sample(self, phase: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        x = (phase % 1.0) * self._n
+        i = min(int(x), self._n - 1)
+        f = x - i
+        q = self._q[:, i] * (1.0 - f) + self._q[:, i + 1] * f
+        qd = self._qd[:, i] * (1.0 - f) + self._qd[:, i + 1] * f
+        return q, qd
+
+
+class WalkingController:
+    """Torques for the six joints (JOINT_NAMES order) from sensed state and the pattern."""
+
+    def __init__(
+        self,
+        pattern: TfsPattern,
+        gains: WalkingGains,
+        *,
+        stance: int = RIGHT,
+        phase: float | None = None,
+        slope_rad: float = 0.0,
+        pitch_setpoint_rad: float = 0.0,
+        torque_limits_nm: ArrayLike | None = None,
+        support: SupportConfig | None = None,
+        standing: StandingController | None = None,
+        mode: Literal["walk", "stand"] = "walk",
+    ) -> None:
+        self.gains = gains
+        self.pitch_setpoint_rad = pitch_setpoint_rad
+        self.limits = None if torque_limits_nm is None else np.asarray(torque_limits_nm, dtype=np.float64)
+        self.support = SupportTracker(stance, support)
+        self.standing = standing or StandingController(StandingGains.for_robot(36.0, 0.6))
+        self.mode = mode
+        self._slope = slope_rad
+        self.set_pattern(pattern)
+        self.phase = touchdown_phase(pattern, stance) if phase is None else float(phase) % 1.0
+        self.waiting = False  # phase held at the planned touch-down, swing foot not down yet
+        g = gains
+        self._kp_sw = np.array([g.swing_hip_kp_nm_rad, g.swing_knee_kp_nm_rad, g.swing_ankle_kp_nm_rad])
+        self._kd_sw = np.array([g.swing_hip_kd_nm_s_rad, g.swing_knee_kd_nm_s_rad, g.swing_ankle_kd_nm_s_rad])
+        self.q_ref = np.zeros(6)
+        self.qd_ref = np.zeros(6)
+
+    # --- pattern and mode -------------------------------------------------------
+
+    def set_pattern(self, pattern: TfsPattern, slope_rad: float | None = None) -> None:
+        """Use a changed pattern from the next tick (phase unchanged, as TfsClock)."""
+        if slope_rad is not None:
+            self._slope = slope_rad
+        self.pattern = pattern
+        self.table = PatternTable(pattern, self._slope)
+        self._rate = pattern.omega_h_rad_s / (2.0 * math.pi)  # phase per second
+        self._td_phase = (touchdown_phase(pattern, LEFT), touchdown_phase(pattern, RIGHT))
+
+    @property
+    def stance(self) -> int:
+        return self.support.stance
+
+    def stand(self) -> None:
+        self.mode = "stand"
+
+    def walk(self, stance: int = RIGHT, phase: float | None = None) -> None:
+        """Start walking as if ``stance`` had just touched down (phase at its planned touch-down)."""
+        self.mode = "walk"
+        self.support.reset(stance)
+        self.phase = self._td_phase[stance] if phase is None else float(phase) % 1.0
+        self.waiting = False
+
+    # --- phase ------------------------------------------------------------------
+
+    def _advance_phase(self, touched_down: bool, dt: float) -> None:
+        if touched_down:
+            # Re-synchronise: the new stance leg is at its planned touch-down.
+            self.phase = self._td_phase[self.stance]
+            self.waiting = False
+            return
+        target = self._td_phase[self.support.swing]  # the swing foot's planned landing
+        before = (target - self.phase) % 1.0
+        step = dt * self._rate
+        if step >= before or self.waiting:
+            # Hold just short of the landing phase until the switches see the foot down.
+            self.phase = (target - 1e-6) % 1.0
+            self.waiting = True
+        else:
+            self.phase = (self.phase + step) % 1.0
+
+    # --- control law ------------------------------------------------------------
+
+    def torques(
+        self,
+        joint_pos: ArrayLike,
+        joint_vel: ArrayLike,
+        imu_quat_xyzw: ArrayLike,
+        imu_gyro: ArrayLike,
+        contact_switches: ArrayLike,
+        dt: float,
+    ) -> NDArray[np.float64]:
+        """One control tick: joint torques (N m) in JOINT_NAMES order."""
+        q = np.asarray(joint_pos, dtype=np.float64)
+        qd = np.asarray(joint_vel, dtype=np.float64)
+        x, y, z, w = (float(v) for v in np.asarray(imu_quat_xyzw))
+        pitch = pitch_from_quaternion(x, y, z, w)
+        pitch_rate = float(np.asarray(imu_gyro)[1])
+        if self.mode == "stand":
+            return self.standing.torques(q, qd, pitch, pitch_rate)
+
+        touched = self.support.update(contact_switches, dt)
+        self._advance_phase(touched, dt)
+        q_ref, qd_ref = self.table.sample(self.phase)
+        self.q_ref, self.qd_ref = q_ref, qd_ref
+        return self.reaction_torques(q, qd, pitch, pitch_rate, q_ref, qd_ref, self.stance)
+
+    def reaction_torques(
+        self,
+        q: NDArray[np.float64],
+        qd: NDArray[np.float64],
+        pitch: float,
+        pitch_rate: float,
+        q_ref: NDArray[np.float64],
+        qd_ref: NDArray[np.float64],
+        stance: int,
+    ) -> NDArray[np.float64]:
+        """Eqs 4.3-4.4 for a given stance leg (pure: no phase or support state)."""
+        g = self.gains
+        tau = np.zeros(6)
+        st, sw = leg_slice(stance), leg_slice(1 - stance)
+        # eq 4.4: swing leg joint PD to the pattern.
+        tau_sw = self._kp_sw * (q_ref[sw] - q[sw]) + self._kd_sw * (qd_ref[sw] - qd[sw])
+        if self.limits is not None:
+            lim = self.limits[sw]
+            tau_sw = np.clip(tau_sw, -lim, lim)  # the reaction below must be the torque really applied
+        tau[sw] = tau_sw
+        qs, qds, qrs, qdrs = q[st], qd[st], q_ref[st], qd_ref[st]
+        # eq 4.3 line 1: trunk pitch (world) through the stance hip, minus the swing hip's reaction.
+        tau[st.start + HIP] = (
+            g.stance_pitch_kp_nm_rad * (pitch - self.pitch_setpoint_rad)
+            + g.stance_pitch_kd_nm_s_rad * pitch_rate
+            - tau_sw[HIP]
+        )
+        # eq 4.3 line 2: the stance knee's reaction on the thigh drives the hip angle.
+        tau[st.start + KNEE] = -(
+            g.stance_knee_kp_nm_rad * (qrs[HIP] - qs[HIP]) + g.stance_knee_kd_nm_s_rad * (qdrs[HIP] - qds[HIP])
+        )
+        # eq 4.3 line 3: the stance ankle's reaction on the shank drives the knee angle.
+        tau[st.start + ANKLE] = -(
+            g.stance_ankle_kp_nm_rad * (qrs[KNEE] - qs[KNEE])
+            + g.stance_ankle_kd_nm_s_rad * (qdrs[KNEE] - qds[KNEE])
+        )
+        return tau

@@ -1,0 +1,220 @@
+"""In-process walking episodes: BipedSim + WalkingController (+ InprocRecorder), deterministic.
+
+An episode starts at a right touch-down (t = t2) in the pattern's posture:
+trunk upright, moving forward at ``v0``, the right (stance) foot flat and at
+rest, the left foot on the ground at the instant it leaves it. The joint rates
+are computed from the legs' kinematics so that nothing slips at t = 0 (a
+trunk speed given with the joints at rest would drag the stance foot):
+
+- stance leg rigid (knee rate 0), rotating about the ankle so the hip moves
+  at ``v0`` forward; the hip's vertical rate follows from that rotation;
+- swing leg rigid too, rotating about the hip so its foot has no horizontal
+  velocity (it then only lifts);
+- ankle rates keep both soles' world angle constant.
+
+The recording follows the bridge's tick order: the state and ground-truth
+messages of a tick at ``sim.clock_ns``, then the controller's JointState
+command stamped with that tick, then ``sim.step``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from mujoco_bridge.core.pushes import Push, PushSchedule
+from mujoco_bridge.core.robot import RobotSpec
+from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SimConfig
+from mujoco_bridge.core.terrain import Terrain
+from tfs_controller.core.gains import WalkingGains, gains_for_robot
+from tfs_controller.core.standing import StandingController, StandingGains
+from tfs_controller.core.support import RIGHT
+from tfs_controller.core.walking import WalkingController, leg_slice, touchdown_phase
+from tfs_pattern_gen.core.tfs import TfsPattern
+
+# Fall criteria (ground truth, analysis side only).
+FALL_HIP_HEIGHT_FRACTION = 0.6  # hip below this fraction of its standing height above the ground
+FALL_PITCH_RAD = 0.8
+FALL_CHECK_TICKS = 5
+TRACE_TICKS = 10
+
+
+@dataclass
+class EpisodeResult:
+    fell: bool
+    fall_time_s: float | None
+    fall_reason: str | None
+    sim_time_s: float
+    touchdowns: int
+    touchdown_times_s: list[float] = field(default_factory=list)
+    touchdown_speeds_mps: list[float] = field(default_factory=list)
+    distance_m: float = 0.0
+    bag: str | None = None
+    trace_t_s: list[float] = field(default_factory=list)  # every TRACE_TICKS ticks, for plots
+    trace_vx_mps: list[float] = field(default_factory=list)  # trunk forward speed
+    warnings: dict[str, int] = field(default_factory=dict)
+
+
+def _leg_geometry(robot: RobotSpec) -> tuple[float, float]:
+    return robot.thigh.length_m, robot.shank.length_m
+
+
+def initial_state(
+    robot: RobotSpec, terrain: Terrain, pattern: TfsPattern, v0: float, slope_rad: float = 0.0
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """(qpos, qvel) at the right touch-down in the pattern's posture, no slip (module docstring)."""
+    l1, l2 = _leg_geometry(robot)
+    traj = pattern.at_phase(touchdown_phase(pattern, RIGHT), slope_rad)
+    q = traj.q[:, 0].copy()
+
+    def rel(leg: int) -> tuple[float, float]:  # ankle relative to the hip, trunk upright
+        h, k = q[leg_slice(leg)][:2]
+        return -(l1 * math.sin(h) + l2 * math.sin(h + k)), -(l1 * math.cos(h) + l2 * math.cos(h + k))
+
+    (xr, zr), (xl, zl) = rel(RIGHT), rel(1 - RIGHT)
+    s = terrain.slope_at(0.0)
+    fh = robot.foot.height_m
+    # Right ankle above the ground point x = 0; the lower foot touches the ground.
+    root_x = -fh * math.sin(s) - xr
+    ground = terrain.height_at(0.0) + fh * math.cos(s)
+    root_z = ground - zr
+    if zl < zr:  # left sole lower (terrain or pattern): lift so it does not start inside the ground
+        root_z = terrain.height_at(root_x + xl) + fh * math.cos(s) - zl
+    qpos = np.concatenate([[root_x, root_z, 0.0], q])
+
+    qvel = np.zeros(9)
+    # Stance (right): rigid leg about the ankle; hip moves at v0 forward.
+    sl = leg_slice(RIGHT)
+    h, k = q[sl][:2]
+    hd = v0 / (l1 * math.cos(h) + l2 * math.cos(h + k))
+    vz = -(l1 * math.sin(h) + l2 * math.sin(h + k)) * hd
+    qvel[0], qvel[1] = v0, vz
+    qvel[3 + sl.start : 3 + sl.stop] = (hd, 0.0, -hd)
+    # Swing (left): rigid leg about the hip; its foot keeps no horizontal velocity.
+    sw = leg_slice(1 - RIGHT)
+    h, k = q[sw][:2]
+    hd_sw = v0 / (l1 * math.cos(h) + l2 * math.cos(h + k))
+    qvel[3 + sw.start : 3 + sw.stop] = (hd_sw, 0.0, -hd_sw)
+    return qpos, qvel
+
+
+def make_controller(
+    robot: RobotSpec,
+    pattern: TfsPattern,
+    gains: WalkingGains | None = None,
+    slope_rad: float = 0.0,
+) -> WalkingController:
+    """The controller an episode (and the ROS node) uses for ``robot``."""
+    leg = robot.thigh.length_m + robot.shank.length_m
+    standing = StandingController(StandingGains.for_robot(robot.total_mass_kg(), leg))
+    return WalkingController(
+        pattern,
+        gains or gains_for_robot(robot),
+        stance=RIGHT,
+        slope_rad=slope_rad,
+        torque_limits_nm=robot.torque_limits(),
+        standing=standing,
+    )
+
+
+def run_episode(
+    robot: RobotSpec,
+    terrain: Terrain,
+    pattern: TfsPattern,
+    v0: float,
+    duration_s: float,
+    pushes: list[Push] | tuple[Push, ...] = (),
+    seed: int = 0,
+    bag_dir: Path | str | None = None,
+    *,
+    gains: WalkingGains | None = None,
+    slope_rad: float = 0.0,
+    stop_on_fall: bool = True,
+) -> EpisodeResult:
+    """One walking episode. ``bag_dir`` None: nothing recorded (for searches).
+
+    The simulation and controller have no randomness; ``seed`` is kept for the
+    interface (and recorded) so that a noisy variant stays reproducible.
+    """
+    np.random.default_rng(seed)  # no stochastic element yet: a fixed seed documents that
+    sim = BipedSim(robot, terrain, SimConfig(control_rate_hz=1000.0, physics_timestep_s=0.0005),
+                   PushSchedule(pushes))
+    qpos, qvel = initial_state(robot, terrain, pattern, v0, slope_rad)
+    sim.reset(qpos, qvel)
+    ctrl = make_controller(robot, pattern, gains, slope_rad)
+    dt = 1.0 / sim.config.control_rate_hz
+    n_ticks = round(duration_s / dt)
+    stand_z = robot.foot.height_m + robot.thigh.length_m + robot.shank.length_m
+    recorder: Any = None
+    if bag_dir is not None:
+        from sensor_msgs.msg import JointState
+
+        from mujoco_bridge.core.robot import JOINT_NAMES
+        from mujoco_bridge.inproc_recorder import InprocRecorder  # rclpy only when recording
+        from mujoco_bridge.state_msgs import JOINT_COMMANDS, StateMessages, doubles, to_time
+
+        recorder = InprocRecorder(Path(bag_dir))
+        msgs = StateMessages(sim)
+        cmd = JointState(name=list(JOINT_NAMES))
+    result = EpisodeResult(False, None, None, 0.0, 0, bag=None if bag_dir is None else str(bag_dir))
+    x_start = float(sim.data.qpos[0])
+    try:
+        for tick in range(n_ticks):
+            stamp = sim.clock_ns
+            if recorder is not None:
+                for topic, msg in msgs.state():
+                    recorder.record(topic, msg, stamp)
+                for topic, msg in msgs.ground_truth():
+                    recorder.record(topic, msg, stamp)
+            s = sim.sense()
+            before = ctrl.support.touchdowns
+            tau = ctrl.torques(
+                s.joint_position_rad,
+                s.joint_velocity_rad_s,
+                s.imu_orientation_xyzw,
+                s.imu_angular_velocity_rad_s,
+                s.contact_normal_force_n > CONTACT_THRESHOLD_N,
+                dt,
+            )
+            if ctrl.support.touchdowns != before:
+                result.touchdown_times_s.append(sim.episode_time_s)
+                result.touchdown_speeds_mps.append(float(sim.data.qvel[0]))
+            if recorder is not None:
+                cmd.header.stamp = to_time(stamp)
+                cmd.effort = doubles(tau)
+                recorder.record(JOINT_COMMANDS, cmd, stamp)
+            if tick % TRACE_TICKS == 0:
+                result.trace_t_s.append(sim.episode_time_s)
+                result.trace_vx_mps.append(float(sim.data.qvel[0]))
+            if tick % FALL_CHECK_TICKS == 0:
+                reason = _fall_reason(sim, stand_z)
+                if reason is not None and not result.fell:
+                    result.fell, result.fall_time_s, result.fall_reason = True, sim.episode_time_s, reason
+                    if stop_on_fall:
+                        break
+            sim.step(tau)
+    finally:
+        if recorder is not None:
+            recorder.close()
+    result.sim_time_s = sim.episode_time_s
+    result.touchdowns = ctrl.support.touchdowns
+    result.distance_m = float(sim.data.qpos[0]) - x_start
+    result.warnings = sim.warnings()
+    return result
+
+
+def _fall_reason(sim: BipedSim, stand_z: float) -> str | None:
+    gt = sim.ground_truth()
+    x, _, z = gt.trunk_position_m
+    if z - sim.terrain.height_at(float(x)) < FALL_HIP_HEIGHT_FRACTION * stand_z:
+        return "trunk too low"
+    if gt.non_foot_contact:
+        return "non-foot contact"
+    if abs(gt.trunk_pitch_rad) > FALL_PITCH_RAD:
+        return "trunk pitch beyond limit"
+    return None

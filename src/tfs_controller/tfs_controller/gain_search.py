@@ -1,0 +1,144 @@
+"""Search the gain rule's coefficients in simulation: ``python -m tfs_controller.gain_search``.
+
+What it optimises: the coefficients of ``core.gains`` (dimensionless; the
+rule turns them into N m/rad for any robot), so a result carries over to
+robots it never saw. Score of a coefficient set: over initial speeds
+``--v0`` (the thesis's basin 0.5-1.35 m/s), each episode of ``--duration``
+seconds earns its surviving fraction of the time, plus 1 if it walked to the
+end with steps of about the pattern's period, plus 1 if its last four
+touch-down speeds agree within 5 % (converged). The sum is the score;
+widening the range of converging initial speeds is what raises it.
+
+Method: a (1 + lambda) evolution strategy in log-coefficient space (each
+coefficient bounded to a factor ``BOUND`` around the rule's default), the
+step size shrinking on failure; the first generation samples the whole box.
+Deterministic for a seed and a number of generations: candidates come from
+``numpy.random.default_rng(seed)`` in the parent process and ``Pool.map``
+keeps their order. ``--budget-s`` only stops it early (at a generation
+boundary), as does a perfect score. At most 2 worker processes (the machine is shared).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import multiprocessing
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.core.gains import COEFFICIENT_NAMES, DEFAULT_COEFFICIENTS, RULE_FILE, derive_gains
+from tfs_controller.episode import run_episode
+from tfs_pattern_gen.core.pattern_file import load_pattern
+
+BOUND = 10.0  # each coefficient searched within [default / BOUND, default * BOUND]
+
+_CTX: dict[str, object] = {}
+
+
+def _init(robot: str, terrain: str, pattern: str, v0s: tuple[float, ...], duration: float) -> None:
+    pf = load_pattern(pattern)
+    _CTX.update(robot=load_robot(robot), terrain=parse_terrain(terrain), pattern=pf.pattern,
+                slope=pf.slope_rad, v0s=v0s, duration=duration)
+
+
+def score(coefficients: dict[str, float]) -> float:
+    """Score of one coefficient set in the worker's context (module docstring)."""
+    robot, pattern = _CTX["robot"], _CTX["pattern"]
+    gains = derive_gains(robot, coefficients)  # type: ignore[arg-type]
+    duration = float(_CTX["duration"])  # type: ignore[arg-type]
+    total = 0.0
+    for v0 in _CTX["v0s"]:  # type: ignore[attr-defined]
+        res = run_episode(robot, _CTX["terrain"], pattern, v0, duration, gains=gains,  # type: ignore[arg-type]
+                          slope_rad=float(_CTX["slope"]))  # type: ignore[arg-type]
+        total += min(res.sim_time_s / duration, 1.0)
+        expected = duration / pattern.step_period_s  # type: ignore[attr-defined]
+        if not res.fell and res.touchdowns >= 0.7 * expected and res.distance_m > 0.0:
+            total += 1.0
+            last = np.asarray(res.touchdown_speeds_mps[-4:])
+            if last.size == 4 and np.all(last > 0) and np.ptp(last) < 0.05 * last.mean():
+                total += 1.0
+    return total
+
+
+def search(
+    robot: str, terrain: str, pattern: str, v0s: tuple[float, ...], duration: float,
+    seed: int, generations: int, population: int, budget_s: float, workers: int = 2,
+) -> tuple[dict[str, float], float, list[float]]:
+    rng = np.random.default_rng(seed)
+    base = np.log(np.array([DEFAULT_COEFFICIENTS[k] for k in COEFFICIENT_NAMES]))
+    lo, hi = base - math.log(BOUND), base + math.log(BOUND)
+
+    def as_dict(x: np.ndarray) -> dict[str, float]:
+        return {k: float(round(math.exp(v), 4)) for k, v in zip(COEFFICIENT_NAMES, x, strict=True)}
+
+    best_x, best_s, history = base.copy(), -1.0, []
+    sigma = 0.5
+    start = time.monotonic()
+    with multiprocessing.get_context("fork").Pool(
+        min(workers, 2), initializer=_init, initargs=(robot, terrain, pattern, v0s, duration)
+    ) as pool:
+        for gen in range(generations):
+            if gen == 0:
+                cands = [base] + [rng.uniform(lo, hi) for _ in range(population - 1)]
+            else:
+                cands = [np.clip(best_x + sigma * rng.standard_normal(base.size), lo, hi)
+                         for _ in range(population)]
+            scores = pool.map(score, [as_dict(c) for c in cands])
+            i = int(np.argmax(scores))
+            if scores[i] > best_s:
+                best_x, best_s = cands[i], scores[i]
+                sigma = min(sigma * 1.2, 1.0)
+            else:
+                sigma = max(sigma * 0.8, 0.05)
+            history.append(best_s)
+            print(f"gen {gen}: best {best_s:.3f} (this gen {max(scores):.3f}), sigma {sigma:.2f}", flush=True)
+            if best_s >= 3 * len(v0s) - 1e-6:
+                print("every initial speed converged: stopping", flush=True)
+                break
+            if time.monotonic() - start > budget_s:
+                print(f"budget of {budget_s:.0f} s spent after generation {gen}", flush=True)
+                break
+    return as_dict(best_x), best_s, history
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m tfs_controller.gain_search", description=__doc__.split("\n")[0])
+    p.add_argument("--robot", default="nusbip")
+    p.add_argument("--terrain", default="flat")
+    p.add_argument("--pattern", default="x_sym")
+    p.add_argument("--v0", type=float, nargs="+", default=[0.5, 0.8, 1.1, 1.35])
+    p.add_argument("--duration", type=float, default=8.0, help="seconds per episode")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--generations", type=int, default=40)
+    p.add_argument("--population", type=int, default=4)
+    p.add_argument("--budget-s", type=float, default=600.0, help="stop after this wall time (s)")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--out", type=Path, help="write the best coefficients here (YAML)")
+    p.add_argument("--write-rule", action="store_true", help=f"overwrite the shipped rule file {RULE_FILE.name}")
+    a = p.parse_args(argv)
+    best, best_score, history = search(a.robot, a.terrain, a.pattern, tuple(a.v0), a.duration, a.seed,
+                                       a.generations, a.population, a.budget_s, a.workers)
+    doc = {
+        "coefficients": best,
+        "search": {"score": best_score, "max_score": 3 * len(a.v0), "robot": a.robot, "terrain": a.terrain,
+                   "pattern": a.pattern, "v0_mps": a.v0, "duration_s": a.duration, "seed": a.seed,
+                   "generations_run": len(history)},
+    }
+    text = yaml.safe_dump(doc, sort_keys=False)
+    print(text)
+    for path in [a.out] if a.out else []:
+        path.write_text(text, encoding="utf-8")
+    if a.write_rule:
+        RULE_FILE.write_text("# Written by python -m tfs_controller.gain_search; dimensionless (see core/gains.py).\n"
+                             + text, encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

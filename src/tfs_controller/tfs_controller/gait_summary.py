@@ -1,0 +1,185 @@
+"""Gait summary of a walking run, computed from its recorded bag.
+
+Pure functions over arrays (reusable by the analysis tool) plus one loader,
+``load_gait_arrays``, that reads them from a bag. Computing the summary from
+the bag rather than from the live run proves the bag holds the run.
+
+Touch-downs are found by replaying the recorded /foot_contacts switches
+through the controller's own debounced tracker (core.support), starting with
+the right foot in stance as episodes do, so the summary and the controller
+count the same steps. Speeds are the trunk's (/ground_truth/odom).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tfs_controller.core.support import RIGHT, SupportConfig, SupportTracker
+
+G = 9.81
+LAST_STEPS = 10  # steps used for the steady-state medians and the limit cycle test
+CYCLE_TOLERANCE = 0.03  # touch-down speeds within 3 % of their mean = converged
+
+
+@dataclass
+class GaitArrays:
+    """Per-tick arrays of one run (all on the same tick grid)."""
+
+    t_s: NDArray[np.float64]  # (N,) from the first tick
+    switches: NDArray[np.float64]  # (N, 8) contact switches 0/1, CONTACT_POINTS order
+    trunk_x_m: NDArray[np.float64]
+    trunk_z_m: NDArray[np.float64]
+    trunk_vx_mps: NDArray[np.float64]
+    trunk_pitch_rad: NDArray[np.float64]
+    joint_velocity: NDArray[np.float64]  # (N, 6)
+    joint_effort: NDArray[np.float64]  # (N, 6) applied torques
+
+
+def touchdowns(t_s: ArrayLike, switches: ArrayLike, stance: int = RIGHT,
+               config: SupportConfig | None = None) -> tuple[NDArray[np.int_], NDArray[np.int_]]:
+    """Tick indices of the touch-downs and the leg that landed, by the controller's debounce."""
+    t = np.asarray(t_s, dtype=float)
+    sw = np.asarray(switches, dtype=float)
+    tracker = SupportTracker(stance, config)
+    idx, legs = [], []
+    dts = np.diff(t, prepend=t[0] - (t[1] - t[0] if t.size > 1 else 0.001))
+    for i in range(t.size):
+        if tracker.update(sw[i], float(dts[i])):
+            idx.append(i)
+            legs.append(tracker.stance)
+    return np.array(idx, dtype=int), np.array(legs, dtype=int)
+
+
+def limit_cycle_period(speeds: ArrayLike, last: int = LAST_STEPS, tol: float = CYCLE_TOLERANCE) -> int | None:
+    """1 if the last ``last`` touch-down speeds are within ``tol`` of their mean, 2 if odd
+    and even steps each are (a two-step cycle), else None (not converged or too few steps)."""
+    v = np.asarray(speeds, dtype=float)[-last:]
+    if v.size < last:
+        return None
+
+    def tight(x: NDArray[np.float64]) -> bool:
+        m = float(np.mean(x))
+        return m > 0.0 and bool(np.all(np.abs(x - m) <= tol * m))
+
+    if tight(v):
+        return 1
+    if tight(v[0::2]) and tight(v[1::2]):
+        return 2
+    return None
+
+
+def velocity_min_phase(vx: ArrayLike, td_idx: ArrayLike, last: int = LAST_STEPS) -> float | None:
+    """Median over the last steps of the fraction of the step at which forward speed is lowest."""
+    v = np.asarray(vx, dtype=float)
+    td = np.asarray(td_idx, dtype=int)
+    fractions = []
+    for a, b in itertools.pairwise(td):
+        if b - a >= 2:
+            fractions.append(float(np.argmin(v[a:b])) / (b - a))
+    return float(np.median(fractions[-last:])) if fractions else None
+
+
+def cost_of_transport(effort: ArrayLike, joint_velocity: ArrayLike, dt_s: ArrayLike,
+                      mass_kg: float, distance_m: float) -> float | None:
+    """Mechanical cost of transport: sum |tau qdot| dt / (m g d)."""
+    if distance_m <= 0.0 or mass_kg <= 0.0:
+        return None
+    power = np.abs(np.asarray(effort) * np.asarray(joint_velocity)).sum(axis=1)
+    return float(np.sum(power * np.asarray(dt_s)) / (mass_kg * G * distance_m))
+
+
+def summarize_arrays(a: GaitArrays, *, mass_kg: float, duration_s: float | None = None,
+                     fall_height_m: float | None = None, fall_pitch_rad: float = 0.8) -> dict[str, Any]:
+    """The gait summary (see the module docstring) of recorded arrays."""
+    n = a.t_s.size
+    dt = float(np.median(np.diff(a.t_s))) if n > 1 else 0.001
+    sim_time = float(a.t_s[-1] - a.t_s[0] + dt) if n else 0.0
+    td, _legs = touchdowns(a.t_s, a.switches)
+    fall_time = None
+    bad = np.abs(a.trunk_pitch_rad) > fall_pitch_rad
+    if fall_height_m is not None:
+        bad |= a.trunk_z_m < fall_height_m
+    if np.any(bad):
+        fall_time = float(a.t_s[int(np.argmax(bad))] - a.t_s[0])
+    elif duration_s is not None and sim_time < duration_s - 2 * dt:
+        fall_time = sim_time  # the episode stopped early: its fall detector fired
+    distance = float(a.trunk_x_m[-1] - a.trunk_x_m[0]) if n else 0.0
+    speeds = a.trunk_vx_mps[td].tolist()
+    td_t = a.t_s[td]
+    td_x = a.trunk_x_m[td]
+    lengths = np.diff(td_x)[-LAST_STEPS:]
+    periods = np.diff(td_t)[-LAST_STEPS:]
+    cycle = limit_cycle_period(speeds)
+    return {
+        "fell": fall_time is not None,
+        "fall_time_s": fall_time,
+        "steps": int(td.size),
+        "sim_time_s": sim_time,
+        "distance_m": distance,
+        "mean_speed_mps": distance / sim_time if sim_time > 0 else 0.0,
+        "step_length_m": float(np.median(lengths)) if lengths.size else None,
+        "step_period_s": float(np.median(periods)) if periods.size else None,
+        "touchdown_times_s": (td_t - a.t_s[0]).tolist() if n else [],
+        "touchdown_speeds_mps": speeds,
+        "limit_cycle_period_steps": cycle,
+        "trunk_pitch_max_abs_rad": float(np.max(np.abs(a.trunk_pitch_rad))) if n else 0.0,
+        "velocity_min_phase": velocity_min_phase(a.trunk_vx_mps, td),
+        "cost_of_transport": cost_of_transport(a.joint_effort, a.joint_velocity, np.full(n, dt), mass_kg, distance),
+    }
+
+
+def load_gait_arrays(bag: Path | str) -> GaitArrays:
+    """Read the arrays from a walking bag (/foot_contacts, /ground_truth/odom, /joint_states)."""
+    # rclpy's own deserializer: rosbags rejects the bridge's JointState messages
+    # with an empty float64[] (/foot_contacts has no velocity), "CDR message size mismatch".
+    from nav_msgs.msg import Odometry
+    from rclpy.serialization import deserialize_message
+    from sensor_msgs.msg import JointState
+
+    from mujoco_bridge.bag.reader import open_reader
+
+    types = {"/foot_contacts": JointState, "/ground_truth/odom": Odometry, "/joint_states": JointState}
+    rows: dict[str, dict[int, Any]] = {k: {} for k in types}
+    with open_reader(bag) as reader:
+        conns = [c for c in reader.connections if c.topic in types]
+        for conn, t_ns, raw in reader.messages(connections=conns):
+            topic = conn.topic
+            m: Any = deserialize_message(raw, types[topic])
+            if topic == "/ground_truth/odom":
+                p, o = m.pose.pose.position, m.pose.pose.orientation
+                rows[topic][t_ns] = (p.x, p.z, m.twist.twist.linear.x, 2.0 * np.arctan2(o.y, o.w))
+            elif topic == "/foot_contacts":
+                rows[topic][t_ns] = np.asarray(m.position, dtype=float)
+            else:
+                rows[topic][t_ns] = (np.asarray(m.velocity, dtype=float), np.asarray(m.effort, dtype=float))
+    stamps = sorted(set(rows["/foot_contacts"]) & set(rows["/ground_truth/odom"]) & set(rows["/joint_states"]))
+    if not stamps:
+        raise ValueError(f"{bag}: no tick has contacts, odometry and joint states together")
+    t = (np.array(stamps, dtype=np.int64) - stamps[0]) * 1e-9
+    odom = np.array([rows["/ground_truth/odom"][s] for s in stamps])
+    js = [rows["/joint_states"][s] for s in stamps]
+    return GaitArrays(
+        t_s=t,
+        switches=np.array([rows["/foot_contacts"][s] for s in stamps]),
+        trunk_x_m=odom[:, 0], trunk_z_m=odom[:, 1], trunk_vx_mps=odom[:, 2], trunk_pitch_rad=odom[:, 3],
+        joint_velocity=np.array([v for v, _ in js]), joint_effort=np.array([e for _, e in js]),
+    )
+
+
+def summarize_bag(bag: Path | str, *, mass_kg: float, duration_s: float | None = None,
+                  fall_height_m: float | None = None) -> dict[str, Any]:
+    """Gait summary plus ``bag`` and message counts per topic, all from the bag."""
+    from mujoco_bridge.bag.reader import bag_info
+
+    out = summarize_arrays(load_gait_arrays(bag), mass_kg=mass_kg, duration_s=duration_s,
+                           fall_height_m=fall_height_m)
+    info = bag_info(bag)
+    out["bag"] = str(bag)
+    out["message_counts"] = {t["name"]: t["count"] for t in info["topics"]}
+    return out
