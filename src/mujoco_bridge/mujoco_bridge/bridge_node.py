@@ -17,7 +17,9 @@ from typing import Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
@@ -58,6 +60,8 @@ class BridgeNode(Node):
             SimConfig(p["control_rate_hz"], p["physics_timestep_s"]),
             PushSchedule(pushes),
         )
+        self.start_state = self._declare_start_state()
+        self.sim.reset(*self.start_state)
         self.validator = CommandValidator(JOINT_NAMES)
         self.efforts = np.zeros(len(JOINT_NAMES))
         self.paused = False
@@ -96,6 +100,27 @@ class BridgeNode(Node):
         )
 
     # --- parameters -----------------------------------------------------------
+
+    def _declare_start_state(self) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """``initial_qpos`` / ``initial_qvel``: the run's start (and reset) state; unset: standing."""
+        n = self.sim.model.nq
+        out: list[np.ndarray | None] = []
+        for name, what in (("initial_qpos", "positions"), ("initial_qvel", "velocities")):
+            desc = ParameterDescriptor(
+                description=f"start state {what} [root_x, root_z, root_pitch, {', '.join(JOINT_NAMES)}] "
+                            "(m, rad, m/s, rad/s); unset: the standing posture at rest",
+                read_only=True,
+            )
+            self.declare_parameter(name, Parameter.Type.DOUBLE_ARRAY, desc)
+            value = self.get_parameter_or(name, None).value
+            if value is None or len(value) == 0:
+                out.append(None)
+                continue
+            arr = np.asarray(value, dtype=np.float64)
+            if arr.shape != (n,) or not np.all(np.isfinite(arr)):
+                raise ValueError(f"parameter {name} needs {n} finite numbers, got {list(value)}")
+            out.append(arr)
+        return out[0], out[1]
 
     def _on_params(self, changes: dict[str, Any]) -> None:
         self.duration_s = changes.get("duration_s", self.duration_s)
@@ -193,9 +218,9 @@ class BridgeNode(Node):
         self.get_logger().info(f"push {push.force_n} N from {push.start_s:.3f} s to {push.end_s:.3f} s")
 
     def _on_reset(self, _req: Trigger.Request, res: Trigger.Response) -> Trigger.Response:
-        self.sim.reset()
+        self.sim.reset(*self.start_state)
         self.efforts[:] = 0.0
-        res.success, res.message = True, f"reset to standing at sim time {self.sim.clock_ns * 1e-9:.3f} s"
+        res.success, res.message = True, f"reset to the start state at sim time {self.sim.clock_ns * 1e-9:.3f} s"
         if self._started and not self.finished:
             self.publish_state()
         return res

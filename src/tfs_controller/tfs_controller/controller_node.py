@@ -1,96 +1,128 @@
-"""/tfs_controller: answers each state tick with joint efforts (message plumbing only)."""
+"""/tfs_controller: answers each state tick with joint efforts (message plumbing only).
+
+The control law is ``tfs_controller.core.walking.WalkingController``, the same
+object an in-process episode steps (``tfs_controller.episode.make_controller``).
+It sees only /joint_states, /imu and /foot_contacts, plus the pattern that
+/tfs_pattern_gen publishes on /tfs_pattern (parameters, latched); a pattern
+change applies from the next tick with the gait phase kept.
+"""
 
 from __future__ import annotations
 
 import array
+import dataclasses
 import sys
 from typing import Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState
+from std_msgs.msg import Float64MultiArray
 
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from tfs_controller.controller_params import CONTROLLER_PARAMS
-from tfs_controller.core.imu import pitch_from_quaternion
-from tfs_controller.core.standing import JOINTS_PER_LEG, StandingController, StandingGains
+from mujoco_bridge.state_msgs import FOOT_CONTACTS, IMU, JOINT_COMMANDS, JOINT_STATES, RELIABLE_QOS, stamp_ns
+from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
+from tfs_controller.core.gains import WalkingGains, gains_for_robot
 from tfs_controller.core.tick_sync import TickSync
+from tfs_controller.core.walking import WalkingController
+from tfs_controller.episode import make_controller
+from tfs_pattern_gen.core.pattern_file import load_pattern
+from tfs_pattern_gen.core.pattern_msg import pattern_from_array
 
-RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
 class ControllerNode(Node):
     def __init__(self) -> None:
         super().__init__("tfs_controller")
-        p = declare_params(self, CONTROLLER_PARAMS, self._on_params)
-        robot = load_robot(p["robot"])
-        self._auto = StandingGains.for_robot(robot.total_mass_kg(), robot.thigh.length_m + robot.shank.length_m)
-        self.controller = StandingController(self._gains_from(p))
-        self._params = dict(p)
-        self.sync = TickSync(("joints", "imu"))
+        p = declare_params(self, CONTROLLER_PARAMS)
+        self.robot = load_robot(p["robot"])
+        derived = gains_for_robot(self.robot).to_dict()
+        specs = tuple(dataclasses.replace(s, default=derived[s.name]) for s in GAIN_PARAMS)
+        self.gains = WalkingGains.from_mapping(declare_params(self, specs, self._on_gains))
+        self.walking = p["mode"] == "walk"
+        # Until /tfs_pattern arrives (walk mode) the controller stands on x_sym's table; it
+        # answers no tick meanwhile, so the lockstep bridge waits instead of starting to stand.
+        self.controller: WalkingController = make_controller(self.robot, load_pattern("x_sym").pattern, self.gains)
+        self.controller.stand()
+        self.have_pattern = False
+        self.dt = 0.001
+        self._last_stamp = -1
         self.ticks = 0
+        self.sync = TickSync(("joints", "imu", "contacts"))
         self.msg_cmd = JointState(name=list(JOINT_NAMES))
-        self.pub_cmd = self.create_publisher(JointState, "/joint_commands", RELIABLE)
-        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE)
-        sensor = qos_profile_sensor_data
+        self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         self.hot_subscriptions = [
-            self.create_subscription(JointState, "/joint_states", lambda m: self._on_part("joints", m), sensor),
-            self.create_subscription(Imu, "/imu", lambda m: self._on_part("imu", m), sensor),
+            self.create_subscription(JointState, JOINT_STATES.name, lambda m: self._on_part("joints", m),
+                                     JOINT_STATES.qos),
+            self.create_subscription(Imu, IMU.name, lambda m: self._on_part("imu", m), IMU.qos),
+            self.create_subscription(JointState, FOOT_CONTACTS.name, lambda m: self._on_part("contacts", m),
+                                     FOOT_CONTACTS.qos),
         ]
+        self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
         self.create_timer(1.0, self._publish_diagnostics)
 
-    def _gains_from(self, p: dict[str, Any]) -> StandingGains:
-        """A gain of 0 in the parameters means: the rule derived from the robot file."""
-        auto = self._auto
+    def _on_gains(self, changes: dict[str, Any]) -> None:
+        self.gains = WalkingGains.from_mapping(changes, self.gains)
+        self.controller.set_gains(self.gains)
 
-        def pick(value: float, derived: float) -> float:
-            return value if value > 0.0 else derived
-
-        kp = [pick(p[f"kp_{j}_nm_rad"], auto.kp_nm_rad[i]) for i, j in enumerate(JOINTS_PER_LEG)]
-        kd = [pick(p[f"kd_{j}_nm_s_rad"], auto.kd_nm_s_rad[i]) for i, j in enumerate(JOINTS_PER_LEG)]
-        return StandingGains(
-            (kp[0], kp[1], kp[2]),
-            (kd[0], kd[1], kd[2]),
-            pick(p["kp_pitch_nm_rad"], auto.kp_pitch_nm_rad),
-            pick(p["kd_pitch_nm_s_rad"], auto.kd_pitch_nm_s_rad),
-        )
-
-    def _on_params(self, changes: dict[str, Any]) -> None:
-        merged = {**self._params, **changes}
-        self.controller = StandingController(self._gains_from(merged))
-        self._params = merged
+    def _on_pattern(self, msg: Float64MultiArray) -> None:
+        try:
+            pattern, slope = pattern_from_array(msg.data)
+        except ValueError as err:
+            self.get_logger().error(f"/tfs_pattern dropped: {err}")
+            return
+        first = not self.have_pattern
+        self.controller.set_pattern(pattern, slope)
+        self.have_pattern = True
+        if first and self.walking:
+            self.controller.walk()  # the start state is a right touch-down (tfs walk, scenarios)
+        self.get_logger().info(f"pattern: omega_h {pattern.omega_h_rad_s:.3f} rad/s, R_I {pattern.R_I:g}, "
+                               f"R_II {pattern.R_II:g}")
 
     def _on_part(self, kind: str, msg: Any) -> None:
-        stamp = msg.header.stamp
-        parts = self.sync.put(kind, stamp.sec * 1_000_000_000 + stamp.nanosec, msg)
-        if parts is None:
+        stamp = stamp_ns(msg.header.stamp)
+        parts = self.sync.put(kind, stamp, msg)
+        if parts is None or (self.walking and not self.have_pattern):
             return
+        if self._last_stamp >= 0 and stamp > self._last_stamp:
+            self.dt = (stamp - self._last_stamp) / 1e9  # 1e6 / 1e9 is exactly the in-process 1 / 1000
+        self._last_stamp = stamp
         joints: JointState = parts["joints"]
         imu: Imu = parts["imu"]
-        q = imu.orientation
+        q, w = imu.orientation, imu.angular_velocity
         tau = self.controller.torques(
             np.asarray(joints.position),
             np.asarray(joints.velocity),
-            pitch_from_quaternion(q.x, q.y, q.z, q.w),
-            imu.angular_velocity.y,
+            (q.x, q.y, q.z, q.w),
+            (w.x, w.y, w.z),
+            np.asarray(parts["contacts"].position) > 0.5,  # the switches (closed above CONTACT_THRESHOLD_N)
+            self.dt,
         )
         cmd = self.msg_cmd
-        cmd.header.stamp = stamp
+        cmd.header.stamp = msg.header.stamp
         cmd.effort = array.array("d", tau.tobytes())
         self.pub_cmd.publish(cmd)
         self.ticks += 1
 
     def _publish_diagnostics(self) -> None:
+        c = self.controller
         status = DiagnosticStatus(
-            level=DiagnosticStatus.OK, name="tfs_controller: standing", message="standing",
-            values=[
-                KeyValue(key="ticks", value=str(self.ticks)),
-                KeyValue(key="stale_sensor_messages", value=str(self.sync.dropped_stale)),
-            ],
+            level=DiagnosticStatus.OK, name="tfs_controller: walking", message=c.mode,
+            values=[KeyValue(key=k, value=str(v)) for k, v in {
+                "mode": c.mode,
+                "ticks": self.ticks,
+                "pattern_received": self.have_pattern,
+                "stance": "right" if c.stance == 1 else "left",
+                "gait_phase": f"{c.phase:.4f}",
+                "touchdowns": c.support.touchdowns,
+                "stale_sensor_messages": self.sync.dropped_stale,
+            }.items()],
         )
         msg = DiagnosticArray(status=[status])
         msg.header.stamp = self.get_clock().now().to_msg()

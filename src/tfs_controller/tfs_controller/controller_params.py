@@ -1,21 +1,25 @@
-"""Parameters of /tfs_controller (standing mode for now)."""
+"""Parameters of /tfs_controller. Gain defaults are set per robot when the node starts."""
 
 from __future__ import annotations
 
-from mujoco_bridge.core.param_spec import ParamSpec
+from dataclasses import fields
 
-_GAIN_NOTE = "; 0 = derived from the robot file's masses and lengths"
+from mujoco_bridge.core.param_spec import ParamSpec
+from tfs_controller.core.gains import WalkingGains
 
 CONTROLLER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("robot", "nusbip", "robot name (shipped) or path to a robot YAML", read_only=True),
-    *(
-        ParamSpec(f"kp_{j}_nm_rad", 0.0, f"standing {j} stiffness{_GAIN_NOTE}", "N m/rad", 0.0, 1e5)
-        for j in ("hip", "knee", "ankle")
-    ),
-    *(
-        ParamSpec(f"kd_{j}_nm_s_rad", 0.0, f"standing {j} damping{_GAIN_NOTE}", "N m s/rad", 0.0, 1e4)
-        for j in ("hip", "knee", "ankle")
-    ),
-    ParamSpec("kp_pitch_nm_rad", 0.0, f"trunk pitch stiffness through the hips{_GAIN_NOTE}", "N m/rad", 0.0, 1e5),
-    ParamSpec("kd_pitch_nm_s_rad", 0.0, f"trunk pitch damping through the hips{_GAIN_NOTE}", "N m s/rad", 0.0, 1e4),
+    ParamSpec("mode", "stand", "stand: hold the standing posture; walk: follow /tfs_pattern from a right "
+              "touch-down (answers no tick before the pattern has arrived)", choices=("stand", "walk"),
+              read_only=True),
+)
+
+# eqs 4.3 (stance) and 4.4 (swing); default: the robot file's gains, else the gain rule.
+GAIN_PARAMS: tuple[ParamSpec, ...] = tuple(
+    ParamSpec(
+        f.name, 0.0, f"walking gain {f.name.rsplit('_k', 1)[0].replace('_', ' ')} "
+        f"({'stiffness' if '_kp_' in f.name else 'damping'})",
+        "N m/rad" if f.name.endswith("_nm_rad") else "N m s/rad", 0.0, 1e5,
+    )
+    for f in fields(WalkingGains)
 )

@@ -20,7 +20,6 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
-from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -37,7 +36,7 @@ class PatternGenNode(Node):
         super().__init__("tfs_pattern_gen")
         files = declare_params(self, PATTERN_FILE_PARAMS)
         loaded = load_pattern(files["pattern"])
-        self.slope_rad = parse_terrain(files["terrain"]).slope_at(0.0)
+        self.slope_rad = loaded.slope_rad  # the slope the pattern was made for, as in-process runs
         base = loaded.pattern
         x = base.chromosome
         from_file = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,

@@ -6,7 +6,6 @@ from mujoco_bridge.core.param_spec import ParamSpec
 
 PATTERN_FILE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("pattern", "x_sym", "pattern name (shipped) or path to a pattern YAML", read_only=True),
-    ParamSpec("terrain", "flat", "terrain spec; the slope at x = 0 sets the swing-ankle tilt", read_only=True),
 )
 
 # Online (thesis ch. 5): changed at once, phase kept (tfs_pattern_gen.core.tfs, "Online changes").

@@ -15,8 +15,9 @@ from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.launcher import Launcher, LaunchResult
 
 
-def add_run_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("scenario", nargs="?", default="stand", help="scenario name in ros2_ws/scenarios, or a YAML path")
+def add_run_options(p: argparse.ArgumentParser, default_scenario: str = "walk") -> None:
+    p.add_argument("scenario", nargs="?", default=default_scenario,
+                   help=f"scenario name in ros2_ws/scenarios, or a YAML path (default {default_scenario})")
     p.add_argument("--duration", type=float, help="simulated seconds (overrides the scenario)")
     p.add_argument("--robot", help="robot name or YAML path (overrides the scenario)")
     p.add_argument("--terrain", help="flat | slope:DEG | profile:DEG@X,... (overrides the scenario)")
@@ -49,9 +50,15 @@ def default_bag_dir(scenario: str) -> Path:
 
 
 def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = None,
-                    record: bool = True) -> tuple[LaunchResult, Path]:
+                    record: bool = True, extra_args: dict[str, str] | None = None) -> tuple[LaunchResult, Path]:
+    """Run the scenario's graph; ``extra_args`` fill launch arguments the scenario cannot
+    (a walking start state, computed from the pattern by tfs_controller)."""
     bag_dir = (bag or default_bag_dir(sc.name)).resolve()
-    args = {**sc.launch_args(), "bag_dir": str(bag_dir)}
+    if extra_args is None and sc.v0_mps is not None:
+        from tfs_controller.graph_start import start_args  # walking scenarios: the controller package knows
+
+        extra_args = start_args(sc)
+    args = {**sc.launch_args(), "bag_dir": str(bag_dir), **(extra_args or {})}
     if not record:
         args["start_wait_s"] = "0.0"  # no recorder to wait for
     nodes = load_launch(sc.launch_file, args)

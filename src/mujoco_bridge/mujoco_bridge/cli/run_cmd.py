@@ -28,6 +28,14 @@ def _run(args: argparse.Namespace) -> int:
         return 1
     summary["wall_time_s"] = result.wall_time_s
     print(format_summary(summary))
+    if sc.v0_mps is not None:  # a walking scenario: the gait, from the same bag
+        from mujoco_bridge.core.robot import load_robot
+        from tfs_controller.cli.walk_cmd import print_gait
+        from tfs_controller.gait_summary import summarize_bag
+
+        gait = summarize_bag(bag, mass_kg=load_robot(sc.robot).total_mass_kg(), duration_s=sc.duration_s)
+        print_gait(gait)
+        summary["gait"] = gait
     if args.json:
         args.json.write_text(json.dumps(summary, indent=2))
     print(f"bag: {bag}")
@@ -36,6 +44,6 @@ def _run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="the main job: run the graph, record it, print a summary")
-    add_run_options(p)
+    add_run_options(p, default_scenario="walk")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
     p.set_defaults(func=_run)

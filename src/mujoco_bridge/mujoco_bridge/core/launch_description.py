@@ -43,6 +43,8 @@ def _ros_literal(value: str) -> str:
     text is quoted so it stays a string (an empty one included, not YAML null)."""
     if value.lower() in ("true", "false"):
         return value.lower()
+    if value.startswith("[") and value.endswith("]"):
+        return value  # a YAML list, e.g. initial_qpos
     try:
         float(value)
         return value
@@ -85,7 +87,12 @@ def load_launch(path: Path, overrides: dict[str, str] | None = None) -> list[Nod
             name = str(body.get("name", ""))
             if not name:
                 raise ConfigError(source, f"launch[{i}].arg.name", "missing")
-            args[name] = str(overrides[name]) if name in overrides else str(body.get("default", ""))
+            if name in overrides:
+                args[name] = str(overrides[name])
+            elif "default" in body:
+                args[name] = str(body["default"])
+            else:
+                raise ConfigError(source, f"launch[{i}].arg.{name}", "required argument not given")
         elif kind == "node":
             nodes.append(_load_node(body, args, dirname, f"{source}: launch[{i}].node"))
         else:

@@ -13,7 +13,7 @@ import yaml
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.pushes import Push, parse_push
 
-_FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description"}
+_FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps"}
 
 
 def workspace_dir() -> Path:
@@ -37,9 +37,13 @@ class Scenario:
     terrain: str = "flat"
     duration_s: float = 10.0
     pushes: tuple[Push, ...] = field(default_factory=tuple)
+    pattern: str | None = None  # walking scenarios: the pattern to follow
+    v0_mps: float | None = None  # walking scenarios: start at a right touch-down at this speed
 
     def launch_args(self) -> dict[str, str]:
+        extra = {} if self.pattern is None else {"pattern": self.pattern}
         return {
+            **extra,
             "robot": self.robot,
             "terrain": self.terrain,
             "duration_s": repr(float(self.duration_s)),
@@ -80,6 +84,9 @@ def load_scenario(name_or_path: str) -> Scenario:
                 raise ConfigError(source, f"pushes[{i}]", f"needs start_s, end_s, force_n ({err})") from None
         else:
             pushes.append(parse_push(str(item), f"{source}: pushes[{i}]"))
+    v0 = doc.get("v0_mps")
+    if v0 is not None and not (isinstance(v0, int | float) and math.isfinite(v0)):
+        raise ConfigError(source, "v0_mps", f"must be a finite speed in m/s, got {v0!r}")
     launch = Path(str(doc.get("launch", "stand.launch.yaml")))
     if not launch.is_absolute():
         launch = workspace_dir() / "launch" / launch
@@ -91,4 +98,6 @@ def load_scenario(name_or_path: str) -> Scenario:
         terrain=str(doc.get("terrain", "flat")),
         duration_s=duration,
         pushes=tuple(pushes),
+        pattern=None if doc.get("pattern") is None else str(doc["pattern"]),
+        v0_mps=None if v0 is None else float(v0),
     )

@@ -38,33 +38,63 @@ def default_bag_dir(kind: str = "walk") -> Path:
     return Path("bags") / f"{datetime.now(UTC).strftime('%Y%m%dT%H%M%SZ')}_{kind}"
 
 
+def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
+               push_specs: list[str], bag: Path, timeout_s: float | None = None) -> str | None:
+    """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
+
+    Returns None, or why the graph failed. A fall does not stop a graph run: the
+    summary, computed from the bag, finds it.
+    """
+    from mujoco_bridge.cli.launch_cmd import launch_scenario
+    from mujoco_bridge.core.scenario import Scenario, workspace_dir
+
+    sc = Scenario(name="walk", source=Path("tfs walk"), launch_file=workspace_dir() / "launch" / "walk.launch.yaml",
+                  robot=robot_name, terrain=terrain_spec, duration_s=duration,
+                  pushes=tuple(parse_push(s) for s in push_specs), pattern=pattern_name, v0_mps=v0)
+    result, _ = launch_scenario(sc, bag, timeout_s)
+    return None if result.exit_code == 0 else f"graph exit code {result.exit_code}"
+
+
 def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
-              push_specs: list[str], seed: int, bag: Path) -> dict[str, Any]:
+              push_specs: list[str], seed: int, bag: Path, mode: str = "inproc") -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag."""
     robot = load_robot(robot_name)
     terrain = parse_terrain(terrain_spec)
     pf = load_pattern(pattern_name)
     pushes = [parse_push(s) for s in push_specs]
-    result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad)
+    if mode == "graph":
+        failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration, push_specs, bag)
+        if failure is not None:
+            raise RuntimeError(failure)
+        fall_reason = None
+    else:
+        result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad)
+        fall_reason = result.fall_reason
     stand = robot.foot.height_m + robot.thigh.length_m + robot.shank.length_m
     flat = terrain.vertices() and len(terrain.vertices()) == 1 and terrain.slope_at(0.0) == 0.0
     summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=duration,
                             fall_height_m=FALL_HIP_HEIGHT_FRACTION * stand if flat else None)
     summary.update(v0_mps=v0, robot=robot.name, terrain=terrain.spec, pattern=pf.name,
-                   fall_reason=result.fall_reason, seed=seed)
+                   fall_reason=fall_reason, seed=seed, mode=mode)
     return summary
 
 
-def _walk(args: argparse.Namespace) -> int:
-    if args.mode == "graph":
-        print("graph mode: not yet")
-        return 2
-    bag = args.bag or default_bag_dir()
-    summary = walk_once(args.robot, args.terrain, args.pattern, args.v0, args.duration, args.push, args.seed, bag)
+def print_gait(summary: dict[str, Any]) -> None:
     for key in SUMMARY_KEYS:
         value = summary[key]
         print(f"{key:26s} {value:.4g}" if isinstance(value, float) else f"{key:26s} {value}")
     print(f"{'touchdown_speeds_mps':26s} {[round(v, 3) for v in summary['touchdown_speeds_mps'][-10:]]} (last 10)")
+
+
+def _walk(args: argparse.Namespace) -> int:
+    bag = args.bag or default_bag_dir()
+    try:
+        summary = walk_once(args.robot, args.terrain, args.pattern, args.v0, args.duration, args.push, args.seed,
+                            bag, args.mode)
+    except RuntimeError as err:
+        print(f"tfs walk: {err}; bag so far: {bag}", file=sys.stderr)
+        return 1
+    print_gait(summary)
     print(f"bag: {bag}")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
@@ -73,7 +103,7 @@ def _walk(args: argparse.Namespace) -> int:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("walk", help="one walking episode (in-process), recorded and summarised")
+    p = sub.add_parser("walk", help="one walking episode (in-process or as a ROS 2 graph), recorded and summarised")
     add_walk_options(p)
     p.add_argument("--v0", type=float, default=0.8, help="initial forward trunk speed, m/s (default 0.8)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")

@@ -111,7 +111,6 @@ class WalkingController:
         standing: StandingController | None = None,
         mode: Literal["walk", "stand"] = "walk",
     ) -> None:
-        self.gains = gains
         self.pitch_setpoint_rad = pitch_setpoint_rad
         self.limits = None if torque_limits_nm is None else np.asarray(torque_limits_nm, dtype=np.float64)
         self.support = SupportTracker(stance, support)
@@ -121,13 +120,17 @@ class WalkingController:
         self.set_pattern(pattern)
         self.phase = touchdown_phase(pattern, stance) if phase is None else float(phase) % 1.0
         self.waiting = False  # phase held at the planned touch-down, swing foot not down yet
-        g = gains
-        self._kp_sw = np.array([g.swing_hip_kp_nm_rad, g.swing_knee_kp_nm_rad, g.swing_ankle_kp_nm_rad])
-        self._kd_sw = np.array([g.swing_hip_kd_nm_s_rad, g.swing_knee_kd_nm_s_rad, g.swing_ankle_kd_nm_s_rad])
+        self.set_gains(gains)
         self.q_ref = np.zeros(6)
         self.qd_ref = np.zeros(6)
 
-    # --- pattern and mode -------------------------------------------------------
+    # --- pattern, gains and mode ------------------------------------------------
+
+    def set_gains(self, gains: WalkingGains) -> None:
+        """New gains from the next tick (a parameter change while walking)."""
+        self.gains = g = gains
+        self._kp_sw = np.array([g.swing_hip_kp_nm_rad, g.swing_knee_kp_nm_rad, g.swing_ankle_kp_nm_rad])
+        self._kd_sw = np.array([g.swing_hip_kd_nm_s_rad, g.swing_knee_kd_nm_s_rad, g.swing_ankle_kd_nm_s_rad])
 
     def set_pattern(self, pattern: TfsPattern, slope_rad: float | None = None) -> None:
         """Use a changed pattern from the next tick (phase unchanged, as TfsClock)."""

@@ -1,0 +1,56 @@
+# The walking graph: recorder, bridge, pattern generator, walking controller.
+# ROS 2 YAML launch format; `tfs launch walk` / `tfs walk --mode graph` read it.
+# initial_qpos / initial_qvel (the start state: a right touch-down at v0) are
+# computed by tfs from the pattern (tfs_controller.episode.initial_state).
+launch:
+  - arg: {name: robot, default: nusbip}
+  - arg: {name: terrain, default: flat}
+  - arg: {name: pattern, default: x_sym}
+  - arg: {name: duration_s, default: "0.0"}
+  - arg: {name: pushes, default: ""}
+  - arg: {name: bag_dir, default: ""}
+  - arg: {name: scenario, default: walk}
+  # the bridge waits this long (wall time) for the recorder to subscribe
+  - arg: {name: start_wait_s, default: "10.0"}
+  - arg: {name: initial_qpos}
+  - arg: {name: initial_qvel}
+
+  - node:
+      pkg: mujoco_bridge
+      exec: recorder
+      name: recorder
+      param:
+        - {from: "$(dirname)/../config/recorder.yaml"}
+        - {name: bag_dir, value: "$(var bag_dir)"}
+        - {name: scenario, value: "$(var scenario)"}
+
+  - node:
+      pkg: tfs_pattern_gen
+      exec: tfs_pattern_gen
+      name: tfs_pattern_gen
+      param:
+        - {from: "$(dirname)/../config/tfs_pattern_gen.yaml"}
+        - {name: pattern, value: "$(var pattern)"}
+
+  - node:
+      pkg: tfs_controller
+      exec: tfs_controller
+      name: tfs_controller
+      param:
+        - {from: "$(dirname)/../config/tfs_controller.yaml"}
+        - {name: robot, value: "$(var robot)"}
+        - {name: mode, value: walk}
+
+  - node:
+      pkg: mujoco_bridge
+      exec: mujoco_bridge
+      name: mujoco_bridge
+      param:
+        - {from: "$(dirname)/../config/mujoco_bridge.yaml"}
+        - {name: robot, value: "$(var robot)"}
+        - {name: terrain, value: "$(var terrain)"}
+        - {name: duration_s, value: "$(var duration_s)"}
+        - {name: pushes, value: "$(var pushes)"}
+        - {name: start_wait_s, value: "$(var start_wait_s)"}
+        - {name: initial_qpos, value: "$(var initial_qpos)"}
+        - {name: initial_qvel, value: "$(var initial_qvel)"}
