@@ -135,40 +135,35 @@ def summarize_arrays(a: GaitArrays, *, mass_kg: float, duration_s: float | None 
 
 
 def load_gait_arrays(bag: Path | str) -> GaitArrays:
-    """Read the arrays from a walking bag (/foot_contacts, /ground_truth/odom, /joint_states)."""
-    # rclpy's own deserializer: rosbags rejects the bridge's JointState messages
-    # with an empty float64[] (/foot_contacts has no velocity), "CDR message size mismatch".
-    from nav_msgs.msg import Odometry
-    from rclpy.serialization import deserialize_message
-    from sensor_msgs.msg import JointState
+    """Read the arrays from a walking bag (/foot_contacts, /ground_truth/odom, /joint_states).
 
-    from mujoco_bridge.bag.reader import open_reader
+    Through the analysis tool's array loader (mujoco_bridge.analysis.series), so
+    ``tfs analyze`` and ``tfs walk`` read a bag the same way, matched by header stamp.
+    """
+    from mujoco_bridge.analysis.series import load_bag
 
-    types = {"/foot_contacts": JointState, "/ground_truth/odom": Odometry, "/joint_states": JointState}
-    rows: dict[str, dict[int, Any]] = {k: {} for k in types}
-    with open_reader(bag) as reader:
-        conns = [c for c in reader.connections if c.topic in types]
-        for conn, t_ns, raw in reader.messages(connections=conns):
-            topic = conn.topic
-            m: Any = deserialize_message(raw, types[topic])
-            if topic == "/ground_truth/odom":
-                p, o = m.pose.pose.position, m.pose.pose.orientation
-                rows[topic][t_ns] = (p.x, p.z, m.twist.twist.linear.x, 2.0 * np.arctan2(o.y, o.w))
-            elif topic == "/foot_contacts":
-                rows[topic][t_ns] = np.asarray(m.position, dtype=float)
-            else:
-                rows[topic][t_ns] = (np.asarray(m.velocity, dtype=float), np.asarray(m.effort, dtype=float))
-    stamps = sorted(set(rows["/foot_contacts"]) & set(rows["/ground_truth/odom"]) & set(rows["/joint_states"]))
-    if not stamps:
+    topics = ("/foot_contacts", "/ground_truth/odom", "/joint_states")
+    bs = load_bag(bag, topics)
+    contacts, odom, joints = (bs.require(t) for t in topics)
+    stamps = np.intersect1d(np.intersect1d(np.round(contacts.t * 1e9).astype(np.int64),
+                                           np.round(odom.t * 1e9).astype(np.int64)),
+                            np.round(joints.t * 1e9).astype(np.int64))
+    if stamps.size == 0:
         raise ValueError(f"{bag}: no tick has contacts, odometry and joint states together")
-    t = (np.array(stamps, dtype=np.int64) - stamps[0]) * 1e-9
-    odom = np.array([rows["/ground_truth/odom"][s] for s in stamps])
-    js = [rows["/joint_states"][s] for s in stamps]
+
+    def rows(ts: Any) -> NDArray[np.int_]:
+        ns = np.round(ts.t * 1e9).astype(np.int64)
+        _, first = np.unique(ns, return_index=True)  # a re-sent state (late command) counts once
+        return first[np.searchsorted(ns[first], stamps)]
+
+    c, o, j = rows(contacts), rows(odom), rows(joints)
+    quat = odom["orientation"][o]
     return GaitArrays(
-        t_s=t,
-        switches=np.array([rows["/foot_contacts"][s] for s in stamps]),
-        trunk_x_m=odom[:, 0], trunk_z_m=odom[:, 1], trunk_vx_mps=odom[:, 2], trunk_pitch_rad=odom[:, 3],
-        joint_velocity=np.array([v for v, _ in js]), joint_effort=np.array([e for _, e in js]),
+        t_s=(stamps - stamps[0]) * 1e-9,
+        switches=contacts["position"][c],
+        trunk_x_m=odom["position"][o, 0], trunk_z_m=odom["position"][o, 2], trunk_vx_mps=odom["linear"][o, 0],
+        trunk_pitch_rad=2.0 * np.arctan2(quat[:, 1], quat[:, 3]),
+        joint_velocity=joints["velocity"][j], joint_effort=joints["effort"][j],
     )
 
 

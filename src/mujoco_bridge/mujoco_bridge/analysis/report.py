@@ -112,7 +112,7 @@ def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str = "nu
     gait = gait_events(run)
     rm = return_map(gait.steps)
     summary = {"bag": str(bs.path), "robot": spec.name, **gait_summary(run, gait, rm)}
-    summary.update(_episode_fields(bag))
+    summary.update(_episode_fields(bag, spec.total_mass_kg()))
     t2 = time.perf_counter()
     result = Analysis(summary, timings_s={"load": t1 - t0, "events": t2 - t1})
     if not gait.steps:
@@ -139,14 +139,17 @@ def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str = "nu
     return result
 
 
-def _episode_fields(bag: Path | str) -> dict[str, Any]:
-    """Fields computed by tfs_controller.gait_summary, when that module exists (same code, no copy)."""
+def _episode_fields(bag: Path | str, mass_kg: float) -> dict[str, Any]:
+    """The walking issue's summary, by its own code (tfs_controller.gait_summary): the fields
+    ``tfs walk`` prints are computed once, the same way, for every bag."""
     try:
-        from tfs_controller import gait_summary  # type: ignore[attr-defined]
-    except ImportError:
+        from tfs_controller.gait_summary import summarize_bag
+    except ImportError:  # a bridge-only install: the analysis's own fields stand
         return {}
-    fn = getattr(gait_summary, "summarize_bag", None)
-    return dict(fn(bag)) if callable(fn) else {}
+    try:
+        return dict(summarize_bag(bag, mass_kg=mass_kg))
+    except ValueError:  # not a walking bag (no ticks with contacts, odometry and joints)
+        return {}
 
 
 _CAPTIONS = {
