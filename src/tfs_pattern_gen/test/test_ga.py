@@ -20,6 +20,7 @@ from tfs_pattern_gen.core.ga import (
     roulette_probabilities,
     run_cmaes,
     run_ga,
+    scaled_counts,
     select,
     simple_crossover,
     uniform_mutation,
@@ -142,3 +143,18 @@ def test_cmaes_bounded() -> None:
 def test_yaml_config() -> None:
     cfg = ga_config_from_yaml(pop_size=20)
     assert cfg.pop_size == 20 and cfg.generations == 250 and cfg.counts["heuristic_crossover"] > 0
+
+
+def test_operators_get_distinct_members_and_counts_scale() -> None:
+    cfg = ga_config_from_yaml()
+    counts = scaled_counts(cfg, cfg.pop_size)
+    members = sum(2 * v for k, v in counts.items() if k.endswith("crossover")) + sum(
+        v for k, v in counts.items() if k.endswith("mutation"))
+    assert members <= cfg.pop_size  # one operator per member and generation at the default size
+    small = scaled_counts(cfg, 20)
+    assert all(v >= 1 for v in small.values()) and sum(small.values()) < sum(counts.values())
+    from tfs_pattern_gen.core.ga import _Slots
+
+    slots = _Slots(10, np.random.default_rng(0))
+    taken = np.concatenate([slots.take(2) for _ in range(5)])
+    assert sorted(taken.tolist()) == list(range(10))

@@ -108,7 +108,7 @@ def test_optimize_cli_small(tmp_path) -> None:
     out = tmp_path / "p.yaml"
     args = parser.parse_args(["optimize", "--robot", "nusbip", "--terrain", "flat", "--objective", "op1",
                               "--step-length", "0.33", "--speed", "0.45", "--omega-h", "4.36",
-                              "--pop", "20", "--gens", "3", "--seed", "1", "--out", str(out),
+                              "--optimizer", "ga", "--pop", "20", "--gens", "3", "--seed", "1", "--out", str(out),
                               "--json", str(tmp_path / "run.json")])
     assert args.func(args) == 0
     run = json.loads((tmp_path / "run.json").read_text())

@@ -14,9 +14,12 @@ import numpy as np
 
 from tfs_pattern_gen.core.fitness import GENE_NAMES, evaluate, load_bounds, load_config
 from tfs_pattern_gen.core.ga import OptimResult, ga_config_from_yaml, run_cmaes, run_ga
+from tfs_pattern_gen.core.natural_frequency import DEFAULT_PUSH_M_S, estimate_natural_frequency
 from tfs_pattern_gen.core.pattern_file import save_pattern
 
-DEFAULT_OMEGA_H = 4.36  # NUSBIP-I natural-frequency estimate (section 4.2)
+DEFAULT_OPTIMIZER = "cmaes"  # median best fitness 1361 vs GA 1282, seeds 1-3 (README-numbers.md)
+
+THESIS_OMEGA_H = 4.36  # NUSBIP-I natural-frequency estimate (section 4.2)
 
 
 def register(subparsers: Any) -> None:
@@ -28,8 +31,12 @@ def register(subparsers: Any) -> None:
     p.add_argument("--step-length", type=float, required=True, metavar="M", help="desired step length L0 (m)")
     p.add_argument("--speed", type=float, required=True, metavar="M_S", help="desired average speed (m/s)")
     p.add_argument("--omega-h", type=float, default=None, metavar="W",
-                   help=f"stride frequency (rad/s); default pi * speed / step length, or {DEFAULT_OMEGA_H}")
-    p.add_argument("--optimizer", choices=("ga", "cmaes"), default="ga")
+                   help="stride frequency (rad/s); default: the robot's natural frequency estimated in "
+                        f"simulation (thesis 4.2, core/natural_frequency.py; NUSBIP-I thesis value {THESIS_OMEGA_H})")
+    p.add_argument("--push", type=float, default=DEFAULT_PUSH_M_S, metavar="M_S",
+                   help=f"push (CG speed) of the natural-frequency estimate (default {DEFAULT_PUSH_M_S})")
+    p.add_argument("--optimizer", choices=("ga", "cmaes"), default=DEFAULT_OPTIMIZER,
+                   help=f"default {DEFAULT_OPTIMIZER} (README-numbers.md); ga = the thesis's GA")
     p.add_argument("--pop", type=int, default=None, help="population size (default 150, table 4.2)")
     p.add_argument("--gens", type=int, default=None, help="generations (default 250, table 4.2)")
     p.add_argument("--seed", type=int, default=0)
@@ -59,6 +66,18 @@ def _plot(path: Path, result: OptimResult, title: str) -> None:
     plt.close(fig)
 
 
+def _command_line(args: argparse.Namespace, pop: int, gens: int) -> str:
+    """The ``tfs optimize`` command that reproduces this run (every option spelled out)."""
+    parts = ["tfs optimize"]
+    for key in ("robot", "terrain", "objective", "step_length", "speed", "omega_h", "push", "optimizer",
+                "pop", "gens", "seed", "weights"):
+        value = {"pop": pop, "gens": gens}.get(key, getattr(args, key))
+        if value is not None:
+            parts.append(f"--{key.replace('_', '-')} {value}")
+    parts.append(f"--out {args.out}")
+    return " ".join(parts)
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the optimisation; write the pattern YAML, its convergence plot and RUN.json."""
     from mujoco_bridge.core.errors import ConfigError
@@ -72,9 +91,20 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError("--step-length", "value", "must be > 0")
     if not args.speed > 0:
         raise ConfigError("--speed", "value", "must be > 0")
-    omega = args.omega_h if args.omega_h is not None else math.pi * args.speed / args.step_length
-    if not omega > 0:
+    if args.omega_h is not None and not args.omega_h > 0:
         raise ConfigError("--omega-h", "value", "must be > 0")
+    if not args.push > 0:
+        raise ConfigError("--push", "value", "must be > 0")
+    natural = estimate_natural_frequency(robot, args.step_length, args.push)
+    omega = args.omega_h if args.omega_h is not None else natural.omega_h_rad_s
+    omega_source = "--omega-h" if args.omega_h is not None else "natural frequency estimate (thesis 4.2)"
+    print(
+        f"natural frequency (rigid robot pushed at {natural.push_speed_m_s:g} m/s, CG to "
+        f"{natural.cg_target_m:.3f} m): step period {natural.natural_step_period_s:.3f} s, "
+        f"omega_h {natural.omega_h_rad_s:.3f} rad/s; using omega_h {omega:.4f} rad/s ({omega_source}), "
+        f"pattern speed {args.step_length * omega / math.pi:.3f} m/s",
+        file=sys.stderr,
+    )
     ga_cfg = ga_config_from_yaml(pop_size=args.pop, generations=args.gens)
     cfg = load_config(args.objective, section=args.weights, step_length_m=args.step_length,
                       speed_m_s=args.speed)
@@ -100,6 +130,7 @@ def run(args: argparse.Namespace) -> int:
     data: dict[str, Any] = {
         "name": args.out.stem,
         "source": f"tfs optimize (GAOFSF {args.objective}, {args.optimizer}, seed {args.seed})",
+        "command": _command_line(args, ga_cfg.pop_size, ga_cfg.generations),
         "robot": robot.name,
         "terrain": args.terrain,
         "slope_rad": float(slope),
@@ -130,6 +161,11 @@ def run(args: argparse.Namespace) -> int:
         "touchdown_error_s": td_err,
         "evaluations": result.evaluations,
         "wall_time_s": wall,
+        "omega_h_rad_s": float(omega),
+        "omega_h_source": omega_source,
+        "natural_step_period_s": natural.natural_step_period_s,
+        "natural_omega_h_rad_s": natural.omega_h_rad_s,
+        "natural_push_m_s": natural.push_speed_m_s,
         "optimizer": args.optimizer,
         "seed": args.seed,
         "pattern": str(args.out),

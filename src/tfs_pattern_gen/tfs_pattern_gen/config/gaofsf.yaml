@@ -53,22 +53,37 @@ bounds:
   op1:
     c_k: [0.0, 0.0]        # section 4.2: "c_k = 0" for the symmetric pattern
 
-# GA set-up (table 4.2): M = 150, T = 250. Operator counts per generation
-# follow GAOT's proportions (Houck et al., which implements Michalewicz's
-# operators of eqs 3.28-3.37), scaled to M = 150; crossover counts are pairs.
+# GA set-up (table 4.2): M = 150, T = 250, the thesis's operator set (eqs 3.28-3.37).
+# Parameters are ours (the thesis gives none); tuned on seeds 11-14 of the flat op1
+# x_sym problem, see README-numbers.md. What made the GA stall on some seeds:
+# * selection pressure: normalised geometric ranking with GAOT's q = 0.08 puts ~90 %
+#   of the parents among the best ~28 of 150, so the population collapses into the
+#   first feasible basin found (seeds ending at 620-900). q = 0.01 (best member drawn
+#   with p ~ 0.013, worst ~ 0.003) keeps the basins alive; seeds then end 1289-1315;
+# * budget use: the old counts changed 44 of 150 members a generation, the other ~106
+#   were clones re-evaluated for nothing; now the counts hand every member to exactly
+#   one operator per generation (150 = 2 x 35 crossover members + 80 mutations);
+# * non-uniform shape b = 6 (GAOT 3): smaller steps earlier, so fine tuning of the
+#   touch-down / step-length constraints does not wait for the last 50 generations;
+# * heuristic crossover used stale fitness (of members already changed by another
+#   operator that generation) to decide which parent is better; it now runs first, on
+#   unchanged members. Retries t = 3 (GAOT); more retries or more heuristic pairs
+#   did not help.
+# Counts are per generation for counts_pop members, scaled for other population sizes.
 ga:
   pop_size: 150
   generations: 250
   selection: normgeom      # normalised geometric ranking; "roulette" = fitness-proportional
-  selection_q: 0.08        # GAOT default probability of picking the best
-  nonuniform_b: 3.0        # shape parameter b of eq 3.30
+  selection_q: 0.01        # probability of the best rank (GAOT default 0.08: premature convergence)
+  nonuniform_b: 6.0        # shape parameter b of eq 3.30 (GAOT 3)
   heuristic_retries: 3     # t of the heuristic crossover (eqs 3.35-3.37)
   elitism: 1
-  counts:
-    simple_crossover: 4
-    arithmetic_crossover: 4
-    heuristic_crossover: 4
-    uniform_mutation: 8
-    boundary_mutation: 4
-    nonuniform_mutation: 8
-    multi_nonuniform_mutation: 12
+  counts_pop: 150
+  counts:                  # crossovers in pairs: 2 x (15 + 10 + 10) + 80 mutations = 150 members
+    heuristic_crossover: 15
+    simple_crossover: 10
+    arithmetic_crossover: 10
+    multi_nonuniform_mutation: 30
+    nonuniform_mutation: 30
+    uniform_mutation: 15
+    boundary_mutation: 5

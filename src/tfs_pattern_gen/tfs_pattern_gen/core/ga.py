@@ -31,10 +31,16 @@ Rng = np.random.Generator
 
 # --- mutation -----------------------------------------------------------------------------------
 
+def _pick_gene(a: Array, b: Array, rng: Rng) -> int:
+    """A random variable j among the free genes (a_j < b_j); a fixed gene (e.g. c_k = 0 in op1) is no variable."""
+    free = np.flatnonzero(b > a)
+    return int(free[rng.integers(free.size)]) if free.size else int(rng.integers(a.size))
+
+
 def uniform_mutation(x: Array, a: Array, b: Array, rng: Rng) -> Array:
     """eq 3.28: one random gene j set to U(a_j, b_j)."""
     y = x.copy()
-    j = rng.integers(x.size)
+    j = _pick_gene(a, b, rng)
     y[j] = rng.uniform(a[j], b[j])
     return y
 
@@ -42,7 +48,7 @@ def uniform_mutation(x: Array, a: Array, b: Array, rng: Rng) -> Array:
 def boundary_mutation(x: Array, a: Array, b: Array, rng: Rng) -> Array:
     """eq 3.29: one random gene j set to a_j (r < 0.5) or b_j (r >= 0.5)."""
     y = x.copy()
-    j = rng.integers(x.size)
+    j = _pick_gene(a, b, rng)
     y[j] = a[j] if rng.uniform() < 0.5 else b[j]
     return y
 
@@ -65,7 +71,7 @@ def nonuniform_mutation(
 ) -> Array:
     """eq 3.30: one random gene moved toward a bound by a step shrinking as G -> G_max."""
     y = x.copy()
-    j = rng.integers(x.size)
+    j = _pick_gene(a, b, rng)
     y[j] = _nonuniform_gene(x[j], a[j], b[j], g, g_max, shape_b, rng)
     return y
 
@@ -155,6 +161,7 @@ class GaConfig:
     nonuniform_b: float = 3.0
     heuristic_retries: int = 3
     elitism: int = 1
+    counts_pop: int = 150  # population size the counts are given for (scaled to pop_size)
     counts: dict[str, int] = field(default_factory=lambda: {
         "simple_crossover": 4, "arithmetic_crossover": 4, "heuristic_crossover": 4,
         "uniform_mutation": 8, "boundary_mutation": 4, "nonuniform_mutation": 8,
@@ -182,6 +189,31 @@ class OptimResult:
     history_penalty: list[float]  # penalty of the best so far
     evaluations: int
     wall_time_s: float
+
+
+class _Slots:
+    """Members of the selected population handed to the operators without repetition (a random
+    permutation); only when one generation's operators need more members than the population has
+    does a second pass start."""
+
+    def __init__(self, n: int, rng: Rng) -> None:
+        self.n, self.rng = n, rng
+        self.order = rng.permutation(n)
+        self.pos = 0
+
+    def take(self, k: int) -> NDArray[np.int_]:
+        if self.pos + k > self.n:
+            self.order, self.pos = self.rng.permutation(self.n), 0
+        out = self.order[self.pos:self.pos + k]
+        self.pos += k
+        return out
+
+
+def scaled_counts(cfg: GaConfig, pop_size: int) -> dict[str, int]:
+    """Operator applications per generation: ``cfg.counts`` are for ``cfg.counts_pop`` members,
+    scaled to ``pop_size`` (at least 1 for a listed operator)."""
+    scale = pop_size / cfg.counts_pop
+    return {k: max(1, round(v * scale)) if v > 0 else 0 for k, v in cfg.counts.items()}
 
 
 # fitness_fn(pop (P, m)) -> (fitness (P,), penalty (P,))
@@ -213,31 +245,33 @@ def run_ga(
     hist_b, hist_m, hist_p = [best_f], [float(fit.mean())], [best_p]
     if progress:
         progress(0, best_f, hist_m[-1], best_p)
-    counts = cfg.counts
+    counts = scaled_counts(cfg, n)
     for g in range(1, cfg.generations + 1):
         idx = select(fit, rng, cfg.selection, cfg.selection_q)
         pop, fit = pop[idx].copy(), fit[idx].copy()
+        slots = _Slots(n, rng)
+        # Heuristic crossover first: the only operator using fitness, so its parents must be
+        # unchanged members of the selected population (their fitness known).
+        for _ in range(counts.get("heuristic_crossover", 0)):
+            i, j = slots.take(2)
+            pop[i], pop[j] = heuristic_crossover(pop[i], pop[j], fit[i], fit[j], a, b, rng, cfg.heuristic_retries)
         for _ in range(counts.get("simple_crossover", 0)):
-            i, j = rng.choice(n, 2, replace=False)
+            i, j = slots.take(2)
             pop[i], pop[j] = simple_crossover(pop[i], pop[j], rng)
         for _ in range(counts.get("arithmetic_crossover", 0)):
-            i, j = rng.choice(n, 2, replace=False)
+            i, j = slots.take(2)
             pop[i], pop[j] = arithmetic_crossover(pop[i], pop[j], rng)
-        for _ in range(counts.get("heuristic_crossover", 0)):
-            # fitness of the selected parents (children of earlier operators keep their parent's value)
-            i, j = rng.choice(n, 2, replace=False)
-            pop[i], pop[j] = heuristic_crossover(pop[i], pop[j], fit[i], fit[j], a, b, rng, cfg.heuristic_retries)
         for _ in range(counts.get("boundary_mutation", 0)):
-            i = rng.integers(n)
+            (i,) = slots.take(1)
             pop[i] = boundary_mutation(pop[i], a, b, rng)
         for _ in range(counts.get("multi_nonuniform_mutation", 0)):
-            i = rng.integers(n)
+            (i,) = slots.take(1)
             pop[i] = multi_nonuniform_mutation(pop[i], a, b, rng, g, cfg.generations, cfg.nonuniform_b)
         for _ in range(counts.get("nonuniform_mutation", 0)):
-            i = rng.integers(n)
+            (i,) = slots.take(1)
             pop[i] = nonuniform_mutation(pop[i], a, b, rng, g, cfg.generations, cfg.nonuniform_b)
         for _ in range(counts.get("uniform_mutation", 0)):
-            i = rng.integers(n)
+            (i,) = slots.take(1)
             pop[i] = uniform_mutation(pop[i], a, b, rng)
         fit, pen = fitness_fn(pop)
         evals += n

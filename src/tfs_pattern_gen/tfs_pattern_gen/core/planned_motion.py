@@ -234,3 +234,40 @@ def plan_step(
         step_length_m=step_length, cg_cross_s=cg_cross, foot_center_x=float(foot_center_x),
         foot_length_x=float((f.toe_length_m + f.heel_length_m) * u[0]),
     )
+
+
+def planned_mujoco_state(
+    x: ArrayLike,
+    omega_h: float,
+    robot: RobotLike,
+    s: ArrayLike,
+    slope_rad: float = 0.0,
+) -> tuple[Array, Array, Array]:
+    """qpos, qvel, qacc (N, 9) of the generated MJCF for the planned left-support step at step times s.
+
+    Same motion as `plan_step` (cycle time ``t2 - Ts + s``, R = 1): trunk
+    upright, left (stance) foot flat with its sole point under the ankle at
+    the world origin, right (swing) sole parallel to the terrain. Layout
+    ``[root_x, root_z, root_pitch, left hip/knee/ankle, right hip/knee/ankle]``
+    (mujoco_bridge.core.mjcf), root = the hip axis.
+    """
+    from tfs_pattern_gen.core.tfs import sagittal_trajectories
+
+    xv = np.asarray(x, dtype=float).reshape(-1)
+    ts = float(np.pi / omega_h)
+    s = np.atleast_1d(np.asarray(s, dtype=float))
+    jt = sagittal_trajectories(xv, omega_h, xv[I_T2] - ts + s, slope_rad=slope_rad)
+    q, qd, qdd = jt.q, jt.qd, jt.qdd  # (6, N)
+    th = np.stack([q[0], qd[0], qdd[0]])
+    sh = np.stack([q[0] + q[1], qd[0] + qd[1], qdd[0] + qdd[1]])
+    hip = -(_segment(*th, robot.thigh.length_m) + _segment(*sh, robot.shank.length_m))  # (3, 2, N)
+    ankle = robot.foot.height_m * np.array([-np.sin(slope_rad), np.cos(slope_rad)])
+    hip[0] += ankle[:, None]
+    n = s.size
+    out = []
+    for d in range(3):
+        state = np.zeros((n, 9))
+        state[:, 0:2] = hip[d].T
+        state[:, 3:9] = (q, qd, qdd)[d].T
+        out.append(state)
+    return out[0], out[1], out[2]
