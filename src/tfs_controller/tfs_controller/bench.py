@@ -1,0 +1,236 @@
+"""``tfs bench``: speed against the physical limit (raw MuJoCo) and of each layer, measured in one run.
+
+Every figure is measured now, on this machine, by running the real code: the
+ratios (overheads, speed-ups) compare runs made seconds apart in the same
+process, which is what survives a shared, noisy machine.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import platform
+import shutil
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from mujoco_bridge.core.mjcf import build_model, home_qpos
+from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.core.terrain import parse_terrain
+
+GOALS: dict[str, tuple[str, float]] = {
+    "inproc_rtf": (">=", 10.0),
+    "inproc_overhead_ratio": ("<=", 3.0),
+    "graph_rtf": (">=", 1.0),
+    "graph_late_commands": ("<=", 0.0),
+    "recorder_overhead_ratio": ("<=", 1.1),
+    "ga_full_run_s": ("<=", 30.0),
+    "ga_vectorised_speedup": (">=", 10.0),
+}
+
+
+@dataclass(frozen=True)
+class BenchPlan:
+    mujoco_steps: int
+    inproc_sim_s: float
+    graph_sim_s: float
+    ga_evals_repeats: int
+    ga_vs_cmaes_pop: int
+    ga_vs_cmaes_gens: int
+    ga_vs_cmaes_seeds: tuple[int, ...]
+
+
+QUICK = BenchPlan(20_000, 4.0, 3.0, 5, 40, 40, (1,))
+FULL = BenchPlan(200_000, 20.0, 10.0, 20, 150, 250, (1, 2, 3))
+
+
+def machine() -> dict[str, Any]:
+    model = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"cores": os.cpu_count(), "cpu": model, "python": platform.python_version(),
+            "mujoco": mujoco.__version__, "load_average_1min": os.getloadavg()[0]}
+
+
+def mujoco_steps_per_s(n_steps: int) -> float:
+    """Raw ``mj_step`` rate of nusbip on flat ground with zero torques, from standing."""
+    robot, terrain = load_robot("nusbip"), parse_terrain("flat")
+    model = build_model(robot, terrain)
+    data = mujoco.MjData(model)
+    data.qpos[:] = home_qpos(robot, terrain)
+    t0 = time.perf_counter()
+    for _ in range(n_steps):
+        mujoco.mj_step(model, data)
+    return n_steps / (time.perf_counter() - t0)
+
+
+def inproc_walk(sim_s: float, steps_per_s: float, work: Path) -> dict[str, float]:
+    """The flat x_sym walk in one process, as ``tfs walk`` runs it (recorded), and unrecorded."""
+    from tfs_controller.episode import run_episode
+    from tfs_pattern_gen.core.pattern_file import load_pattern
+
+    robot, terrain, pf = load_robot("nusbip"), parse_terrain("flat"), load_pattern("x_sym")
+    physics_steps = round(sim_s / 0.0005)  # the episode's 2 kHz physics
+    t0 = time.perf_counter()
+    res = run_episode(robot, terrain, pf.pattern, 0.8, sim_s, bag_dir=work / "inproc_bag")
+    recorded = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    run_episode(robot, terrain, pf.pattern, 0.8, sim_s, bag_dir=None)
+    unrecorded = time.perf_counter() - t0
+    raw = physics_steps / steps_per_s
+    return {
+        "inproc_rtf": res.sim_time_s / recorded,
+        "inproc_overhead_ratio": recorded / raw,
+        "inproc_rtf_unrecorded": res.sim_time_s / unrecorded,
+        "inproc_overhead_ratio_unrecorded": unrecorded / raw,
+    }
+
+
+def _bridge_rtf(lines: list[str]) -> tuple[float, int]:
+    for line in reversed(lines):
+        if "real-time factor" in line and "late commands" in line:
+            rtf = float(line.split("real-time factor", 1)[1].split(",")[0])
+            late = int(line.split("late commands", 1)[1].split(",")[0])
+            return rtf, late
+    raise RuntimeError("the bridge did not report its real-time factor")
+
+
+def graph_walk(sim_s: float, work: Path) -> dict[str, float]:
+    """The lockstep walking graph (bridge, pattern generator, controller, recorder), with and
+    without the recorder; the bridge measures its real-time factor from tick 0 to the end."""
+    from mujoco_bridge.cli.launch_cmd import launch_scenario
+    from mujoco_bridge.core.scenario import load_scenario
+    from mujoco_bridge.run_summary import bridge_report
+
+    sc = load_scenario("walk")
+    sc = type(sc)(**{**sc.__dict__, "duration_s": sim_s})
+    out: dict[str, float] = {}
+    for record in (True, False):
+        result, bag = launch_scenario(sc, work / f"graph_bag_{record}", timeout_s=600, record=record)
+        if result.exit_code != 0:
+            raise RuntimeError(f"graph run failed (exit {result.exit_code})")
+        rtf, late = _bridge_rtf(result.lines["mujoco_bridge"])
+        if record:
+            out["graph_rtf"] = rtf
+            out["graph_late_commands"] = late
+            out["graph_control_hz"] = float(bridge_report(bag).get("control_rate_hz", "nan"))
+        else:
+            out["graph_rtf_unrecorded"] = rtf
+    out["recorder_overhead_ratio"] = out["graph_rtf_unrecorded"] / out["graph_rtf"]
+    return out
+
+
+def _timed(fn: Callable[[], Any], repeats: int) -> float:
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def ga_figures(plan: BenchPlan) -> dict[str, Any]:
+    """Fitness evaluations per second (vectorised over the population vs one at a time),
+    a full 150 x 250 GA run, and GA against CMA-ES at the same budget."""
+    from tfs_pattern_gen.core.fitness import evaluate, load_bounds, load_config
+    from tfs_pattern_gen.core.ga import ga_config_from_yaml, run_cmaes, run_ga
+
+    robot, omega = load_robot("nusbip"), 4.36
+    cfg = load_config("op1", step_length_m=0.33, speed_m_s=0.45)
+    bounds = load_bounds("op1", omega)
+    rng = np.random.default_rng(0)
+    pop = bounds.lower + rng.random((150, bounds.lower.size)) * (bounds.upper - bounds.lower)
+    vec = _timed(lambda: evaluate(pop, omega, robot, 0.0, cfg), plan.ga_evals_repeats)
+    loop = _timed(lambda: [evaluate(pop[i:i + 1], omega, robot, 0.0, cfg) for i in range(len(pop))], 2)
+
+    def fitness_fn(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        r = evaluate(p, omega, robot, 0.0, cfg)
+        return r.fitness, r.penalty
+
+    t0 = time.perf_counter()
+    run_ga(fitness_fn, bounds.lower, bounds.upper, ga_config_from_yaml(pop_size=150, generations=250),
+           np.random.default_rng(1))
+    full = time.perf_counter() - t0
+    ga_best, cma_best = [], []
+    for seed in plan.ga_vs_cmaes_seeds:
+        ga_cfg = ga_config_from_yaml(pop_size=plan.ga_vs_cmaes_pop, generations=plan.ga_vs_cmaes_gens)
+        ga_best.append(run_ga(fitness_fn, bounds.lower, bounds.upper, ga_cfg, np.random.default_rng(seed))
+                       .best_fitness)
+        cma_best.append(run_cmaes(fitness_fn, bounds.lower, bounds.upper, plan.ga_vs_cmaes_pop,
+                                  plan.ga_vs_cmaes_gens, seed).best_fitness)
+    return {
+        "ga_evals_per_s": len(pop) / vec,
+        "ga_vectorised_speedup": loop / vec,
+        "ga_full_run_s": full,
+        "ga_vs_cmaes": {
+            "budget": f"pop {plan.ga_vs_cmaes_pop} x {plan.ga_vs_cmaes_gens} generations",
+            "seeds": list(plan.ga_vs_cmaes_seeds),
+            "ga_median_best_fitness": float(np.median(ga_best)),
+            "cmaes_median_best_fitness": float(np.median(cma_best)),
+        },
+    }
+
+
+def analyze_figure(bag: Path) -> float:
+    """Seconds of ``tfs analyze`` (plots and report included) per minute of recorded walking."""
+    from mujoco_bridge.analysis.report import analyze
+
+    t0 = time.perf_counter()
+    result = analyze(bag, bag.parent / "analysis", make_plots=True)
+    wall = time.perf_counter() - t0
+    return wall / (float(result.summary["sim_time_s"]) / 60.0)
+
+
+def run_bench(quick: bool, progress: Callable[[str], None] = print) -> dict[str, Any]:
+    plan = QUICK if quick else FULL
+    work = Path(tempfile.mkdtemp(prefix="tfs_bench_"))
+    out: dict[str, Any] = {"quick": quick, "machine": machine()}
+    try:
+        progress("mujoco_steps_per_s ...")
+        out["mujoco_steps_per_s"] = mujoco_steps_per_s(plan.mujoco_steps)
+        progress("in-process walk ...")
+        out.update(inproc_walk(plan.inproc_sim_s, out["mujoco_steps_per_s"], work))
+        progress("lockstep graph ...")
+        out.update(graph_walk(plan.graph_sim_s, work))
+        progress("GA ...")
+        out.update(ga_figures(plan))
+        progress("analysis ...")
+        out["analyze_s_per_min"] = analyze_figure(work / "inproc_bag")
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    out["goals"] = {
+        name: {"goal": f"{op} {bound:g}", "measured": out[name],
+               "met": out[name] >= bound if op == ">=" else out[name] <= bound}
+        for name, (op, bound) in GOALS.items()
+    }
+    return out
+
+
+def format_table(res: dict[str, Any]) -> str:
+    m = res["machine"]
+    lines = [f"machine: {m['cores']} cores, {m['cpu']}, Python {m['python']}, MuJoCo {m['mujoco']}, "
+             f"load average {m['load_average_1min']:.2f}{' (quick)' if res['quick'] else ''}",
+             f"{'figure':34}{'measured':>14}  goal"]
+    skip = {"quick", "machine", "goals", "ga_vs_cmaes"}
+    for name, value in res.items():
+        if name in skip:
+            continue
+        goal = res["goals"].get(name)
+        mark = "" if goal is None else f"  {goal['goal']}  {'met' if goal['met'] else 'MISSED'}"
+        lines.append(f"{name:34}{value:>14.4g}{mark}")
+    g = res["ga_vs_cmaes"]
+    lines.append(f"{'ga_vs_cmaes':34}GA {g['ga_median_best_fitness']:.1f} vs CMA-ES "
+                 f"{g['cmaes_median_best_fitness']:.1f} (median best fitness, {g['budget']}, seeds {g['seeds']})")
+    return "\n".join(lines)
