@@ -14,6 +14,7 @@ from typing import Any, Self
 from rclpy.serialization import serialize_message
 
 from mujoco_bridge.bag.writer import BagWriter, qos_yaml
+from mujoco_bridge.cdr_template import CdrTemplate
 from mujoco_bridge.recorder_node import qos_to_dict
 from mujoco_bridge.state_msgs import GROUND_TRUTH_TOPICS, JOINT_COMMANDS, STATE_TOPICS, Topic
 
@@ -24,6 +25,9 @@ class InprocRecorder:
         self.writer = BagWriter(self.bag_dir, flush_period_ns)
         self._handle: dict[str, int] = {}
         self._exact_len: dict[tuple[str, int], int] = {}
+        self._templates: dict[str, CdrTemplate] = {}
+        self._pending: list[tuple[int, bytes]] = []
+        self._pending_stamp = -1
         for topic in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, JOINT_COMMANDS, *extra_topics):
             self.add_topic(topic)
 
@@ -33,11 +37,31 @@ class InprocRecorder:
             self._handle[topic.name] = self.writer.add_topic(topic.name, topic.type_name, qos)
 
     def record(self, topic: Topic, msg: Any, stamp_ns: int) -> None:
+        """Queue ``msg`` for log time ``stamp_ns``; a tick's messages are written together."""
+        if stamp_ns != self._pending_stamp:
+            self._write_pending()
+            self._pending_stamp = stamp_ns
+        template = self._templates.get(topic.name)
+        data = None if template is None else template.encode(msg)
+        if data is None:
+            data = self._serialize(topic, msg)
+        self._pending.append((self._handle[topic.name], data))
+
+    def _write_pending(self) -> None:
+        if self._pending:
+            self.writer.write_batch(self._pending_stamp, self._pending)
+            self._pending = []
+
+    def _serialize(self, topic: Topic, msg: Any) -> bytes:
+        """The slow, general way (rclpy), which also makes the topic's template for next time."""
         raw = serialize_message(msg)
         exact = self._exact_len.get((topic.name, len(raw)))
         if exact is None:
             exact = self._learn_exact_len(topic, raw)
-        self.writer.write_raw(self._handle[topic.name], stamp_ns, raw[:exact])
+        data = raw[:exact]
+        if CdrTemplate.supports(topic.type_name):
+            self._templates[topic.name] = CdrTemplate(topic.type_name, msg, data)
+        return data
 
     def _learn_exact_len(self, topic: Topic, raw: bytes) -> int:
         """rclpy's serialize_message returns a few bytes of slack after a message with an
@@ -55,6 +79,7 @@ class InprocRecorder:
         raise ValueError(f"{topic.name}: cannot find the CDR size of a {topic.type_name}")
 
     def close(self) -> None:
+        self._write_pending()
         self.writer.close()
 
     def __enter__(self) -> Self:

@@ -74,3 +74,35 @@ def test_a_fall_shows_as_non_foot_contact(robot) -> None:  # type: ignore[no-unt
         sim.step(np.zeros(6))
     assert sim.ground_truth().non_foot_contact
     assert sim.warnings() == {}
+
+
+def _contact_force_sum(sim: BipedSim, foot: str) -> tuple[np.ndarray, np.ndarray]:
+    """Reference: every contact of the foot's points, one by one with mj_contactForce."""
+    import mujoco
+
+    m, d = sim.model, sim.data
+    force, torque = np.zeros(3), np.zeros(3)
+    points = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, p) for p in CONTACT_POINTS if p.startswith(foot)}
+    anchor = d.xanchor[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"{foot}_ankle")]
+    local = np.zeros(6)
+    for i in range(d.ncon):
+        c = d.contact[i]
+        if c.geom1 in points or c.geom2 in points:
+            mujoco.mj_contactForce(m, d, i, local)
+            f = c.frame.reshape(3, 3).T @ local[:3] * (1.0 if c.geom2 in points else -1.0)
+            force += f
+            torque += np.cross(c.pos - anchor, f)
+    return force, torque
+
+
+def test_foot_wrenches_equal_the_sum_of_their_contact_forces(robot) -> None:  # type: ignore[no-untyped-def]
+    sim = BipedSim(robot, parse_terrain("slope:5"))
+    rng = np.random.default_rng(3)
+    for k in range(400):
+        sim.step(rng.uniform(-20.0, 20.0, 6))
+        if k % 40 == 0:
+            g = sim.ground_truth()
+            for foot in ("left", "right"):
+                f, t = _contact_force_sum(sim, foot)
+                assert np.allclose(g.foot_force_n[foot], f, atol=1e-8)
+                assert np.allclose(g.foot_torque_nm[foot], t, atol=1e-8)

@@ -134,6 +134,11 @@ def _walk(buf: bytes | memoryview, layout: list[tuple[Any, ...]]) -> _Layout:
     return _Layout(offsets, names, stamp, pos, mask)
 
 
+def payload_layout(buf: bytes | memoryview, msgtype: str) -> _Layout:
+    """Field offsets, stamp offset and exact length of one CDR payload of a known type."""
+    return _walk(buf, LAYOUTS[msgtype])
+
+
 def _stamp_s(mat: NDArray[np.uint8], off: int) -> NDArray[np.float64]:
     sec = mat[:, off:off + 4].copy().view("<i4")[:, 0].astype(np.float64)
     nsec = mat[:, off + 4:off + 8].copy().view("<u4")[:, 0].astype(np.float64)

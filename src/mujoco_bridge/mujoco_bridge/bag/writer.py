@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import struct
 from collections.abc import Mapping, Sequence
 from io import StringIO
 from pathlib import Path
@@ -14,6 +15,10 @@ from rosbags.rosbag2.metadata import parse_qos
 from rosbags.typesys import Stores, get_typestore
 from rosbags.typesys.store import Typestore
 from ruamel.yaml import YAML
+
+# An MCAP Message record: opcode, record length, then channel id, sequence, log and publish time.
+_MESSAGE_HEAD = struct.Struct("<BQHIQQ")
+_MESSAGE_FIXED = 2 + 4 + 8 + 8
 
 #: Metadata format version rosbag2 writes on Jazzy (offered_qos_profiles as a list).
 ROSBAG2_VERSION: Literal[9] = 9
@@ -95,6 +100,32 @@ class BagWriter:
         """Write an already CDR-serialized message (e.g. from an rclpy ``raw=True`` subscription)."""
         self._writer.write(self._connections[handle], int(timestamp_ns), cdr)
         self._maybe_flush(int(timestamp_ns))
+
+    def write_batch(self, timestamp_ns: int, items: Sequence[tuple[int, bytes]]) -> None:
+        """Several already serialized messages with one log time: the records ``write_raw`` writes,
+        appended to rosbags' pending chunk in one pass (its per-message path costs ~15 us,
+        most of it a linear search of the connection list)."""
+        storage = self._writer.storage
+        if storage is None:
+            raise ValueError("the bag is closed")
+        ts = int(timestamp_ns)
+        chunk = storage.chunk  # type: ignore[attr-defined]
+        bio = chunk.bio
+        counts = self._writer.counts
+        for handle, data in items:
+            cid = self._connections[handle].id
+            chunk.msgs[cid].append((ts, bio.tell()))
+            bio.write(_MESSAGE_HEAD.pack(0x05, _MESSAGE_FIXED + len(data), cid, 0, ts, ts))
+            bio.write(data)
+            storage.channel_stats[cid] += 1  # type: ignore[attr-defined]
+            counts[cid] += 1
+        storage.message_start_time = min(ts, storage.message_start_time)  # type: ignore[attr-defined]
+        storage.message_end_time = max(ts, storage.message_end_time)  # type: ignore[attr-defined]
+        chunk.message_start_time = min(ts, chunk.message_start_time)
+        chunk.message_end_time = max(ts, chunk.message_end_time)
+        if bio.tell() > 2**20:  # rosbags' own chunk size
+            storage.close_chunk()  # type: ignore[attr-defined]
+        self._maybe_flush(ts)
 
     def write_msg(self, handle: int, timestamp_ns: int, msg: object) -> None:
         """Serialize a rosbags typestore message object and write it."""

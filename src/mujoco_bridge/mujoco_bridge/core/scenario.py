@@ -13,7 +13,19 @@ import yaml
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.pushes import Push, parse_push
 
-_FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps"}
+_FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
+           "parameter_changes", "supervisor"}
+NODES = ("/tfs_pattern_gen", "/tfs_supervisor")  # nodes whose parameters a scenario may change
+
+
+@dataclass(frozen=True)
+class ParameterChange:
+    """A time-tagged parameter change: at ``t_s`` (episode time) set ``node``'s ``name`` to ``value``."""
+
+    t_s: float
+    node: str
+    name: str
+    value: float | bool | str
 
 
 def workspace_dir() -> Path:
@@ -39,6 +51,8 @@ class Scenario:
     pushes: tuple[Push, ...] = field(default_factory=tuple)
     pattern: str | None = None  # walking scenarios: the pattern to follow
     v0_mps: float | None = None  # walking scenarios: start at a right touch-down at this speed
+    parameter_changes: tuple[ParameterChange, ...] = field(default_factory=tuple)
+    supervisor: bool = True  # walking scenarios: run the gait-event supervisor (thesis ch. 5)
 
     def launch_args(self) -> dict[str, str]:
         extra = {} if self.pattern is None else {"pattern": self.pattern}
@@ -87,6 +101,10 @@ def load_scenario(name_or_path: str) -> Scenario:
     v0 = doc.get("v0_mps")
     if v0 is not None and not (isinstance(v0, int | float) and math.isfinite(v0)):
         raise ConfigError(source, "v0_mps", f"must be a finite speed in m/s, got {v0!r}")
+    changes = _parameter_changes(doc.get("parameter_changes"), source)
+    supervisor = doc.get("supervisor", True)
+    if not isinstance(supervisor, bool):
+        raise ConfigError(source, "supervisor", f"must be true or false, got {supervisor!r}")
     launch = Path(str(doc.get("launch", "stand.launch.yaml")))
     if not launch.is_absolute():
         launch = workspace_dir() / "launch" / launch
@@ -100,4 +118,42 @@ def load_scenario(name_or_path: str) -> Scenario:
         pushes=tuple(pushes),
         pattern=None if doc.get("pattern") is None else str(doc["pattern"]),
         v0_mps=None if v0 is None else float(v0),
+        parameter_changes=changes,
+        supervisor=supervisor,
     )
+
+
+def _parameter_changes(items: Any, source: str) -> tuple[ParameterChange, ...]:
+    """Validate ``parameter_changes``: a list of {t_s, node, name, value}, sorted by time."""
+    if items is None:
+        return ()
+    if not isinstance(items, list):
+        raise ConfigError(source, "parameter_changes", "must be a list of {t_s, node, name, value}")
+    out = []
+    for i, item in enumerate(items):
+        where = f"parameter_changes[{i}]"
+        if not isinstance(item, dict):
+            raise ConfigError(source, where, "must be a mapping with t_s, node, name, value")
+        missing = [k for k in ("t_s", "node", "name", "value") if k not in item]
+        if missing:
+            raise ConfigError(source, where, f"missing {', '.join(missing)}")
+        extra = set(item) - {"t_s", "node", "name", "value"}
+        if extra:
+            raise ConfigError(source, f"{where}.{sorted(extra)[0]}", "unknown field (known: t_s, node, name, value)")
+        t = item["t_s"]
+        if isinstance(t, bool) or not isinstance(t, int | float) or not math.isfinite(t) or t < 0:
+            raise ConfigError(source, f"{where}.t_s", f"must be a time >= 0 in seconds, got {t!r}")
+        node = item["node"]
+        if node not in NODES:
+            raise ConfigError(source, f"{where}.node", f"must be one of {', '.join(NODES)}, got {node!r}")
+        name, value = item["name"], item["value"]
+        if not isinstance(name, str) or not name:
+            raise ConfigError(source, f"{where}.name", f"must be a parameter name, got {name!r}")
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ConfigError(source, f"{where}.value", f"must be finite, got {value!r}")
+        if not isinstance(value, bool | int | float | str):
+            raise ConfigError(source, f"{where}.value", f"must be a number, bool or string, got {value!r}")
+        if node == "/tfs_pattern_gen" and (isinstance(value, bool) or not isinstance(value, int | float)):
+            raise ConfigError(source, f"{where}.value", f"a pattern parameter takes a number, got {value!r}")
+        out.append(ParameterChange(float(t), node, name, value if isinstance(value, bool | str) else float(value)))
+    return tuple(sorted(out, key=lambda c: c.t_s))

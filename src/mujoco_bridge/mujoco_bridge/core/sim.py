@@ -80,13 +80,6 @@ class GroundTruth:
     non_foot_contact: bool
 
 
-def _moment_sum(lever: NDArray[np.float64], force: NDArray[np.float64]) -> NDArray[np.float64]:
-    """sum_i lever_i x force_i (np.cross costs ~40 us a call, this a few)."""
-    lx, ly, lz = lever.T
-    fx, fy, fz = force.T
-    return np.array([(ly * fz - lz * fy).sum(), (lz * fx - lx * fz).sum(), (lx * fy - ly * fx).sum()])
-
-
 class BipedSim:
     """A MuJoCo biped built from a robot file and a terrain."""
 
@@ -151,10 +144,12 @@ class BipedSim:
         for p in CONTACT_POINTS:
             self._geom_foot[sid(mujoco.mjtObj.mjOBJ_GEOM, p)] = FEET.index(p.split("_", 1)[0])
         self._ankle_joint = {f: sid(mujoco.mjtObj.mjOBJ_JOINT, f"{f}_ankle") for f in FEET}
+        self._foot_body = {f: sid(mujoco.mjtObj.mjOBJ_BODY, f"{f}_foot") for f in FEET}
+        if not any(m.sensor_type[i] == mujoco.mjtSensor.mjSENS_ACCELEROMETER for i in range(m.nsensor)):
+            raise ValueError("the model needs its accelerometer: it makes MuJoCo fill cfrc_ext (foot wrenches)")
         self._is_ground = np.array(
             [(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "").startswith("ground") for g in range(m.ngeom)]
         )
-        self._contact_force = np.zeros(6)
 
     # --- time -----------------------------------------------------------------
 
@@ -216,32 +211,26 @@ class BipedSim:
         return r
 
     def ground_truth(self) -> GroundTruth:
-        m, d = self.model, self.data
+        d = self.data
         n = d.ncon
-        geoms = d.contact.geom[:n]
-        on_ground = self._is_ground[geoms]
-        ground_contacts = on_ground.any(axis=1)
-        other = np.where(on_ground[:, 0], geoms[:, 1], geoms[:, 0])
-        foot_of = self._geom_foot[other]  # -1 for a geom that is not a foot contact point
-        non_foot = bool(np.any(ground_contacts & (foot_of < 0)))
-        forces = {f: np.zeros(3) for f in FEET}
-        torques = {f: np.zeros(3) for f in FEET}
-        idx = np.flatnonzero(ground_contacts & (foot_of >= 0))
-        if idx.size:
-            local = np.empty((idx.size, 3))
-            for row, i in enumerate(idx):
-                mujoco.mj_contactForce(m, d, int(i), self._contact_force)
-                local[row] = self._contact_force[:3]
-            frames = d.contact.frame[idx].reshape(-1, 3, 3)
-            # The contact normal points from geom1 to geom2: flip when the robot is geom1.
-            sign = np.where(on_ground[idx, 0], 1.0, -1.0)[:, None]
-            f_world = sign * np.einsum("nij,ni->nj", frames, local)
-            pos = d.contact.pos[idx]
-            for k, foot in enumerate(FEET):
-                mine = foot_of[idx] == k
-                if mine.any():
-                    forces[foot] = f_world[mine].sum(axis=0)
-                    torques[foot] = _moment_sum(pos[mine] - d.xanchor[self._ankle_joint[foot]], f_world[mine])
+        non_foot = False
+        if n:
+            geoms = d.contact.geom[:n]
+            # A robot geom touching the ground that is not one of the eight contact points: a fall.
+            robot_geom = np.where(self._is_ground[geoms[:, 0]], geoms[:, 1], geoms[:, 0])
+            non_foot = bool(np.any(self._geom_foot[robot_geom] < 0))
+        # cfrc_ext: the contact wrench on each body, MuJoCo's sum of the same contact forces as
+        # mj_contactForce gives one by one, about the subtree CoM of the tree (the trunk).
+        # Filled by mj_rnePostConstraint, which the accelerometer's presence makes every step run.
+        centre = d.subtree_com[self._trunk]
+        forces, torques = {}, {}
+        for foot, body in self._foot_body.items():
+            wrench = d.cfrc_ext[body]
+            force = wrench[3:6].copy()
+            lx, ly, lz = centre - d.xanchor[self._ankle_joint[foot]]
+            fx, fy, fz = force
+            forces[foot] = force
+            torques[foot] = wrench[0:3] + np.array([ly * fz - lz * fy, lz * fx - lx * fz, lx * fy - ly * fx])
         dof = self._root_dof
         return GroundTruth(
             trunk_position_m=d.xpos[self._trunk].copy(),
