@@ -29,6 +29,7 @@ from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAM
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 CYCLE_SAMPLE_S = 0.01
+CYCLE_EXTRA_NAMES = ("gait_phase", "support_leg")
 
 
 class PatternGenNode(Node):
@@ -74,15 +75,19 @@ class PatternGenNode(Node):
         self.pub_cycle.publish(self._cycle())
 
     def _cycle(self) -> JointTrajectory:
-        t = np.arange(0.0, self.pattern.cycle_period_s, CYCLE_SAMPLE_S)
+        period = self.pattern.cycle_period_s
+        t = np.arange(0.0, period, CYCLE_SAMPLE_S)
         ref = self.pattern.at_time(t, self.slope_rad)
-        traj = JointTrajectory(joint_names=list(JOINT_NAMES))
+        # Two named entries after the joints carry the timeline: the gait phase (0-1) and the
+        # planned support leg (0 left, 1 right), as JointTrajectory has no other place for them.
+        traj = JointTrajectory(joint_names=[*JOINT_NAMES, *CYCLE_EXTRA_NAMES])
         traj.header.stamp = self.get_clock().now().to_msg()
         for i, ti in enumerate(t):
             sec = int(ti)
             traj.points.append(JointTrajectoryPoint(
-                positions=ref.q[:, i].tolist(), velocities=ref.qd[:, i].tolist(),
-                accelerations=ref.qdd[:, i].tolist(),
+                positions=[*ref.q[:, i].tolist(), float(ref.phase[i]), float(ref.support[i])],
+                velocities=[*ref.qd[:, i].tolist(), 1.0 / period, 0.0],
+                accelerations=[*ref.qdd[:, i].tolist(), 0.0, 0.0],
                 time_from_start=Duration(sec=sec, nanosec=round((ti - sec) * 1e9)),
             ))
         return traj
