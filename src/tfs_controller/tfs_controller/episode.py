@@ -12,6 +12,14 @@ trunk speed given with the joints at rest would drag the stance foot):
   velocity (it then only lifts);
 - ankle rates keep both soles' world angle constant.
 
+Parameter changes (scenario files, ``tfs walk SCENARIO.yaml``): at its time
+a change to ``/tfs_pattern_gen`` is applied to the controller's pattern at once
+(phase kept, as the node republishes /tfs_pattern); one to ``/tfs_supervisor``
+sets a supervisor parameter. With a supervisor, its decisions at touch-down
+and X = 0 (core.supervisor) are applied the same way, plus the stance phase
+shift and the swing sole's slope; this is what the graph does through
+parameter services.
+
 The recording follows the bridge's tick order: the state and ground-truth
 messages of a tick at ``sim.clock_ns``, then the controller's JointState
 command stamped with that tick, then ``sim.step``.
@@ -29,10 +37,15 @@ from numpy.typing import NDArray
 
 from mujoco_bridge.core.pushes import Push, PushSchedule
 from mujoco_bridge.core.robot import RobotSpec
+from mujoco_bridge.core.scenario import ParameterChange
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SimConfig
 from mujoco_bridge.core.terrain import Terrain
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
+from tfs_controller.core.imu import pitch_from_quaternion
+from tfs_controller.core.slope_adaptation import load_slope_model
 from tfs_controller.core.standing import StandingController, StandingGains
+from tfs_controller.core.step_length import LegGeometry
+from tfs_controller.core.supervisor import GaitEventDetector, Supervisor, apply_params
 from tfs_controller.core.support import RIGHT
 from tfs_controller.core.walking import WalkingController, leg_slice, touchdown_phase
 from tfs_pattern_gen.core.tfs import TfsPattern
@@ -58,6 +71,19 @@ class EpisodeResult:
     trace_t_s: list[float] = field(default_factory=list)  # every TRACE_TICKS ticks, for plots
     trace_vx_mps: list[float] = field(default_factory=list)  # trunk forward speed
     warnings: dict[str, int] = field(default_factory=dict)
+    touchdown_step_lengths_m: list[float] = field(default_factory=list)  # ground truth, ankle to ankle
+    touchdown_slopes_rad: list[float] = field(default_factory=list)  # sensed by the supervisor (eq 5.18)
+    applied_changes: list[tuple[float, str, str, float]] = field(default_factory=list)  # (t, source, name, value)
+
+
+PATTERN_NODE, SUPERVISOR_NODE = "/tfs_pattern_gen", "/tfs_supervisor"
+
+
+def make_supervisor(robot: RobotSpec, pattern: TfsPattern, slope_rad: float = 0.0,
+                    pattern_name: str = "x_sym") -> Supervisor:
+    """The supervisor an episode (and the ROS node) uses: geometry from the robot file."""
+    geo = LegGeometry(robot.thigh.length_m, robot.shank.length_m)
+    return Supervisor(pattern, geo, load_slope_model(pattern=pattern_name), slope_rad)
 
 
 def _leg_geometry(robot: RobotSpec) -> tuple[float, float]:
@@ -135,6 +161,8 @@ def run_episode(
     gains: WalkingGains | None = None,
     slope_rad: float = 0.0,
     stop_on_fall: bool = True,
+    parameter_changes: list[ParameterChange] | tuple[ParameterChange, ...] = (),
+    supervisor: Supervisor | None = None,
 ) -> EpisodeResult:
     """One walking episode. ``bag_dir`` None: nothing recorded (for searches).
 
@@ -163,6 +191,16 @@ def run_episode(
         cmd = JointState(name=list(JOINT_NAMES))
     result = EpisodeResult(False, None, None, 0.0, 0, bag=None if bag_dir is None else str(bag_dir))
     x_start = float(sim.data.qpos[0])
+    schedule = sorted(parameter_changes, key=lambda c: c.t_s)
+    geo = LegGeometry(robot.thigh.length_m, robot.shank.length_m)
+    detector = GaitEventDetector(geo, robot.trunk.com_offset_m)
+    ankles = [sim.model.joint(f"{f}_ankle").id for f in ("left", "right")]
+
+    def apply(changes: dict[str, float], source: str) -> None:
+        if changes:
+            ctrl.set_pattern(apply_params(ctrl.pattern, changes))
+            result.applied_changes.extend((sim.episode_time_s, source, k, float(v)) for k, v in changes.items())
+
     try:
         for tick in range(n_ticks):
             stamp = sim.clock_ns
@@ -171,6 +209,14 @@ def run_episode(
                     recorder.record(topic, msg, stamp)
                 for topic, msg in msgs.ground_truth():
                     recorder.record(topic, msg, stamp)
+            while schedule and schedule[0].t_s <= sim.episode_time_s + 1e-9:
+                change = schedule.pop(0)
+                if change.node == PATTERN_NODE:
+                    apply({change.name: float(change.value)}, "scenario")
+                    if supervisor is not None:
+                        supervisor.observe({change.name: float(change.value)})
+                elif supervisor is not None:
+                    supervisor.set(change.name, change.value)
             s = sim.sense()
             before = ctrl.support.touchdowns
             tau = ctrl.torques(
@@ -184,6 +230,24 @@ def run_episode(
             if ctrl.support.touchdowns != before:
                 result.touchdown_times_s.append(sim.episode_time_s)
                 result.touchdown_speeds_mps.append(float(sim.data.qvel[0]))
+                ax = [float(sim.data.xanchor[j][0]) for j in ankles]
+                result.touchdown_step_lengths_m.append(ax[ctrl.stance] - ax[1 - ctrl.stance])
+            if supervisor is not None:
+                pitch = pitch_from_quaternion(*(float(v) for v in s.imu_orientation_xyzw))
+                event = detector.update(sim.episode_time_s, ctrl.stance, s.joint_position_rad, pitch)
+                if event is not None:
+                    slope_before = supervisor.slope_rad
+                    handler = supervisor.on_touchdown if event.kind == "touchdown" else supervisor.on_midstance
+                    apply(handler(event), f"supervisor@{event.kind}")
+                    if supervisor.slope_rad != slope_before:
+                        ctrl.set_pattern(ctrl.pattern, supervisor.slope_rad)
+                    if supervisor.phase_shift_s is not None:
+                        ctrl.phase = touchdown_phase(ctrl.pattern, ctrl.stance) + (
+                            supervisor.phase_shift_s / ctrl.pattern.cycle_period_s)
+                        ctrl.phase %= 1.0
+                        ctrl.waiting = False
+                    if event.kind == "touchdown":
+                        result.touchdown_slopes_rad.append(supervisor.state.slopes_rad[-1])
             if recorder is not None:
                 cmd.header.stamp = to_time(stamp)
                 cmd.effort = doubles(tau)

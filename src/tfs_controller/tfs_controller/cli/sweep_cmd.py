@@ -1,4 +1,14 @@
-"""``tfs sweep v0``: the basin of initial speeds that converge (thesis fig. 4.7).
+"""``tfs sweep v0|omega|scale|speed``: converging initial speeds and stable adjustment ranges.
+
+- ``v0``: the basin of initial speeds that converge (thesis fig. 4.7);
+- ``omega``: instantaneous stride-frequency changes while walking (table 5.1):
+  after ``--change-at`` seconds omega_h jumps to each value;
+- ``scale``: the same with R_I = R_II (table 5.4);
+- ``speed``: omega x scale grid; the fastest and slowest stable mean speeds (table 5.6).
+
+A change counts as stable when the robot does not fall, its touch-down speeds
+converge to a limit cycle and it still walks forward (last steps longer than
+``MIN_STEP_M``).
 
 One in-process episode per initial speed, in parallel (2 worker processes,
 the machine is shared), not recorded: the sweep judges convergence from the
@@ -19,13 +29,15 @@ import numpy as np
 
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.core.scenario import ParameterChange
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.cli.walk_cmd import add_walk_options
-from tfs_controller.episode import run_episode
+from tfs_controller.episode import PATTERN_NODE, run_episode
 from tfs_controller.gait_summary import CYCLE_TOLERANCE, LAST_STEPS, limit_cycle_period
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 WORKERS = 2
+MIN_STEP_M = 0.05  # a "stable" gait must still step forward
 
 
 def steps_to_converge(speeds: list[float], period: int | None, tol: float = CYCLE_TOLERANCE) -> int | None:
@@ -44,10 +56,21 @@ def steps_to_converge(speeds: list[float], period: int | None, tol: float = CYCL
 def _one(job: dict[str, Any]) -> dict[str, Any]:
     robot = load_robot(job["robot"])
     pf = load_pattern(job["pattern"])
+    changes = [ParameterChange(job.get("change_at", 0.0), PATTERN_NODE, k, v)
+               for k, v in job.get("changes", {}).items()]
     res = run_episode(robot, parse_terrain(job["terrain"]), pf.pattern, job["v0"], job["duration"],
-                      [parse_push(s) for s in job["push"]], job["seed"], None, slope_rad=pf.slope_rad)
+                      [parse_push(s) for s in job["push"]], job["seed"], None, slope_rad=pf.slope_rad,
+                      parameter_changes=changes)
     period = None if res.fell else limit_cycle_period(res.touchdown_speeds_mps)
+    steps = res.touchdown_step_lengths_m[-4:]
+    forward = bool(steps) and min(steps) > MIN_STEP_M
+    t_from = job.get("change_at", 0.0) + 0.5 * (job["duration"] - job.get("change_at", 0.0))
+    late = [v for t, v in zip(res.trace_t_s, res.trace_vx_mps, strict=True) if t >= t_from]
     return {
+        "value": job.get("value", job["v0"]),
+        "stable": period is not None and forward,
+        "steady_speed_mps": float(np.mean(late)) if late else None,
+        "step_length_m": float(np.mean(steps)) if steps else None,
         "v0_mps": job["v0"],
         "converged": period is not None,
         "limit_cycle_period_steps": period,
@@ -96,10 +119,130 @@ def plot(rows: list[dict[str, Any]], path: Path, title: str) -> None:
     plt.close(fig)
 
 
+def stable_range(rows: list[dict[str, Any]]) -> list[float] | None:
+    """[lowest, highest] value of the contiguous stable run that holds the most values."""
+    best: list[float] = []
+    run: list[float] = []
+    for r in sorted(rows, key=lambda r: r["value"]):
+        run = [*run, r["value"]] if r["stable"] else []
+        if len(run) > len(best):
+            best = run
+    return [best[0], best[-1]] if best else None
+
+
+def _values(args: argparse.Namespace) -> list[float]:
+    n = round((args.to - args.from_) / args.step) + 1
+    return [round(args.from_ + i * args.step, 6) for i in range(n)]
+
+
+def _sweep_adjustment(args: argparse.Namespace) -> int:
+    """omega / scale / speed: instantaneous changes while walking (tables 5.1, 5.4, 5.6)."""
+    base = dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=args.v0, duration=args.duration,
+                push=args.push, seed=args.seed, change_at=args.change_at)
+    grid: list[dict[str, float]]
+    if args.what == "omega":
+        grid = [{"omega_h_rad_s": w} for w in _values(args)]
+    elif args.what == "scale":
+        grid = [{"R_I": r, "R_II": r} for r in _values(args)]
+    else:
+        scales = [float(v) for v in args.scales.split(",")]
+        grid = [{"omega_h_rad_s": w, "R_I": r, "R_II": r} for w in _values(args) for r in scales]
+    jobs = [dict(base, changes=g, value=next(iter(g.values())) if args.what != "speed" else i)
+            for i, g in enumerate(grid)]
+    with multiprocessing.get_context("fork").Pool(WORKERS) as pool:
+        rows = pool.map(_one, jobs)
+    for g, r in zip(grid, rows, strict=True):
+        r["changes"] = g
+        print(f"{' '.join(f'{k} {v:g}' for k, v in g.items()):32s} stable {r['stable']!s:5}  fell {r['fell']!s:5}  "
+              f"speed {r['steady_speed_mps'] if r['steady_speed_mps'] is None else round(r['steady_speed_mps'], 3)}"
+              f"  step {r['step_length_m'] if r['step_length_m'] is None else round(r['step_length_m'], 3)}")
+    out: dict[str, Any] = {"sweep": args.what, "robot": args.robot, "terrain": args.terrain, "pattern": args.pattern,
+                           "v0_mps": args.v0, "change_at_s": args.change_at, "duration_s": args.duration}
+    if args.what == "speed":
+        speeds = [r["steady_speed_mps"] for r in rows if r["stable"] and r["steady_speed_mps"] is not None]
+        out["speed_range_mps"] = [min(speeds), max(speeds)] if speeds else None
+        print(f"slowest / fastest stable speed: {out['speed_range_mps']}")
+    else:
+        out["stable_range"] = stable_range(rows)
+        print(f"stable range ({args.what}): {out['stable_range']}")
+    out["results"] = [{k: v for k, v in r.items() if not k.startswith("trace")} for r in rows]
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps(out, indent=2))
+    print(f"json: {args.json}")
+    return 0
+
+
+def _slope_fitness(job: dict[str, Any]) -> float:
+    """Dynamic fitness of (c_h, c_k) on a slope: metres walked up/down it in the episode, -5 on a fall."""
+    robot = load_robot(job["robot"])
+    pf = load_pattern(job["pattern"])
+    pattern = pf.pattern.with_changes(c_h=job["c_h"], c_k=job["c_k"])
+    slope = float(np.radians(job["deg"]))
+    res = run_episode(robot, parse_terrain(f"profile:0@0,{job['deg']:g}@0.6"), pattern, job["v0"], job["duration"],
+                      seed=job["seed"], slope_rad=slope)
+    steps = res.touchdown_step_lengths_m[-4:]
+    forward = bool(steps) and min(steps) > MIN_STEP_M
+    return res.distance_m - (5.0 if res.fell else 0.0) - (0.0 if forward else 2.0)
+
+
+def _sweep_slope(args: argparse.Namespace) -> int:
+    """c_h, c_k per slope by the project's optimiser (run_cmaes) on the dynamic walk; cubic fits (eqs 5.16-5.17)."""
+    import sys
+
+    import yaml
+
+    from tfs_controller.core.slope_adaptation import CONFIG, fit_cubic
+    from tfs_pattern_gen.core.ga import run_cmaes
+
+    base = load_pattern(args.pattern).pattern.effective_chromosome()
+    lower, upper = np.array([-0.3, 0.0]), np.array([0.3, 0.8])
+    found: list[dict[str, float]] = []
+    with multiprocessing.get_context("fork").Pool(WORKERS) as pool:
+        for deg in _values(args):
+            def fitness(pop: np.ndarray, deg: float = deg) -> tuple[np.ndarray, np.ndarray]:
+                jobs = [dict(robot=args.robot, pattern=args.pattern, c_h=float(x[0]), c_k=float(x[1]), deg=deg,
+                             v0=args.v0, duration=args.duration, seed=args.seed) for x in pop]
+                return np.array(pool.map(_slope_fitness, jobs)), np.zeros(len(pop))
+            init = np.array([float(base[15]), float(base[16])])
+            res = run_cmaes(fitness, lower, upper, args.pop, args.gens, args.seed, initial=init)
+            row = {"slope_deg": deg, "c_h": round(float(res.best_x[0]), 5), "c_k": round(float(res.best_x[1]), 5),
+                   "fitness_m": round(res.best_fitness, 4)}
+            print(row, file=sys.stderr)
+            found.append(row)
+    doc = yaml.safe_load(CONFIG.read_text()) if CONFIG.is_file() else {}
+    doc = doc or {}
+    entry = doc.setdefault("patterns", {}).setdefault(args.pattern, {})
+    key = "up" if args.from_ > 0 else "down"
+    ok = [r for r in found if r["fitness_m"] > 0.0] or found
+    xs = [r["slope_deg"] for r in ok]
+    c_h, res_h = fit_cubic(xs, [r["c_h"] for r in ok])
+    c_k, res_k = fit_cubic(xs, [r["c_k"] for r in ok])
+    entry[key] = {"range_deg": sorted([args.from_, args.to], key=abs if key == "up" else (lambda v: v)),
+                  "c_h": c_h, "c_k": c_k, "residual_c_h": res_h, "residual_c_k": res_k, "samples": found,
+                  "command": f"tfs sweep slope --from {args.from_:g} --to {args.to:g} --step {args.step:g} "
+                             f"--pattern {args.pattern} --pop {args.pop} --gens {args.gens} --v0 {args.v0:g} "
+                             f"--duration {args.duration:g} --seed {args.seed} --json {args.json}"}
+    if key == "down":
+        entry[key]["range_deg"] = [min(args.from_, args.to), max(args.from_, args.to)]
+    else:
+        entry[key]["range_deg"] = [min(args.from_, args.to), max(args.from_, args.to)]
+    CONFIG.parent.mkdir(parents=True, exist_ok=True)
+    CONFIG.write_text("# c_h, c_k per slope (thesis 5.3, eqs 5.16-5.17 for this robot), written by tfs sweep slope.\n"
+                      + yaml.safe_dump(doc, sort_keys=False))
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps(entry[key], indent=2))
+    print(f"{key}: c_h {c_h} (residual {res_h:.4g}), c_k {c_k} (residual {res_k:.4g}) -> {CONFIG}")
+    return 0
+
+
 def _sweep(args: argparse.Namespace) -> int:
     if args.mode == "graph":
         print("graph mode: not yet")
         return 2
+    if args.what == "slope":
+        return _sweep_slope(args)
+    if args.what != "v0":
+        return _sweep_adjustment(args)
     n = round((args.to - args.from_) / args.step) + 1
     v0s = [round(args.from_ + i * args.step, 6) for i in range(n)]
     jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=v, duration=args.duration,
@@ -123,11 +266,17 @@ def _sweep(args: argparse.Namespace) -> int:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("sweep", help="sweep a parameter over walking episodes (v0: the converging basin)")
-    p.add_argument("what", choices=("v0",), help="the swept quantity")
-    p.add_argument("--from", dest="from_", type=float, required=True, help="first value (m/s)")
-    p.add_argument("--to", type=float, required=True, help="last value (m/s)")
-    p.add_argument("--step", type=float, required=True, help="increment (m/s)")
+    p = sub.add_parser("sweep", help="sweep over walking episodes: v0 basin, omega / scale ranges, speed range")
+    p.add_argument("what", choices=("v0", "omega", "scale", "speed", "slope"),
+                   help="the swept quantity (speed: omega x scales; slope: c_h, c_k optimised per slope DEG)")
+    p.add_argument("--from", dest="from_", type=float, required=True, help="first value (m/s, rad/s or R)")
+    p.add_argument("--to", type=float, required=True, help="last value")
+    p.add_argument("--step", type=float, required=True, help="increment")
+    p.add_argument("--v0", type=float, default=0.8, help="omega/scale/speed: initial speed (default 0.8 m/s)")
+    p.add_argument("--change-at", type=float, default=4.0, help="omega/scale/speed: time of the change (s)")
+    p.add_argument("--scales", default="0.7,0.8,1.0,1.2,1.3", help="speed: R values crossed with the omegas")
+    p.add_argument("--pop", type=int, default=6, help="slope: CMA-ES population per slope (default 6)")
+    p.add_argument("--gens", type=int, default=3, help="slope: CMA-ES generations per slope (default 3)")
     add_walk_options(p)
     p.add_argument("--json", type=Path, required=True, help="results JSON (the PNG goes next to it)")
     p.set_defaults(func=_sweep)

@@ -1,20 +1,32 @@
-"""``tfs walk``: one walking episode, recorded to a bag, summarised from that bag."""
+"""``tfs walk [SCENARIO.yaml]``: one walking episode, recorded to a bag, summarised from that bag.
+
+A scenario file (ros2_ws/scenarios/, mujoco_bridge.core.scenario) gives the
+robot, terrain, pattern, v0, duration, pushes and time-tagged parameter
+changes; options given on the command line override its robot/terrain/...
+The gait-event supervisor (thesis ch. 5, core.supervisor) runs unless
+``--no-supervisor`` or the scenario's ``supervisor: false``.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
+from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.core.scenario import ParameterChange, Scenario, load_scenario
 from mujoco_bridge.core.terrain import parse_terrain
-from tfs_controller.episode import FALL_HIP_HEIGHT_FRACTION, run_episode
+from tfs_controller.core.supervisor import SUPERVISOR_PARAMS
+from tfs_controller.episode import FALL_HIP_HEIGHT_FRACTION, PATTERN_NODE, make_supervisor, run_episode
 from tfs_controller.gait_summary import summarize_bag
 from tfs_pattern_gen.core.pattern_file import load_pattern
+from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS
 
 SUMMARY_KEYS = (
     "fell", "fall_time_s", "steps", "sim_time_s", "distance_m", "mean_speed_mps", "step_length_m",
@@ -23,12 +35,13 @@ SUMMARY_KEYS = (
 )
 
 
-def add_walk_options(p: argparse.ArgumentParser) -> None:
-    """Options shared by ``tfs walk`` and ``tfs sweep``."""
-    p.add_argument("--robot", default="nusbip", help="robot name or YAML path (default nusbip)")
-    p.add_argument("--terrain", default="flat", help='"flat", "slope:DEG" or "profile:..." (default flat)')
-    p.add_argument("--pattern", default="x_sym", help="pattern name or YAML path (default x_sym)")
-    p.add_argument("--duration", type=float, default=30.0, help="simulated seconds (default 30)")
+def add_walk_options(p: argparse.ArgumentParser, defaults: bool = True) -> None:
+    """Options shared by ``tfs walk`` and ``tfs sweep`` (walk: None = the scenario's or the default)."""
+    d = (lambda v: v) if defaults else (lambda v: None)
+    p.add_argument("--robot", default=d("nusbip"), help="robot name or YAML path (default nusbip)")
+    p.add_argument("--terrain", default=d("flat"), help='"flat", "slope:DEG" or "profile:..." (default flat)')
+    p.add_argument("--pattern", default=d("x_sym"), help="pattern name or YAML path (default x_sym)")
+    p.add_argument("--duration", type=float, default=d(30.0), help="simulated seconds (default 30)")
     p.add_argument("--push", action="append", default=[], metavar="T0:T1:FX", help="push on the trunk (N)")
     p.add_argument("--mode", choices=("inproc", "graph"), default="inproc")
     p.add_argument("--seed", type=int, default=0)
@@ -55,27 +68,61 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
     return None if result.exit_code == 0 else f"graph exit code {result.exit_code}"
 
 
+def check_changes(changes: tuple[ParameterChange, ...], source: str) -> None:
+    """Names and ranges: /tfs_pattern_gen's online parameters, /tfs_supervisor's SUPERVISOR_PARAMS."""
+    online = {p.name: p for p in ONLINE_PARAMS}
+    for i, c in enumerate(changes):
+        where = f"parameter_changes[{i}]"
+        if c.node == PATTERN_NODE:
+            if c.name not in online:
+                raise ConfigError(source, f"{where}.name", f"not a /tfs_pattern_gen online parameter "
+                                  f"(known: {', '.join(online)})")
+            why = online[c.name].check(c.value)
+            if why:
+                raise ConfigError(source, f"{where}.value", why)
+        elif c.name not in SUPERVISOR_PARAMS:
+            raise ConfigError(source, f"{where}.name", f"not a /tfs_supervisor parameter "
+                              f"(known: {', '.join(SUPERVISOR_PARAMS)})")
+
+
 def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
-              push_specs: list[str], seed: int, bag: Path, mode: str = "inproc") -> dict[str, Any]:
+              push_specs: list[str], seed: int, bag: Path, mode: str = "inproc",
+              changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
+              pushes_extra: tuple[Any, ...] = ()) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag."""
     robot = load_robot(robot_name)
     terrain = parse_terrain(terrain_spec)
     pf = load_pattern(pattern_name)
-    pushes = [parse_push(s) for s in push_specs]
+    pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
+    extra: dict[str, Any] = {}
+    if mode == "graph" and changes:
+        raise RuntimeError("graph mode runs no parameter changes yet (the /tfs_supervisor node is to come): "
+                           "use --mode inproc")
+    supervisor = supervisor and mode != "graph"
     if mode == "graph":
         failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration, push_specs, bag)
         if failure is not None:
             raise RuntimeError(failure)
         fall_reason = None
     else:
-        result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad)
+        sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name) if supervisor else None
+        result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad,
+                             parameter_changes=changes, supervisor=sup)
         fall_reason = result.fall_reason
+        extra = {"touchdown_step_lengths_m": result.touchdown_step_lengths_m,
+                 "touchdown_times_s": result.touchdown_times_s,
+                 "touchdown_slopes_deg": [math.degrees(a) for a in result.touchdown_slopes_rad],
+                 "applied_changes": result.applied_changes,
+                 "sensed_step_lengths_m": [] if sup is None else sup.state.step_lengths_m,
+                 "method2_steps": [] if sup is None else [
+                     result.touchdown_step_lengths_m[i] for i in sup.state.method2_steps
+                     if i < len(result.touchdown_step_lengths_m)]}
     stand = robot.foot.height_m + robot.thigh.length_m + robot.shank.length_m
     flat = terrain.vertices() and len(terrain.vertices()) == 1 and terrain.slope_at(0.0) == 0.0
     summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=duration,
                             fall_height_m=FALL_HIP_HEIGHT_FRACTION * stand if flat else None)
     summary.update(v0_mps=v0, robot=robot.name, terrain=terrain.spec, pattern=pf.name,
-                   fall_reason=fall_reason, seed=seed, mode=mode)
+                   fall_reason=fall_reason, seed=seed, mode=mode, supervisor=supervisor, **extra)
     return summary
 
 
@@ -88,13 +135,31 @@ def print_gait(summary: dict[str, Any]) -> None:
 
 def _walk(args: argparse.Namespace) -> int:
     bag = args.bag or default_bag_dir()
+    sc: Scenario | None = load_scenario(args.scenario) if args.scenario else None
+    if sc is not None:
+        check_changes(sc.parameter_changes, str(sc.source))
+
+    def pick(cli: Any, scenario: Any, default: Any) -> Any:
+        return cli if cli is not None else scenario if scenario is not None else default
+
+    robot = pick(args.robot, sc and sc.robot, "nusbip")
+    terrain = pick(args.terrain, sc and sc.terrain, "flat")
+    pattern = pick(args.pattern, sc and sc.pattern, "x_sym")
+    v0 = pick(args.v0, sc and sc.v0_mps, 0.8)
+    duration = pick(args.duration, sc and sc.duration_s, 30.0)
+    supervisor = not args.no_supervisor and (sc is None or sc.supervisor)
     try:
-        summary = walk_once(args.robot, args.terrain, args.pattern, args.v0, args.duration, args.push, args.seed,
-                            bag, args.mode)
+        summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
+                            sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else ())
     except RuntimeError as err:
         print(f"tfs walk: {err}; bag so far: {bag}", file=sys.stderr)
         return 1
     print_gait(summary)
+    if summary.get("method2_steps"):
+        print(f"{'method2_step_lengths_m':26s} {[round(v, 3) for v in summary['method2_steps']]} "
+              "(ground truth, the constrained steps)")
+    if summary.get("applied_changes"):
+        print(f"{'parameter_changes':26s} {len(summary['applied_changes'])} applied")
     print(f"bag: {bag}")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
@@ -104,8 +169,10 @@ def _walk(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("walk", help="one walking episode (in-process or as a ROS 2 graph), recorded and summarised")
-    add_walk_options(p)
-    p.add_argument("--v0", type=float, default=0.8, help="initial forward trunk speed, m/s (default 0.8)")
+    p.add_argument("scenario", nargs="?", help="scenario name or YAML (ros2_ws/scenarios/); options override it")
+    add_walk_options(p, defaults=False)
+    p.add_argument("--v0", type=float, default=None, help="initial forward trunk speed, m/s (default 0.8)")
+    p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
     p.set_defaults(func=_walk)

@@ -1,0 +1,267 @@
+"""High-level motion adjustment (thesis ch. 5): decisions at gait events, as pattern parameter changes.
+
+Pure core (no rclpy): the in-process episode and the ROS node ``/tfs_supervisor``
+feed it the same events and apply what it returns to ``/tfs_pattern_gen``'s
+parameters (``omega_h_rad_s``, ``R_I``, ``R_II``, ``c_h_rad``, ``c_k_rad``).
+
+Events (``GaitEventDetector``), from sensed joint angles and the IMU only:
+- touch-down: the stance leg changed (the caller's support tracker says so);
+- mid-stance: X = 0, the trunk CG passing over the stance ankle (X from the
+  stance leg's kinematics and the trunk pitch, thesis 5.1.1 "center line").
+
+Modes:
+- stride frequency (5.1): ``omega_h_rad_s`` is a plain, instantaneous
+  parameter change (t1, t2 follow as fractions of Ts, TfsPattern); the
+  supervisor only keeps track of it (``observe``).
+- step length method 1 (5.2.2): a requested scale R is applied as
+  ``R_I = R_II = R`` at the next X = 0 (default) or touch-down, with the
+  stance phase-shift function (5.2.1).
+- step length method 2 (5.2.2): ``step_length_m`` S0 for ``fixed_steps``
+  steps. Each constrained step: at its touch-down ``R_I = R_II = R_I'``
+  (method 1 with the phase shift), R_I' going linearly from the scale in
+  force to the equal-scale R of S0 over the steps (our reading of table 5.5's
+  1.25, 1.17, 1.08, 1.0, 0.9); at its X = 0, ``R_II = R_II'`` from the
+  look-up table (eqs 5.7-5.15). After the last step the scale is R_I = R_II;
+  a scale requested meanwhile waits for the end ("walk until R_I = R_II").
+- slope adaptation (5.3): at each touch-down the slope is sensed (eq 5.18);
+  a change of more than ``SLOPE_CHANGE_DEG`` sets c_h, c_k from the cubic
+  regressions (eqs 5.16-5.17) and the swing sole's slope, with the phase
+  shift.
+
+The phase shift is no pattern parameter: ``phase_shift_s`` holds it after a
+decision (time since the stance touch-down at which the controller should
+continue, None = keep the phase).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tfs_controller.core.slope_adaptation import SlopeModel, sensed_slope
+from tfs_controller.core.step_length import (
+    LegGeometry,
+    Method2Table,
+    PhaseShift,
+    StepKinematics,
+    ankle_from_hip,
+    equal_scale_for_step_length,
+    stance_phase_value,
+)
+from tfs_pattern_gen.core.tfs import I_CH, I_CK, TfsPattern
+
+PATTERN_PARAMS = ("omega_h_rad_s", "R_I", "R_II", "c_h_rad", "c_k_rad")
+_TO_PATTERN = {"omega_h_rad_s": "omega_h_rad_s", "R_I": "R_I", "R_II": "R_II", "c_h_rad": "c_h", "c_k_rad": "c_k"}
+SLOPE_CHANGE_DEG = 1.5  # re-adapt c_h, c_k when the sensed slope moves this much
+HIP, KNEE = 0, 1
+M2_FEEDBACK_GAIN = 0.7  # method 2: table target += gain * (S0 - sensed step), per constrained step
+
+
+def to_pattern_changes(params: dict[str, float]) -> dict[str, float]:
+    """Pattern-generator parameter names -> ``TfsPattern.with_changes`` keywords."""
+    return {_TO_PATTERN[k]: float(v) for k, v in params.items() if k in _TO_PATTERN}
+
+
+def apply_params(pattern: TfsPattern, params: dict[str, float]) -> TfsPattern:
+    """What ``/tfs_pattern_gen`` does with accepted parameter changes."""
+    changes = to_pattern_changes(params)
+    return pattern.with_changes(**changes) if changes else pattern  # type: ignore[arg-type]
+
+
+@dataclass(frozen=True)
+class GaitEvent:
+    """A gait event and what the robot senses then (joint angles in JOINT_NAMES order)."""
+
+    kind: Literal["touchdown", "midstance"]
+    time_s: float
+    stance: int  # LEFT 0 / RIGHT 1: the stance leg (at a touch-down: the leg that just landed)
+    joint_position_rad: tuple[float, ...]
+    imu_pitch_rad: float
+    since_touchdown_s: float  # time since the stance leg's touch-down (0 at a touch-down)
+    step_period_s: float | None = None  # at a touch-down: the measured duration of the step just ended
+
+    def leg(self, leg: int) -> tuple[float, float]:
+        """(hip, knee) of a leg."""
+        q = self.joint_position_rad
+        return q[3 * leg + HIP], q[3 * leg + KNEE]
+
+
+class GaitEventDetector:
+    """Turns per-tick sensed state into touch-down and X = 0 events."""
+
+    def __init__(self, geo: LegGeometry, trunk_com_m: float) -> None:
+        self.geo = geo
+        self.trunk_com_m = trunk_com_m
+        self._stance: int | None = None
+        self._td_time: float | None = None
+        self._prev_x: float | None = None
+        self._mid_done = False
+
+    def com_x(self, q: NDArray[np.float64], stance: int, pitch: float) -> float:
+        """X: trunk CG ahead of the stance ankle (m), from joint angles and the IMU pitch."""
+        ax, _ = ankle_from_hip(q[3 * stance + HIP], q[3 * stance + KNEE], self.geo, pitch)
+        return float(self.trunk_com_m * math.sin(pitch) - ax)
+
+    def update(self, time_s: float, stance: int, joint_pos: ArrayLike, pitch: float) -> GaitEvent | None:
+        q = np.asarray(joint_pos, float)
+        qt = tuple(float(v) for v in q)
+        if self._stance is None:
+            self._stance, self._td_time = stance, time_s
+        if stance != self._stance:
+            period = None if self._td_time is None else time_s - self._td_time
+            self._stance, self._td_time, self._prev_x, self._mid_done = stance, time_s, None, False
+            return GaitEvent("touchdown", time_s, stance, qt, pitch, 0.0, period)
+        x = self.com_x(q, stance, pitch)
+        prev, self._prev_x = self._prev_x, x
+        if not self._mid_done and prev is not None and prev < 0.0 <= x:
+            self._mid_done = True
+            since = 0.0 if self._td_time is None else time_s - self._td_time
+            return GaitEvent("midstance", time_s, stance, qt, pitch, since)
+        return None
+
+
+@dataclass
+class SupervisorState:
+    """What the supervisor knows and decided (for logs and tests)."""
+
+    slope_rad: float = 0.0
+    step_lengths_m: list[float] = field(default_factory=list)  # sensed at each touch-down
+    slopes_rad: list[float] = field(default_factory=list)  # sensed at each touch-down (eq 5.18)
+    decisions: list[tuple[float, str, dict[str, float]]] = field(default_factory=list)
+    method2_steps: list[int] = field(default_factory=list)  # touch-downs (indices) ending a constrained step
+
+
+SUPERVISOR_PARAMS: dict[str, object] = {
+    "step_scale": math.nan,  # method 1: requested R (NaN: none)
+    "step_scale_at": "midstance",  # or "touchdown"
+    "step_length_m": 0.0,  # method 2: S0 (0: off)
+    "fixed_steps": 5,  # method 2: number of constrained steps
+    "phase_shift": True,  # stance phase-shift function (5.2.1) with R and c changes
+    "slope_adaptation": True,  # c_h, c_k from the sensed slope (5.3)
+}
+
+
+class Supervisor:
+    """Decisions at gait events: ``on_touchdown`` / ``on_midstance`` -> ``{param: value}``."""
+
+    def __init__(self, pattern: TfsPattern, geo: LegGeometry, slope_model: SlopeModel | None = None,
+                 slope_rad: float = 0.0) -> None:
+        self.geo = geo
+        self.base = pattern  # the basic pattern (its c_h, c_k are the flat values)
+        self.pattern = pattern
+        self.slope_model = slope_model
+        self.params: dict[str, object] = dict(SUPERVISOR_PARAMS)
+        self.state = SupervisorState(slope_rad=slope_rad)
+        self.phase_shift_s: float | None = None
+        self._pending_scale: float | None = None
+        self._m2_left = 0  # constrained steps still to come
+        self._m2_plan: list[float] = []  # R_I' of the constrained steps
+        self._m2_target = 0.0  # S0 fed to the table, corrected by the measured steps
+        self._kin_cache: dict[tuple[float, float, float], tuple[StepKinematics, Method2Table]] = {}
+
+    # --- parameters ------------------------------------------------------------
+
+    def set(self, name: str, value: object) -> None:
+        """Set one of the supervisor's own parameters (SUPERVISOR_PARAMS)."""
+        if name not in SUPERVISOR_PARAMS:
+            raise KeyError(f"unknown supervisor parameter {name!r} (known: {', '.join(SUPERVISOR_PARAMS)})")
+        self.params[name] = value
+        if name == "step_scale" and isinstance(value, int | float) and math.isfinite(value):
+            self._pending_scale = float(value)
+        elif name == "step_length_m" and float(value) > 0.0:  # type: ignore[arg-type]
+            self._start_method2(float(value))  # type: ignore[arg-type]
+
+    def observe(self, params: dict[str, float]) -> None:
+        """Pattern parameter changes made by others (e.g. an omega_h change): keep the pattern in step."""
+        self.pattern = apply_params(self.pattern, params)
+
+    # --- helpers ---------------------------------------------------------------
+
+    def _kin(self) -> tuple[StepKinematics, Method2Table]:
+        x = self.pattern.effective_chromosome()
+        key = (round(self.pattern.omega_h_rad_s, 4), round(float(x[I_CH]), 4), round(float(x[I_CK]), 4))
+        if key not in self._kin_cache:
+            kin = StepKinematics(self.pattern.with_changes(R_I=1.0, R_II=1.0), self.geo)
+            self._kin_cache[key] = (kin, Method2Table(kin, self.state.slope_rad))
+        return self._kin_cache[key]
+
+    def _decide(self, ev: GaitEvent, changes: dict[str, float], shift: bool) -> dict[str, float]:
+        changes = {k: v for k, v in changes.items() if k in PATTERN_PARAMS}
+        self.phase_shift_s = None
+        if not changes:
+            return changes
+        self.pattern = apply_params(self.pattern, changes)
+        if shift and self.params["phase_shift"]:
+            kin, _ = self._kin()
+            hip, knee = ev.leg(ev.stance)
+            p_t = float(stance_phase_value(hip, knee, self.geo, ev.imu_pitch_rad))
+            self.phase_shift_s = PhaseShift(kin, self.pattern.R_I)(p_t)
+        self.state.decisions.append((ev.time_s, ev.kind, dict(changes)))
+        return changes
+
+    def _start_method2(self, s0: float) -> None:
+        kin, _ = self._kin()
+        r_eq = equal_scale_for_step_length(kin, s0, self.state.slope_rad) or self.pattern.R_I
+        n = max(int(self.params["fixed_steps"]), 1)  # type: ignore[call-overload]
+        r0 = self.pattern.R_I
+        self._m2_plan = [r0 + (r_eq - r0) * (k + 1) / n for k in range(n)]
+        self._m2_left = n
+        self._m2_target = s0
+
+    # --- events ----------------------------------------------------------------
+
+    def on_touchdown(self, ev: GaitEvent) -> dict[str, float]:
+        """Touch-down of ``ev.stance``: measure, adapt to the slope, method 1 / method 2 updates."""
+        front, rear = ev.leg(ev.stance), ev.leg(1 - ev.stance)
+        xf, _ = ankle_from_hip(*front, self.geo, ev.imu_pitch_rad)
+        xr, _ = ankle_from_hip(*rear, self.geo, ev.imu_pitch_rad)
+        self.state.step_lengths_m.append(float(xf - xr))
+        alpha = sensed_slope(*rear, *front, ev.imu_pitch_rad, self.geo)
+        self.state.slopes_rad.append(alpha)
+        changes: dict[str, float] = {}
+        if (self.params["slope_adaptation"] and self.slope_model is not None
+                and abs(math.degrees(alpha - self.state.slope_rad)) > SLOPE_CHANGE_DEG):
+            self.state.slope_rad = alpha
+            offsets = self.slope_model.offsets(alpha)
+            x = self.base.effective_chromosome()
+            c_h, c_k = offsets if offsets is not None else (float(x[I_CH]), float(x[I_CK]))
+            changes.update(c_h_rad=c_h, c_k_rad=c_k)
+        if self._m2_left > 0:
+            if self.state.method2_steps and self.state.method2_steps[-1] == len(self.state.step_lengths_m) - 1:
+                # a constrained step just ended: correct the target (feedback)
+                s0 = float(self.params["step_length_m"])  # type: ignore[arg-type]
+                self._m2_target += M2_FEEDBACK_GAIN * (s0 - self.state.step_lengths_m[-1])
+            r = self._m2_plan[len(self._m2_plan) - self._m2_left]
+            changes.update(R_I=r, R_II=r)  # method 1 part of method 2, before X = 0
+            self.state.method2_steps.append(len(self.state.step_lengths_m))
+        elif self._pending_scale is not None and self.params["step_scale_at"] == "touchdown":
+            changes.update(R_I=self._pending_scale, R_II=self._pending_scale)
+            self._pending_scale = None
+        return self._decide(ev, changes, shift=True)
+
+    def on_midstance(self, ev: GaitEvent) -> dict[str, float]:
+        """X = 0: method 1 (default instant) or method 2's swing scale from the look-up table."""
+        changes: dict[str, float] = {}
+        if self._m2_left > 0:
+            kin, table = self._kin()
+            t0 = float(kin.step_time(ev.since_touchdown_s))
+            entry = table.lookup(self._m2_target, self.pattern.R_I, t0)
+            self._m2_left -= 1
+            r_ii = self.pattern.R_I if entry is None or self._m2_left == 0 else entry.r_ii
+            changes.update(R_II=r_ii)
+            if self._m2_left == 0:
+                self.params["step_length_m"] = 0.0
+            return self._decide(ev, changes, shift=False)
+        if self._pending_scale is not None and self.params["step_scale_at"] == "midstance":
+            changes.update(R_I=self._pending_scale, R_II=self._pending_scale)
+            self._pending_scale = None
+        return self._decide(ev, changes, shift=True)
+
+    @property
+    def slope_rad(self) -> float:
+        """The slope the swing sole should follow (sensed, eq 5.18)."""
+        return self.state.slope_rad
