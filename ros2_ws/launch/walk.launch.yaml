@@ -1,4 +1,4 @@
-# The walking graph: recorder, bridge, pattern generator, walking controller.
+# The walking graph: recorder, pattern generator, walking controller, supervisor, bridge.
 # ROS 2 YAML launch format; `tfs launch walk` / `tfs walk --mode graph` read it.
 # initial_qpos / initial_qvel (the start state: a right touch-down at v0) are
 # computed by tfs from the pattern (tfs_controller.episode.initial_state).
@@ -40,6 +40,15 @@ launch:
         - {from: "$(dirname)/../config/tfs_controller.yaml"}
         - {name: robot, value: "$(var robot)"}
         - {name: mode, value: walk}
+
+  - node:
+      pkg: tfs_controller
+      exec: tfs_supervisor
+      name: tfs_supervisor
+      param:
+        - {name: robot, value: "$(var robot)"}
+        - {name: pattern, value: "$(var pattern)"}
+        - {name: use_sim_time, value: "true"}
 
   - node:
       pkg: mujoco_bridge

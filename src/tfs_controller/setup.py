@@ -19,7 +19,8 @@ setup(
     tests_require=["pytest"],
     entry_points={
         "console_scripts": [
-            "tfs_controller = tfs_controller.controller_node:main"
+            "tfs_controller = tfs_controller.controller_node:main",
+            "tfs_supervisor = tfs_controller.supervisor_node:main"
         ],
     },
 )

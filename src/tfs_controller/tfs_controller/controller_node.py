@@ -25,8 +25,12 @@ from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_msgs import FOOT_CONTACTS, IMU, JOINT_COMMANDS, JOINT_STATES, RELIABLE_QOS, stamp_ns
+from tfs_controller import gait_event_msg
 from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
+from tfs_controller.core.imu import pitch_from_quaternion
+from tfs_controller.core.step_length import LegGeometry
+from tfs_controller.core.supervisor import GaitEventDetector
 from tfs_controller.core.tick_sync import TickSync
 from tfs_controller.core.walking import WalkingController
 from tfs_controller.episode import make_controller
@@ -65,6 +69,10 @@ class ControllerNode(Node):
                                      FOOT_CONTACTS.qos),
         ]
         self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
+        # Gait events for the supervisor: a few messages per step instead of its own 1 kHz subscriptions.
+        self.detector = GaitEventDetector(LegGeometry(self.robot.thigh.length_m, self.robot.shank.length_m),
+                                          self.robot.trunk.com_offset_m)
+        self.pub_events = self.create_publisher(JointState, "/gait_events", RELIABLE_QOS)
         self.create_timer(1.0, self._publish_diagnostics)
 
     def _on_gains(self, changes: dict[str, Any]) -> None:
@@ -96,10 +104,11 @@ class ControllerNode(Node):
         joints: JointState = parts["joints"]
         imu: Imu = parts["imu"]
         q, w = imu.orientation, imu.angular_velocity
+        q_xyzw = (q.x, q.y, q.z, q.w)
         tau = self.controller.torques(
             np.asarray(joints.position),
             np.asarray(joints.velocity),
-            (q.x, q.y, q.z, q.w),
+            q_xyzw,
             (w.x, w.y, w.z),
             np.asarray(parts["contacts"].position) > 0.5,  # the switches (closed above CONTACT_THRESHOLD_N)
             self.dt,
@@ -109,6 +118,11 @@ class ControllerNode(Node):
         cmd.effort = array.array("d", tau.tobytes())
         self.pub_cmd.publish(cmd)
         self.ticks += 1
+        if self.walking:  # after the command: off the lockstep path
+            c = self.controller
+            event = self.detector.update(stamp * 1e-9, c.stance, joints.position, pitch_from_quaternion(*q_xyzw))
+            if event is not None:
+                self.pub_events.publish(gait_event_msg.to_msg(event))
 
     def _publish_diagnostics(self) -> None:
         c = self.controller

@@ -25,6 +25,7 @@ def add_run_options(p: argparse.ArgumentParser, default_scenario: str = "walk") 
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_<scenario>)")
     p.add_argument("--timeout", type=float, help="give up after this much wall time (s)")
     p.add_argument("--no-record", action="store_true", help="leave the recorder out (nothing is recorded)")
+    p.add_argument("--no-supervisor", action="store_true", help="leave the high-level supervisor out")
 
 
 def resolve_scenario(args: argparse.Namespace) -> Scenario:
@@ -50,7 +51,8 @@ def default_bag_dir(scenario: str) -> Path:
 
 
 def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = None,
-                    record: bool = True, extra_args: dict[str, str] | None = None) -> tuple[LaunchResult, Path]:
+                    record: bool = True, extra_args: dict[str, str] | None = None,
+                    supervisor: bool = True) -> tuple[LaunchResult, Path]:
     """Run the scenario's graph; ``extra_args`` fill launch arguments the scenario cannot
     (a walking start state, computed from the pattern by tfs_controller)."""
     bag_dir = (bag or default_bag_dir(sc.name)).resolve()
@@ -64,6 +66,8 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
     nodes = load_launch(sc.launch_file, args)
     if not record:
         nodes = [n for n in nodes if n.executable != "recorder"]
+    if not supervisor or not getattr(sc, "supervisor", True):
+        nodes = [n for n in nodes if n.executable != "tfs_supervisor"]
     print(f"[launch] {sc.name}: {len(nodes)} nodes, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
     result = Launcher(nodes).run(timeout_s=timeout_s)
     return result, bag_dir
@@ -71,7 +75,8 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
 
 def _run(args: argparse.Namespace) -> int:
     sc = resolve_scenario(args)
-    result, bag = launch_scenario(sc, args.bag, args.timeout, record=not args.no_record)
+    result, bag = launch_scenario(sc, args.bag, args.timeout, record=not args.no_record,
+                                  supervisor=not args.no_supervisor)
     where = "nothing recorded" if args.no_record else f"bag {bag}"
     print(f"[launch] exit {result.exit_code} after {result.wall_time_s:.1f} s wall; {where}")
     return result.exit_code

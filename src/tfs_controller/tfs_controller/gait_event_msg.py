@@ -1,0 +1,45 @@
+"""/gait_events: a gait event as a named array (sensor_msgs/JointState), built and read here.
+
+header.stamp = the event's sim time; header.frame_id = its kind ("touchdown" or
+"midstance"); name/position = the six joint angles (rad), then "imu_pitch"
+(rad), "stance_leg" (0 left, 1 right), "since_touchdown_s" and
+"step_period_s" (NaN when unknown). Only sensed quantities: what the
+controller saw at that tick.
+"""
+
+from __future__ import annotations
+
+import math
+
+from sensor_msgs.msg import JointState
+
+from mujoco_bridge.core.robot import JOINT_NAMES
+from mujoco_bridge.state_msgs import stamp_ns, to_time
+from tfs_controller.core.supervisor import GaitEvent
+
+EXTRA_NAMES = ("imu_pitch", "stance_leg", "since_touchdown_s", "step_period_s")
+NAMES = (*JOINT_NAMES, *EXTRA_NAMES)
+
+
+def to_msg(ev: GaitEvent) -> JointState:
+    msg = JointState(name=list(NAMES))
+    msg.header.stamp = to_time(round(ev.time_s * 1e9))
+    msg.header.frame_id = ev.kind
+    period = math.nan if ev.step_period_s is None else ev.step_period_s
+    msg.position = [*ev.joint_position_rad, ev.imu_pitch_rad, float(ev.stance), ev.since_touchdown_s, period]
+    return msg
+
+
+def from_msg(msg: JointState) -> GaitEvent:
+    """ValueError on a malformed event."""
+    if tuple(msg.name) != NAMES or len(msg.position) != len(NAMES):
+        raise ValueError(f"a gait event names {list(NAMES)}")
+    if msg.header.frame_id not in ("touchdown", "midstance"):
+        raise ValueError(f"unknown gait event kind {msg.header.frame_id!r}")
+    p = list(msg.position)
+    period = p[-1]
+    return GaitEvent(
+        msg.header.frame_id,  # type: ignore[arg-type]
+        stamp_ns(msg.header.stamp) * 1e-9, round(p[7]), tuple(p[:6]), p[6], p[8],
+        None if math.isnan(period) else period,
+    )

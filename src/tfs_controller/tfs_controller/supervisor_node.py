@@ -1,0 +1,110 @@
+"""/tfs_supervisor: high-level motion adjustment at gait events (message plumbing only).
+
+Gait events come from the controller on /gait_events (a few per step). The
+decisions of ``tfs_controller.core.supervisor.Supervisor`` (the object an
+in-process episode asks too) become parameter changes of /tfs_pattern_gen,
+sent through its standard set_parameters service: the path a user takes with
+``tfs param set``. Changes made by others arrive on /tfs_pattern and keep the
+supervisor's pattern in step.
+
+Not carried over the graph yet: the stance phase-shift (5.2.1) and the swing
+sole's slope (5.3), which are no pattern parameters; in-process runs apply them.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import Any
+
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.parameter_client import AsyncParameterClient
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray
+
+from mujoco_bridge.core.param_spec import ParamSpec
+from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.node_runner import run_node
+from mujoco_bridge.ros_params import declare_params
+from mujoco_bridge.state_msgs import RELIABLE_QOS
+from tfs_controller import gait_event_msg
+from tfs_controller.episode import make_supervisor
+from tfs_pattern_gen.core.pattern_file import load_pattern
+from tfs_pattern_gen.core.pattern_msg import pattern_from_array
+
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+PATTERN_NODE = "/tfs_pattern_gen"
+
+SUPERVISOR_NODE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("robot", "nusbip", "robot name (shipped) or path to a robot YAML", read_only=True),
+    ParamSpec("pattern", "x_sym", "the basic pattern (its slope regressions)", read_only=True),
+    ParamSpec("step_scale", 0.0, "step-length method 1: requested R_I = R_II (0: none)", "", 0.0, 2.0),
+    ParamSpec("step_scale_at", "midstance", "when method 1 applies a scale", choices=("midstance", "touchdown")),
+    ParamSpec("step_length_m", 0.0, "step-length method 2: S0 for fixed_steps steps (0: off)", "m", 0.0, 1.0),
+    ParamSpec("fixed_steps", 5, "method 2: number of constrained steps", "steps", 1, 50),
+    ParamSpec("phase_shift", True, "stance phase-shift function with R and c changes (5.2.1)"),
+    ParamSpec("slope_adaptation", True, "c_h, c_k from the sensed slope (5.3)"),
+)
+
+
+class SupervisorNode(Node):
+    def __init__(self) -> None:
+        super().__init__("tfs_supervisor")
+        p = declare_params(self, SUPERVISOR_NODE_PARAMS, self._on_params)
+        pf = load_pattern(p["pattern"])
+        self.supervisor = make_supervisor(load_robot(p["robot"]), pf.pattern, pf.slope_rad, pf.name)
+        for name in ("step_scale_at", "fixed_steps", "phase_shift", "slope_adaptation"):
+            self.supervisor.set(name, p[name])
+        self.client = AsyncParameterClient(self, PATTERN_NODE)
+        self.decisions = 0
+        self.refused = 0
+        self.hot_subscriptions = [
+            self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS),
+        ]
+        self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
+
+    def _on_params(self, changes: dict[str, Any]) -> None:
+        for name, value in changes.items():
+            if name == "step_scale" and value == 0.0:
+                continue  # "none": nothing to request
+            if name in ("robot", "pattern"):
+                continue
+            self.supervisor.set(name, value)
+
+    def _on_pattern(self, msg: Float64MultiArray) -> None:
+        try:
+            pattern, _slope = pattern_from_array(msg.data)
+        except ValueError:
+            return
+        self.supervisor.observe({"omega_h_rad_s": pattern.omega_h_rad_s, "R_I": pattern.R_I, "R_II": pattern.R_II,
+                                 "c_h_rad": float(pattern.effective_chromosome()[15]),
+                                 "c_k_rad": float(pattern.effective_chromosome()[16])})
+
+    def _on_event(self, msg: JointState) -> None:
+        try:
+            event = gait_event_msg.from_msg(msg)
+        except ValueError as err:
+            self.get_logger().warning(f"/gait_events: dropped: {err}")
+            return
+        handler = self.supervisor.on_touchdown if event.kind == "touchdown" else self.supervisor.on_midstance
+        changes = handler(event)
+        if changes:
+            self.decisions += 1
+            future = self.client.set_parameters([Parameter(k, value=float(v)) for k, v in changes.items()])
+            future.add_done_callback(lambda f, c=changes: self._on_result(f, c))
+
+    def _on_result(self, future: Any, changes: dict[str, float]) -> None:
+        result = future.result()
+        for (name, value), r in zip(changes.items(), result.results if result else [], strict=False):
+            if not r.successful:
+                self.refused += 1
+                self.get_logger().warning(f"{PATTERN_NODE} refused {name} = {value}: {r.reason}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_node("tfs_supervisor", SupervisorNode, lambda n: n.hot_subscriptions, argv=argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

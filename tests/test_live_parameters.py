@@ -1,0 +1,41 @@
+"""Changing the gait while the graph walks, through the standard parameter services."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+from graph_harness import BIN, REPO, tfs
+
+from tfs_controller.gait_summary import load_gait_arrays, touchdowns
+
+
+def test_omega_h_set_while_walking_shortens_the_steps_and_bad_values_are_refused(tmp_path: Path) -> None:
+    bag, log = tmp_path / "bag", tmp_path / "launch.log"
+    proc = subprocess.Popen([str(BIN / "tfs"), "launch", "walk", "--duration", "14", "--bag", str(bag)],
+                            stdout=log.open("wb"), stderr=subprocess.STDOUT, cwd=REPO, env=dict(os.environ))
+    try:
+        end = time.monotonic() + 60
+        while "lockstep at" not in log.read_text(errors="replace"):
+            assert time.monotonic() < end and proc.poll() is None, log.read_text()[-3000:]
+            time.sleep(0.2)
+        time.sleep(6.0)  # a few steps at the pattern's own omega_h
+        ok = tfs("param", "set", "/tfs_pattern_gen", "omega_h", "4.8")
+        assert ok.returncode == 0, ok.stderr
+        for bad in ("nan", "40"):
+            r = tfs("param", "set", "/tfs_pattern_gen", "omega_h", bad)
+            assert r.returncode == 1 and "refused" in r.stderr and "omega_h_rad_s" in r.stderr, r.stderr
+        assert tfs("param", "get", "/tfs_pattern_gen", "omega_h").stdout.strip() == "4.8"
+        assert proc.wait(timeout=120) == 0, log.read_text()[-3000:]
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    a = load_gait_arrays(bag)
+    idx, _ = touchdowns(a.t_s, a.switches)
+    periods = np.diff(a.t_s[idx])
+    assert len(periods) >= 12, periods
+    assert np.median(periods[-4:]) < 0.95 * np.median(periods[1:4]), periods  # pi/4.8 vs pi/4.36
+    assert a.trunk_z_m[-1] > 0.5, "still walking upright at the end"
