@@ -7,13 +7,15 @@ from pathlib import Path
 from mujoco_bridge.bridge_params import BRIDGE_PARAMS
 from mujoco_bridge.state_msgs import GROUND_TRUTH_TOPICS, JOINT_COMMANDS, STATE_TOPICS
 from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
+from tfs_controller.supervisor_node import SUPERVISOR_NODE_PARAMS
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAMS
 
 README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
 
 
 def test_every_parameter_is_documented() -> None:
-    specs = (*BRIDGE_PARAMS, *CONTROLLER_PARAMS, *GAIN_PARAMS, *PATTERN_FILE_PARAMS, *ONLINE_PARAMS)
+    specs = (*BRIDGE_PARAMS, *CONTROLLER_PARAMS, *GAIN_PARAMS, *PATTERN_FILE_PARAMS, *ONLINE_PARAMS,
+             *SUPERVISOR_NODE_PARAMS)
     names = [s.name for s in specs]
     names += ["bag_dir", "scenario", "topics", "flush_period_s", "use_sim_time", "initial_qpos", "initial_qvel"]
     missing = [n for n in names if f"`{n}`" not in README]
@@ -22,7 +24,7 @@ def test_every_parameter_is_documented() -> None:
 
 def test_every_topic_is_documented() -> None:
     topics = [t.name for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, JOINT_COMMANDS)]
-    topics += ["/push", "/diagnostics", "/tfs_pattern", "/tfs_pattern/cycle"]
+    topics += ["/push", "/diagnostics", "/tfs_pattern", "/tfs_pattern/cycle", "/gait_events"]
     missing = [t for t in topics if f"`{t}`" not in README]
     assert not missing, f"README lacks topics {missing}"
 
