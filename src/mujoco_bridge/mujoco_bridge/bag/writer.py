@@ -98,10 +98,9 @@ class BagWriter:
 
     def write_raw(self, handle: int, timestamp_ns: int, cdr: bytes | memoryview) -> None:
         """Write an already CDR-serialized message (e.g. from an rclpy ``raw=True`` subscription)."""
-        self._writer.write(self._connections[handle], int(timestamp_ns), cdr)
-        self._maybe_flush(int(timestamp_ns))
+        self.write_batch(timestamp_ns, ((handle, cdr),))
 
-    def write_batch(self, timestamp_ns: int, items: Sequence[tuple[int, bytes]]) -> None:
+    def write_batch(self, timestamp_ns: int, items: Sequence[tuple[int, bytes | memoryview]]) -> None:
         """Several already serialized messages with one log time: the records ``write_raw`` writes,
         appended to rosbags' pending chunk in one pass (its per-message path costs ~15 us,
         most of it a linear search of the connection list)."""
@@ -119,6 +118,9 @@ class BagWriter:
             bio.write(data)
             storage.channel_stats[cid] += 1  # type: ignore[attr-defined]
             counts[cid] += 1
+        w = self._writer
+        w.min_timestamp = min(ts, w.min_timestamp)  # metadata.yaml's start and duration
+        w.max_timestamp = max(ts, w.max_timestamp)
         storage.message_start_time = min(ts, storage.message_start_time)  # type: ignore[attr-defined]
         storage.message_end_time = max(ts, storage.message_end_time)  # type: ignore[attr-defined]
         chunk.message_start_time = min(ts, chunk.message_start_time)
