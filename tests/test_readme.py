@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from mujoco_bridge.bridge_params import BRIDGE_PARAMS
-from mujoco_bridge.state_msgs import GROUND_TRUTH_TOPICS, JOINT_COMMANDS, STATE_TOPICS
+from mujoco_bridge.state_msgs import GROUND_TRUTH_TOPICS, JOINT_COMMANDS, REFERENCE, STATE_TOPICS
 from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
 from tfs_controller.supervisor_node import SUPERVISOR_NODE_PARAMS
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAMS
@@ -23,7 +23,7 @@ def test_every_parameter_is_documented() -> None:
 
 
 def test_every_topic_is_documented() -> None:
-    topics = [t.name for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, JOINT_COMMANDS)]
+    topics = [t.name for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, JOINT_COMMANDS, REFERENCE)]
     topics += ["/push", "/diagnostics", "/tfs_pattern", "/tfs_pattern/cycle", "/gait_events"]
     missing = [t for t in topics if f"`{t}`" not in README]
     assert not missing, f"README lacks topics {missing}"

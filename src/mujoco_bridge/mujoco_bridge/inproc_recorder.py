@@ -16,7 +16,7 @@ from rclpy.serialization import serialize_message
 from mujoco_bridge.bag.writer import BagWriter, qos_yaml
 from mujoco_bridge.cdr_template import CdrTemplate
 from mujoco_bridge.recorder_node import qos_to_dict
-from mujoco_bridge.state_msgs import GROUND_TRUTH_TOPICS, JOINT_COMMANDS, STATE_TOPICS, Topic
+from mujoco_bridge.state_msgs import GROUND_TRUTH_TOPICS, JOINT_COMMANDS, REFERENCE, STATE_TOPICS, Topic
 
 
 class InprocRecorder:
@@ -28,7 +28,7 @@ class InprocRecorder:
         self._templates: dict[str, CdrTemplate] = {}
         self._pending: list[tuple[int, bytes]] = []
         self._pending_stamp = -1
-        for topic in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, JOINT_COMMANDS, *extra_topics):
+        for topic in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, JOINT_COMMANDS, REFERENCE, *extra_topics):
             self.add_topic(topic)
 
     def add_topic(self, topic: Topic) -> None:

@@ -51,6 +51,8 @@ ODOM = Topic("/ground_truth/odom", Odometry, "nav_msgs/msg/Odometry", False, SEN
 COM = Topic("/ground_truth/com", PointStamped, "geometry_msgs/msg/PointStamped", False, SENSOR_QOS)
 PUSH = Topic("/ground_truth/push", WrenchStamped, "geometry_msgs/msg/WrenchStamped", False, SENSOR_QOS)
 JOINT_COMMANDS = Topic("/joint_commands", JointState, "sensor_msgs/msg/JointState", True, RELIABLE_QOS)
+# What the walking controller followed at each tick (pattern targets and rates): for analysis (fig. 4.9).
+REFERENCE = Topic("/tfs_controller/reference", JointState, "sensor_msgs/msg/JointState", True, SENSOR_QOS)
 
 # Publication order within a tick: /joint_states last, the controller's trigger.
 STATE_TOPICS: tuple[Topic, ...] = (CLOCK, IMU, FOOT_CONTACTS, JOINT_STATES)

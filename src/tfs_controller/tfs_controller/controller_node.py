@@ -24,7 +24,15 @@ from std_msgs.msg import Float64MultiArray
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from mujoco_bridge.state_msgs import FOOT_CONTACTS, IMU, JOINT_COMMANDS, JOINT_STATES, RELIABLE_QOS, stamp_ns
+from mujoco_bridge.state_msgs import (
+    FOOT_CONTACTS,
+    IMU,
+    JOINT_COMMANDS,
+    JOINT_STATES,
+    REFERENCE,
+    RELIABLE_QOS,
+    stamp_ns,
+)
 from tfs_controller import gait_event_msg
 from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
@@ -60,6 +68,8 @@ class ControllerNode(Node):
         self.sync = TickSync(("joints", "imu", "contacts"))
         self.msg_cmd = JointState(name=list(JOINT_NAMES))
         self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
+        self.msg_ref = JointState(name=list(JOINT_NAMES))
+        self.pub_ref = self.create_publisher(JointState, REFERENCE.name, REFERENCE.qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         self.hot_subscriptions = [
             self.create_subscription(JointState, JOINT_STATES.name, lambda m: self._on_part("joints", m),
@@ -120,6 +130,11 @@ class ControllerNode(Node):
         self.ticks += 1
         if self.walking:  # after the command: off the lockstep path
             c = self.controller
+            ref = self.msg_ref
+            ref.header.stamp = msg.header.stamp
+            ref.position = array.array("d", c.q_ref.tobytes())
+            ref.velocity = array.array("d", c.qd_ref.tobytes())
+            self.pub_ref.publish(ref)
             event = self.detector.update(stamp * 1e-9, c.stance, joints.position, pitch_from_quaternion(*q_xyzw))
             if event is not None:
                 self.pub_events.publish(gait_event_msg.to_msg(event))

@@ -184,11 +184,12 @@ def run_episode(
 
         from mujoco_bridge.core.robot import JOINT_NAMES
         from mujoco_bridge.inproc_recorder import InprocRecorder  # rclpy only when recording
-        from mujoco_bridge.state_msgs import JOINT_COMMANDS, StateMessages, doubles, to_time
+        from mujoco_bridge.state_msgs import JOINT_COMMANDS, REFERENCE, StateMessages, doubles, to_time
 
         recorder = InprocRecorder(Path(bag_dir))
         msgs = StateMessages(sim)
         cmd = JointState(name=list(JOINT_NAMES))
+        ref = JointState(name=list(JOINT_NAMES))
     result = EpisodeResult(False, None, None, 0.0, 0, bag=None if bag_dir is None else str(bag_dir))
     x_start = float(sim.data.qpos[0])
     schedule = sorted(parameter_changes, key=lambda c: c.t_s)
@@ -252,6 +253,10 @@ def run_episode(
                 cmd.header.stamp = to_time(stamp)
                 cmd.effort = doubles(tau)
                 recorder.record(JOINT_COMMANDS, cmd, stamp)
+                if ctrl.mode == "walk":
+                    ref.header.stamp = cmd.header.stamp
+                    ref.position, ref.velocity = doubles(ctrl.q_ref), doubles(ctrl.qd_ref)
+                    recorder.record(REFERENCE, ref, stamp)
             if tick % TRACE_TICKS == 0:
                 result.trace_t_s.append(sim.episode_time_s)
                 result.trace_vx_mps.append(float(sim.data.qvel[0]))
