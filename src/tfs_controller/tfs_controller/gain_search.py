@@ -1,5 +1,9 @@
 """Search the gain rule's coefficients in simulation: ``python -m tfs_controller.gain_search``.
 
+Cases: ``--case PATTERN@TERRAIN@V0,V0,...`` (repeatable) scores a set of
+(pattern, terrain, initial speeds) at once, so one rule serves several
+patterns and slopes; without ``--case``: ``--pattern`` on ``--terrain`` at ``--v0``.
+
 What it optimises: the coefficients of ``core.gains`` (dimensionless; the
 rule turns them into N m/rad for any robot), so a result carries over to
 robots it never saw. Score of a coefficient set: over initial speeds
@@ -41,35 +45,57 @@ BOUND = 10.0  # each coefficient searched within [default / BOUND, default * BOU
 _CTX: dict[str, object] = {}
 
 
-def _init(robot: str, terrain: str, pattern: str, v0s: tuple[float, ...], duration: float) -> None:
-    pf = load_pattern(pattern)
-    _CTX.update(robot=load_robot(robot), terrain=parse_terrain(terrain), pattern=pf.pattern,
-                slope=pf.slope_rad, v0s=v0s, duration=duration)
+Case = tuple[str, str, tuple[float, ...]]  # (pattern, terrain, initial speeds)
+
+
+def parse_case(text: str) -> Case:
+    """``PATTERN@TERRAIN@V0,V0,...`` -> (pattern, terrain, v0s)."""
+    try:
+        pattern, terrain, v0s = text.split("@")
+        return pattern, terrain, tuple(float(v) for v in v0s.split(","))
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(f"case {text!r}: expected PATTERN@TERRAIN@V0[,V0...]") from err
+
+
+def _init(robot: str, cases: tuple[Case, ...], duration: float) -> None:
+    loaded = []
+    for pattern, terrain, v0s in cases:
+        pf = load_pattern(pattern)
+        loaded.append((pf.pattern, parse_terrain(terrain), pf.slope_rad, v0s))
+    _CTX.update(robot=load_robot(robot), cases=loaded, duration=duration)
+
+
+def episode_score(res, pattern, duration: float) -> float:  # type: ignore[no-untyped-def]
+    """Surviving fraction, +1 walked forward with steps of about the period, +1 converged."""
+    total = min(res.sim_time_s / duration, 1.0)
+    expected = duration / pattern.step_period_s
+    if not res.fell and res.touchdowns >= 0.7 * expected and res.distance_m > 0.0:
+        total += 1.0
+        last = np.asarray(res.touchdown_speeds_mps[-4:])
+        if last.size == 4 and np.all(last > 0) and np.ptp(last) < 0.05 * last.mean():
+            total += 1.0
+    return total
 
 
 def score(coefficients: dict[str, float]) -> float:
     """Score of one coefficient set in the worker's context (module docstring)."""
-    robot, pattern = _CTX["robot"], _CTX["pattern"]
+    robot = _CTX["robot"]
     gains = derive_gains(robot, coefficients)  # type: ignore[arg-type]
     duration = float(_CTX["duration"])  # type: ignore[arg-type]
     total = 0.0
-    for v0 in _CTX["v0s"]:  # type: ignore[attr-defined]
-        res = run_episode(robot, _CTX["terrain"], pattern, v0, duration, gains=gains,  # type: ignore[arg-type]
-                          slope_rad=float(_CTX["slope"]))  # type: ignore[arg-type]
-        total += min(res.sim_time_s / duration, 1.0)
-        expected = duration / pattern.step_period_s  # type: ignore[attr-defined]
-        if not res.fell and res.touchdowns >= 0.7 * expected and res.distance_m > 0.0:
-            total += 1.0
-            last = np.asarray(res.touchdown_speeds_mps[-4:])
-            if last.size == 4 and np.all(last > 0) and np.ptp(last) < 0.05 * last.mean():
-                total += 1.0
+    for pattern, terrain, slope, v0s in _CTX["cases"]:  # type: ignore[attr-defined]
+        for v0 in v0s:
+            res = run_episode(robot, terrain, pattern, v0, duration, gains=gains,  # type: ignore[arg-type]
+                              slope_rad=slope)
+            total += episode_score(res, pattern, duration)
     return total
 
 
 def search(
-    robot: str, terrain: str, pattern: str, v0s: tuple[float, ...], duration: float,
+    robot: str, cases: tuple[Case, ...], duration: float,
     seed: int, generations: int, population: int, budget_s: float, workers: int = 2,
 ) -> tuple[dict[str, float], float, list[float]]:
+    n_episodes = sum(len(c[2]) for c in cases)
     rng = np.random.default_rng(seed)
     base = np.log(np.array([DEFAULT_COEFFICIENTS[k] for k in COEFFICIENT_NAMES]))
     lo, hi = base - math.log(BOUND), base + math.log(BOUND)
@@ -81,7 +107,7 @@ def search(
     sigma = 0.5
     start = time.monotonic()
     with multiprocessing.get_context("fork").Pool(
-        min(workers, 2), initializer=_init, initargs=(robot, terrain, pattern, v0s, duration)
+        min(workers, 2), initializer=_init, initargs=(robot, cases, duration)
     ) as pool:
         for gen in range(generations):
             if gen == 0:
@@ -98,7 +124,7 @@ def search(
                 sigma = max(sigma * 0.8, 0.05)
             history.append(best_s)
             print(f"gen {gen}: best {best_s:.3f} (this gen {max(scores):.3f}), sigma {sigma:.2f}", flush=True)
-            if best_s >= 3 * len(v0s) - 1e-6:
+            if best_s >= 3 * n_episodes - 1e-6:
                 print("every initial speed converged: stopping", flush=True)
                 break
             if time.monotonic() - start > budget_s:
@@ -113,6 +139,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--terrain", default="flat")
     p.add_argument("--pattern", default="x_sym")
     p.add_argument("--v0", type=float, nargs="+", default=[0.5, 0.8, 1.1, 1.35])
+    p.add_argument("--case", type=parse_case, action="append", default=None,
+                   help="PATTERN@TERRAIN@V0,V0,... (repeatable; replaces --pattern/--terrain/--v0)")
     p.add_argument("--duration", type=float, default=8.0, help="seconds per episode")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--generations", type=int, default=40)
@@ -122,13 +150,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, help="write the best coefficients here (YAML)")
     p.add_argument("--write-rule", action="store_true", help=f"overwrite the shipped rule file {RULE_FILE.name}")
     a = p.parse_args(argv)
-    best, best_score, history = search(a.robot, a.terrain, a.pattern, tuple(a.v0), a.duration, a.seed,
+    cases = tuple(a.case) if a.case else ((a.pattern, a.terrain, tuple(a.v0)),)
+    best, best_score, history = search(a.robot, cases, a.duration, a.seed,
                                        a.generations, a.population, a.budget_s, a.workers)
     doc = {
         "coefficients": best,
-        "search": {"score": best_score, "max_score": 3 * len(a.v0), "robot": a.robot, "terrain": a.terrain,
-                   "pattern": a.pattern, "v0_mps": a.v0, "duration_s": a.duration, "seed": a.seed,
-                   "generations_run": len(history)},
+        "search": {"score": best_score, "max_score": 3 * sum(len(c[2]) for c in cases), "robot": a.robot,
+                   "cases": [f"{p}@{t}@{','.join(str(v) for v in vs)}" for p, t, vs in cases],
+                   "duration_s": a.duration, "seed": a.seed, "generations_run": len(history)},
     }
     text = yaml.safe_dump(doc, sort_keys=False)
     print(text)

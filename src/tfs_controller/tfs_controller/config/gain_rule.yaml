@@ -1,28 +1,26 @@
 # Written by python -m tfs_controller.gain_search; dimensionless (see core/gains.py).
 coefficients:
-  c_pitch: 3.3559
-  d_pitch: 4.0
-  c_st_knee: 6.9891
-  d_st_knee: 0.5938
-  c_st_ankle: 1.8467
-  d_st_ankle: 0.6731
-  c_sw_hip: 1.0627
-  d_sw_hip: 0.276
-  c_sw_knee: 8.1714
-  d_sw_knee: 0.8397
-  c_sw_ankle: 4.3886
-  d_sw_ankle: 0.3936
+  c_pitch: 2.856
+  d_pitch: 1.316
+  c_st_knee: 1.7665
+  d_st_knee: 0.451
+  c_st_ankle: 7.7525
+  d_st_ankle: 0.8838
+  c_sw_hip: 9.2245
+  d_sw_hip: 0.1421
+  c_sw_knee: 9.2687
+  d_sw_knee: 1.7029
+  c_sw_ankle: 10.4266
+  d_sw_ankle: 0.0688
 search:
-  score: 11.999999999999142
-  max_score: 12
+  score: 26.261249999998064
+  max_score: 33
   robot: nusbip
-  terrain: flat
-  pattern: x_sym
-  v0_mps:
-  - 0.5
-  - 0.8
-  - 1.1
-  - 1.35
+  cases:
+  - x_sym@flat@0.5,0.8,1.1,1.35
+  - /tmp/gp/flat_new.yaml@flat@0.5,0.8,1.1
+  - /tmp/gp/up_new.yaml@slope:10@0.3,0.5
+  - /tmp/gp/down_new.yaml@slope:-10@0.6,0.9
   duration_s: 8.0
   seed: 0
-  generations_run: 28
+  generations_run: 20

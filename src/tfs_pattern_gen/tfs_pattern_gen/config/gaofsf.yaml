@@ -10,6 +10,12 @@ fitness:
     switch_window: 0.2     # chosen: samples near lift-off / touch-down left out of s2, s3
     n_samples: 80          # samples per step
     extend: 0.3            # window past the planned touch-down, fraction of Ts
+    # Feasibility terms (ours, core/fitness.py docstring): what a soft stance controller
+    # (eq 4.3) can walk. Without them the GA's patterns met every s_i and fell in 2 s.
+    s3_window: 0.05        # chosen: s3 (swing foot backward) checked from 5 % of Ts after lift-off
+    land_knee_max_rad: 0.25  # chosen: touch-down knee flexion beyond c_k (x_sym 0.18)
+    cg_rise_max_m: 0.025   # chosen: CG height range normal to the terrain over a step (x_sym 19 mm)
+    p_feasibility: [20, 20]  # weights of f_land (centi-rad) and f_rise (mm)
   op1:                     # table 4.2 (flat, symmetric x_sym)
     w: [10, 10, 10]
     p: [60, 20, 20, 20, 70]

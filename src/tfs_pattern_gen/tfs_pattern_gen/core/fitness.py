@@ -19,6 +19,31 @@ it is coded):
 * Units are chosen so the thesis weights (tables 4.2, 4.5, 4.6) balance the
   terms (section 3.2.2: "about equally important"): velocities (eq 3.16) in
   cm/s, s2 and s4 in mm, s3 in cm/s, s5 and the t_m terms of s1 in ms, the rest SI (FitnessConfig.*_unit).
+
+Feasibility terms (ours, ``FitnessResult.feasibility``, added to the penalty
+with weights ``p_feasibility``). The planned motion is kinematic: it does not
+ask whether a soft stance controller (eq 4.3) can realise it. The thesis
+states what makes a pattern walkable with low gains (4.2, 4.5): "the pattern
+does not involve any major system CG accelerations", uniform velocity,
+swing-foot velocity "constrained before landing". Patterns the GA found
+without these terms (e.g. the first flat_op1, slope_up10, slope_down10) met
+every s_i but fell within 2 s: they land on a knee bent 0.6-0.9 rad beyond
+its lock value c_k and straighten it in stance, lifting the CG 40-90 mm,
+which a stance leg whose knee and ankle only steer angles (eq 4.3) cannot
+do (the step's kinetic energy, m v^2 / 2 ~ 4 J at 0.45 m/s, is far less
+than the m g dz ~ 15-30 J the lift needs): the robot stops and walks
+backwards. So:
+
+* f_land: touch-down knee flexion beyond c_k outside
+  ``[land_knee_min_rad, land_knee_max_rad]`` (x_sym: 0.18 rad), in
+  centi-radians. The upper bound is the lift above; the lower one because the
+  stance knee's torque is what drives the stance hip angle (eq 4.3, line 2):
+  a leg that lands straight is at the knee's hard stop at once, the knee can
+  then only push into the stop, and the step coasts;
+* f_rise: range of the CG height normal to the terrain over the step above
+  ``cg_rise_max_m`` (x_sym: 11 mm), in mm;
+* s3 uses its own, smaller window ``s3_window`` (the swing foot must not
+  dart backward right after lift-off either: it is still at the ground).
 """
 
 from __future__ import annotations
@@ -32,7 +57,7 @@ import yaml
 from numpy.typing import ArrayLike, NDArray
 
 from tfs_pattern_gen.core.planned_motion import PlannedStep, RobotLike, plan_step
-from tfs_pattern_gen.core.tfs import SL_A, SL_B, SL_C
+from tfs_pattern_gen.core.tfs import I_T2, SL_A, SL_B, SL_C, leg_trajectory
 
 CONFIG_PATH = Path(__file__).resolve().parent.parent / "config" / "gaofsf.yaml"
 Array = NDArray[np.float64]
@@ -66,6 +91,14 @@ class FitnessConfig:
     s1_f2_unit: float = 1000.0  # the f2 (t_m) terms of eq 3.20 in ms
     s4_unit: float = 1000.0  # eq 3.24 in mm
     s5_unit: float = 1000.0  # eq 3.25 in ms
+    # Feasibility terms (module docstring): limits, units and weights.
+    land_knee_min_rad: float = 0.0
+    land_knee_max_rad: float = 0.25
+    cg_rise_max_m: float = 0.02
+    s3_window: float | None = None  # None: switch_window
+    land_knee_unit: float = 100.0  # centi-radians
+    cg_rise_unit: float = 1000.0  # mm
+    p_feasibility: tuple[float, ...] = (0.0, 0.0)
 
     def __post_init__(self) -> None:
         if self.objective not in ("op1", "op2"):
@@ -83,6 +116,7 @@ class FitnessResult:
     s: Array  # (P, 5)
     step_length_m: Array
     touchdown_error_s: Array
+    feasibility: Array | None = None  # (P, 2): f_land, f_rise (module docstring)
 
 
 def load_config(
@@ -99,7 +133,9 @@ def load_config(
     values = dict(data["fitness"]["common"])
     values.update(data["fitness"][name])
     values.update({k: v for k, v in overrides.items() if v is not None})
-    for key in ("w", "p"):
+    for key in ("w", "p", "p_feasibility"):
+        if key not in values:
+            continue
         values[key] = tuple(float(v) for v in values[key])
     return FitnessConfig(objective=objective, **values)
 
@@ -166,11 +202,16 @@ def penalties(plan: PlannedStep, f: Array, cfg: FitnessConfig) -> Array:
     else:  # eq 3.21: mean ZMP inside the stance foot-print
         s1 = np.maximum(np.abs(_mean_zmp(plan) - plan.foot_center_x) - 0.5 * plan.foot_length_x, 0)
     ts = plan.step_period_s
-    inner = plan.in_step & (plan.s > cfg.switch_window * ts) & (plan.s < (1 - cfg.switch_window) * ts)
+
+    def window(frac: float) -> NDArray[np.bool_]:
+        return plan.in_step & (plan.s > frac * ts) & (plan.s < (1 - frac) * ts)
+
+    inner = window(cfg.switch_window)
     # eq 3.22 (intent; see module docstring), summed over the samples as the thesis's loop does.
     s2 = cfg.s2_unit * np.where(inner[None, :], np.maximum(cfg.h_min_m - plan.swing_height, 0), 0).sum(axis=1)
     # eq 3.23: swing foot moving backward, away from lift-off / touch-down.
-    s3 = cfg.s3_unit * np.where(inner[None, :], np.maximum(-plan.swing_vel_t, 0), 0).max(axis=1)
+    inner3 = window(cfg.switch_window if cfg.s3_window is None else cfg.s3_window)
+    s3 = cfg.s3_unit * np.where(inner3[None, :], np.maximum(-plan.swing_vel_t, 0), 0).max(axis=1)
     # eq 3.24, dead band step_tol.
     length = np.where(np.isfinite(plan.step_length_m), plan.step_length_m, 0.0)
     s4 = cfg.s4_unit * np.maximum(np.abs(length - cfg.step_length_m) - cfg.step_tol_m, 0)
@@ -178,6 +219,21 @@ def penalties(plan: PlannedStep, f: Array, cfg: FitnessConfig) -> Array:
     td_err = np.where(np.isfinite(plan.touchdown_error_s), plan.touchdown_error_s, plan.s[-1] - ts)
     s5 = cfg.s5_unit * np.maximum(np.abs(td_err) - cfg.touchdown_tol_s, 0)
     return np.stack([s1, s2, s3, s4, s5], axis=1)
+
+
+def feasibility(plan: PlannedStep, x: Array, omega_h: float, slope_rad: float, cfg: FitnessConfig) -> Array:
+    """f_land, f_rise (module docstring), (P, 2)."""
+    # Swing (right) knee at its planned touch-down t2, beyond its lock value c_k.
+    right = leg_trajectory(x, omega_h, x[:, I_T2, None])
+    land = right.knee[:, 0]
+    f_land = cfg.land_knee_unit * (np.maximum(land - cfg.land_knee_max_rad, 0)
+                                   + np.maximum(cfg.land_knee_min_rad - land, 0))
+    # CG height normal to the terrain over the single-support step.
+    h = -np.sin(slope_rad) * plan.cg_pos[:, 0] + np.cos(slope_rad) * plan.cg_pos[:, 1]
+    step = plan.in_step[None, :]
+    rise = np.where(step, h, -np.inf).max(axis=1) - np.where(step, h, np.inf).min(axis=1)
+    f_rise = cfg.cg_rise_unit * np.maximum(rise - cfg.cg_rise_max_m, 0)
+    return np.stack([f_land, f_rise], axis=1)
 
 
 def evaluate(
@@ -189,11 +245,12 @@ def evaluate(
     f = objectives(plan, cfg)
     s = penalties(plan, f, cfg)
     obj = f @ np.asarray(cfg.w, dtype=float)  # eq 3.12
-    pen = s @ np.asarray(cfg.p, dtype=float)  # eq 3.26
+    feas = feasibility(plan, x, omega_h, slope_rad, cfg)
+    pen = s @ np.asarray(cfg.p, dtype=float) + feas @ np.asarray(cfg.p_feasibility, dtype=float)  # eq 3.26 + ours
     still = (np.abs(x[:, SL_A]).sum(1) == 0) | (np.abs(x[:, SL_B]).sum(1) == 0) | (np.abs(x[:, SL_C]).sum(1) == 0)
     fitness = np.where(still, 0.0, cfg.c_max - obj - pen)  # eq 3.27
     fitness = np.where(np.isfinite(fitness), fitness, 0.0)
-    return FitnessResult(fitness, obj, pen, f, s, plan.step_length_m, plan.touchdown_error_s)
+    return FitnessResult(fitness, obj, pen, f, s, plan.step_length_m, plan.touchdown_error_s, feas)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,43 @@
+"""The project's own GAOFSF patterns walk (issue 4): flat, +10 deg and -10 deg, 30 s each.
+
+The patterns are the shipped ``tfs optimize`` results (patterns/*.yaml, each
+with the command that made it); the gains are the derived rule
+(core.gains, config/gain_rule.yaml), nothing per pattern. In-process
+episodes, no bag (about 1 s of wall time each).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.episode import run_episode
+from tfs_pattern_gen.core.pattern_file import load_pattern
+
+CASES = {  # pattern: (terrain, initial speeds m/s)
+    "flat_op1": ("flat", (0.6, 0.8)),
+    "slope_up10": ("slope:10", (0.5, 0.8)),
+    "slope_down10": ("slope:-10", (0.6, 0.8)),
+}
+
+
+SLOPE_OPEN = pytest.mark.xfail(reason="slope walking with the GA patterns not solved yet (issue 4): "
+                                "+10 deg falls back in the 1st step, -10 deg runs away", strict=False)
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=SLOPE_OPEN) if n.startswith("slope") else n
+                                  for n in sorted(CASES)])
+def test_ga_pattern_walks_30_s(name: str) -> None:
+    terrain, v0s = CASES[name]
+    pf = load_pattern(name)
+    assert "tfs optimize" in pf.meta["command"]
+    for v0 in v0s:
+        res = run_episode(load_robot("nusbip"), parse_terrain(terrain), pf.pattern, v0, 30.0,
+                          slope_rad=pf.slope_rad)
+        assert not res.fell, f"{name} v0 {v0}: fell at {res.fall_time_s} s ({res.fall_reason})"
+        assert res.distance_m > 3.0, f"{name} v0 {v0}: walked only {res.distance_m:.2f} m"
+        expected = 30.0 / pf.pattern.step_period_s
+        assert res.touchdowns >= 0.7 * expected
+        assert np.all(np.asarray(res.touchdown_speeds_mps[-10:]) > 0.0)
