@@ -22,7 +22,8 @@ def node_process(executable: str, *params: str, log: Path) -> subprocess.Popen[b
     return subprocess.Popen(args, stdout=log.open("wb"), stderr=subprocess.STDOUT, env=env, cwd=REPO)
 
 
-def stop(proc: subprocess.Popen[bytes], timeout_s: float = 10.0) -> int:
+def stop(proc: subprocess.Popen[bytes], timeout_s: float = 15.0) -> int:
+    """SIGINT (a launcher stops its nodes and closes the bag), then SIGKILL after ``timeout_s``."""
     if proc.poll() is None:
         proc.send_signal(2)
         try:
@@ -31,6 +32,12 @@ def stop(proc: subprocess.Popen[bytes], timeout_s: float = 10.0) -> int:
             proc.kill()
             proc.wait()
     return proc.returncode
+
+
+def launch(*args: str, log: Path) -> subprocess.Popen[bytes]:
+    """``tfs launch ARGS`` in the background, output in ``log``."""
+    return subprocess.Popen([str(BIN / "tfs"), "launch", *args], stdout=log.open("wb"), stderr=subprocess.STDOUT,
+                            cwd=REPO, env=dict(os.environ))
 
 
 def wait_until(condition: Callable[[], bool], timeout_s: float, spin: Callable[[], None]) -> bool:

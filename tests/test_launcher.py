@@ -8,14 +8,11 @@ import subprocess
 import time
 from pathlib import Path
 
-from graph_harness import BIN, REPO
+from graph_harness import launch, stop
 
 
 def _launch(bag: Path, log: Path) -> subprocess.Popen[bytes]:
-    return subprocess.Popen(
-        [str(BIN / "tfs"), "launch", "stand", "--duration", "600", "--bag", str(bag)],
-        stdout=log.open("wb"), stderr=subprocess.STDOUT, cwd=REPO, env=dict(os.environ),
-    )
+    return launch("stand", "--duration", "600", "--bag", str(bag), log=log)
 
 
 def _wait_for(log: Path, text: str, timeout_s: float = 60.0) -> None:
@@ -29,7 +26,8 @@ def _wait_for(log: Path, text: str, timeout_s: float = 60.0) -> None:
 
 def _children(launcher_pid: int) -> dict[str, int]:
     """The launcher's node processes, by executable name."""
-    out = subprocess.run(["ps", "-o", "pid=,args=", "--ppid", str(launcher_pid)], capture_output=True, text=True)
+    out = subprocess.run(["ps", "-ww", "-o", "pid=,args=", "--ppid", str(launcher_pid)],  # -ww: no width cut
+                         capture_output=True, text=True)
     pids = {}
     for line in out.stdout.splitlines():
         pid, args = line.strip().split(maxsplit=1)
@@ -48,8 +46,7 @@ def test_sigint_stops_every_node_and_the_bag_is_closed(tmp_path: Path) -> None:
         proc.send_signal(signal.SIGINT)
         code = proc.wait(timeout=30)
     finally:
-        if proc.poll() is None:
-            proc.kill()
+        stop(proc)
     text = log.read_text()
     assert code == 130, text[-2000:]
     assert "died" not in text
@@ -67,8 +64,7 @@ def test_a_node_that_dies_fails_the_launch(tmp_path: Path) -> None:
         os.kill(pids["tfs_controller"], signal.SIGKILL)
         code = proc.wait(timeout=30)
     finally:
-        if proc.poll() is None:
-            proc.kill()
+        stop(proc)
     text = log.read_text()
     assert code == 1, text[-2000:]
     assert "tfs_controller died" in text

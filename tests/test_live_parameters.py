@@ -2,21 +2,18 @@
 
 from __future__ import annotations
 
-import os
-import subprocess
 import time
 from pathlib import Path
 
 import numpy as np
-from graph_harness import BIN, REPO, tfs
+from graph_harness import launch, stop, tfs
 
 from tfs_controller.gait_summary import load_gait_arrays, touchdowns
 
 
 def test_omega_h_set_while_walking_shortens_the_steps_and_bad_values_are_refused(tmp_path: Path) -> None:
     bag, log = tmp_path / "bag", tmp_path / "launch.log"
-    proc = subprocess.Popen([str(BIN / "tfs"), "launch", "walk", "--duration", "14", "--bag", str(bag)],
-                            stdout=log.open("wb"), stderr=subprocess.STDOUT, cwd=REPO, env=dict(os.environ))
+    proc = launch("walk", "--duration", "14", "--bag", str(bag), log=log)
     try:
         end = time.monotonic() + 60
         while "lockstep at" not in log.read_text(errors="replace"):
@@ -31,8 +28,7 @@ def test_omega_h_set_while_walking_shortens_the_steps_and_bad_values_are_refused
         assert tfs("param", "get", "/tfs_pattern_gen", "omega_h").stdout.strip() == "4.8"
         assert proc.wait(timeout=120) == 0, log.read_text()[-3000:]
     finally:
-        if proc.poll() is None:
-            proc.kill()
+        stop(proc)
     a = load_gait_arrays(bag)
     idx, _ = touchdowns(a.t_s, a.switches)
     periods = np.diff(a.t_s[idx])

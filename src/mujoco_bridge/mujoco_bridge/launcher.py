@@ -8,6 +8,7 @@ the others are then asked to stop with SIGINT, so the recorder closes its bag.
 
 from __future__ import annotations
 
+import ctypes
 import os
 import shutil
 import signal
@@ -25,6 +26,18 @@ from mujoco_bridge.core.launch_description import NodeLaunch
 from mujoco_bridge.rosenv import ensure_local_dds
 
 STOP_GRACE_S = 10.0
+
+
+def _die_with_parent() -> None:
+    """In the child, before exec: SIGTERM when the launcher dies, however it dies (Linux).
+
+    A launcher killed with SIGKILL cannot forward anything; without this its nodes
+    would live on, orphaned, and keep talking on the same ROS domain."""
+    try:
+        libc = ctypes.CDLL("libc.so.6", use_errno=True)
+        libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except OSError:
+        pass  # not Linux: the launcher's own signal forwarding still applies
 
 
 def find_executable(name: str) -> str:
@@ -81,6 +94,7 @@ class Launcher:
             proc = subprocess.Popen(
                 cmd, env=self.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                 start_new_session=True,  # our own signal forwarding, not the terminal's
+                preexec_fn=_die_with_parent,
             )
             node = RunningNode(spec, proc)
             threading.Thread(target=self._pump, args=(node,), daemon=True).start()
