@@ -49,5 +49,8 @@ def test_replay_round_trip(tmp_path: Path) -> None:
         assert counts.get(t["name"]) == t["count"], t["name"]
     a, b = analyze(original).summary, analyze(copy).summary
     a.pop("bag"), b.pop("bag")
+    # The replayed bag also holds the replaying node's own /rosout and /parameter_events.
+    counts_a, counts_b = a.pop("message_counts"), b.pop("message_counts")
+    assert all(counts_b[t] == n for t, n in counts_a.items())
     assert a == b
     assert a["touchdowns"] >= 2

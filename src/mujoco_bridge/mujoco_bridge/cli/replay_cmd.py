@@ -80,6 +80,12 @@ def replay(bag: Path | str, rate: float = 1.0, topics: list[str] | None = None, 
                 while time.monotonic() < end and any(
                         p.get_subscription_count() < wait_for_subscribers for p in by_topic.values()):
                     rclpy.spin_once(node, timeout_sec=0.05)
+                # A recorder goes on subscribing to other topics (ours: /rosout, /parameter_events)
+                # after these; creating subscriptions stalls it, and a stall while we stream loses
+                # best-effort messages. The bridge waits the same way (START_SETTLE_S).
+                settle = time.monotonic() + 1.0
+                while time.monotonic() < settle:
+                    rclpy.spin_once(node, timeout_sec=0.05)
             n = 0
             wall0 = time.monotonic()
             t_first: int | None = None
