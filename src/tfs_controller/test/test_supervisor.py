@@ -150,13 +150,26 @@ def test_method2_sequence(x_sym):
 def test_slope_adaptation_sets_offsets_on_a_sensed_slope(x_sym):
     model = SlopeModel("x_sym", SlopeRange(2, 15, (0, 0, -0.01, 0.0), (0, 0, 0.02, 0.0)), None)
     sup = Supervisor(x_sym, GEO, model)
-    # Right foot just landed about 10 degrees up from the left (straight legs).
+    # Right foot just landed about 10 degrees up from the left (straight legs): eq 5.18 at touch-down.
     q = (0.3, 0.0, 0.0, -0.65, 0.0, 0.0)
     alpha = sensed_slope(0.3, 0.0, -0.65, 0.0, 0.0, GEO)
-    d = sup.on_touchdown(_event("touchdown", RIGHT, q))
+    assert sup.on_touchdown(_event("touchdown", RIGHT, q)) == {}  # decided once the foot lies flat
+    # X = 0: the right sole lies on the slope (hip + knee + ankle = -alpha): both readings agree.
+    d = sup.on_midstance(_event("midstance", RIGHT, (0.0, 0.0, 0.0, 0.0, 0.0, -alpha), since=0.3))
     a = math.degrees(alpha)
     assert d["c_h_rad"] == pytest.approx(-0.01 * a) and d["c_k_rad"] == pytest.approx(0.02 * a)
     assert sup.slope_rad == pytest.approx(alpha)
+
+
+def test_slope_adaptation_ignores_a_heel_strike_reading_on_flat(x_sym):
+    model = SlopeModel("x_sym", SlopeRange(2, 15, (0, 0, -0.01, 0.0), (0, 0, 0.02, 0.0)), None)
+    sup = Supervisor(x_sym, GEO, model)
+    sup.on_touchdown(_event("touchdown", RIGHT, (0.3, 0.0, 0.0, -0.65, 0.0, 0.0)))  # eq 5.18: ~10 deg
+    assert sup.on_midstance(_event("midstance", RIGHT, since=0.3)) == {}  # but the sole lies flat
+    assert sup.slope_rad == 0.0
+    # A stumble (a 5 cm step) gives no slope reading at all.
+    sup.on_touchdown(_event("touchdown", LEFT, (-0.05, 0.0, 0.0, 0.05, 0.0, 0.0)))
+    assert sup.on_midstance(_event("midstance", LEFT, (0.0, 0.0, -0.17, 0.0, 0.0, 0.0), since=0.3)) == {}
 
 
 def test_detector_touchdown_and_midstance():

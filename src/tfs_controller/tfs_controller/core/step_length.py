@@ -180,12 +180,25 @@ class Method2Entry:
 
 
 def solve_method2(kin: StepKinematics, s0_m: float, r_i: float, t0_s: float,
-                  slope_rad: float = 0.0, r_grid: Array = R_GRID) -> Method2Entry | None:
-    """Eqs 5.13-5.15 and the selection rule of section 5.2.2 (None: no admissible solution)."""
+                  slope_rad: float = 0.0, r_grid: Array = R_GRID, dx_m: float = 0.0,
+                  dz_m: float = 0.0, lag_s: float = 0.0) -> Method2Entry | None:
+    """Eqs 5.13-5.15 and the selection rule of section 5.2.2 (None: no admissible solution).
+
+    ``dx_m``, ``dz_m``: the stance ankle's measured position relative to the hip minus the
+    planned one at ``t0`` (the posture sensed at X = 0), assumed to persist to the landing:
+    the table is then solved for the robot's actual stance posture, not the planned one.
+    ``lag_s``: the stance leg runs this much behind the pattern's clock (the swing leg follows
+    the clock): the stance ankle at time u is the planned one at u - lag.
+    """
     u0 = kin.u_of_step_time(t0_s)
     r = r_grid[:, None]
-    s = kin.step_length(r_i, r)  # (M, N)
-    gap = kin.landing_gap(r_i, r, slope_rad)
+    xi, zi = kin.ankle("I", r_i)
+    if lag_s:
+        ul = np.clip(kin.u - lag_s, 0.0, kin.ts)
+        xi, zi = np.interp(ul, kin.u, xi), np.interp(ul, kin.u, zi)
+    xii, zii = kin.ankle("II", r)
+    s = xii - xi - dx_m  # (M, N), eq 5.7
+    gap = (zii - zi) - s * math.tan(slope_rad) - dz_m  # eq 5.12
     best: tuple[float, float, float] | None = None  # (residual, r_ii, u)
     for j in np.flatnonzero(kin.u > u0 + 1e-9):
         r1 = _roots(s[:, j] - s0_m, r_grid)  # horizontal constraint (5.11)
@@ -199,7 +212,8 @@ def solve_method2(kin: StepKinematics, s0_m: float, r_i: float, t0_s: float,
         return None
     res, r_ii, u_land = best
     # No premature landing: the swing foot stays above its landing height between t0 and t_hat.
-    g = kin.landing_gap(r_i, r_ii, slope_rad)
+    xii1, zii1 = kin.ankle("II", r_ii)
+    g = (zii1 - zi) - (xii1 - xi - dx_m) * math.tan(slope_rad) - dz_m
     between = (kin.u > u0 + 1e-9) & (kin.u < u_land - 0.02 * kin.ts)
     if np.any(g[between] <= 0.0):
         return None
@@ -229,14 +243,37 @@ class Method2Table:
         self.r_step, self.t_step = r_step, t_step_s
         self._solve = lru_cache(maxsize=4096)(self._solve_uncached)
 
-    def _solve_uncached(self, s0: float, r_i: float, t0: float) -> Method2Entry | None:
-        return solve_method2(self.kin, s0, r_i, t0, self.slope_rad)
+    def _solve_uncached(self, s0: float, r_i: float, t0: float, dx: float = 0.0,
+                        dz: float = 0.0, lag: float = 0.0) -> Method2Entry | None:
+        return solve_method2(self.kin, s0, r_i, t0, self.slope_rad, dx_m=dx, dz_m=dz, lag_s=lag)
 
-    def lookup(self, s0_m: float, r_i: float, t0_s: float) -> Method2Entry | None:
-        """The record nearest the index (R_I' to r_step, t0 to t_step)."""
+    def lookup(self, s0_m: float, r_i: float, t0_s: float, dx_m: float = 0.0,
+               dz_m: float = 0.0, lag_s: float = 0.0) -> Method2Entry | None:
+        """The record nearest the index (R_I' to r_step, t0 to t_step, offsets to 1 mm, lag to 5 ms)."""
         key = (round(s0_m, 3), round(round(r_i / self.r_step) * self.r_step, 4),
-               round(round(t0_s / self.t_step) * self.t_step, 4))
+               round(round(t0_s / self.t_step) * self.t_step, 4), round(dx_m, 3), round(dz_m, 3),
+               round(round(lag_s / 0.005) * 0.005, 3))
         return self._solve(*key)
+
+    def stance_lag(self, r_i: float, u_s: float, hip: float, knee: float, pitch: float = 0.0) -> float:
+        """How far (s) the measured stance posture is behind the pattern's clock ``u_s``.
+
+        The planned time whose stance ankle x (relative to the hip) matches the measured one:
+        x runs monotonically backward over the stance.
+        """
+        xp, _ = self.kin.ankle("I", r_i)
+        xm, _ = ankle_from_hip(hip, knee, self.kin.geo, pitch)
+        order = np.argsort(-xp)  # xp decreases with u
+        u_star = float(np.interp(-float(xm), -xp[order], self.kin.u[order]))
+        return u_s - u_star
+
+    def stance_offset(self, r_i: float, u_s: float, hip: float, knee: float,
+                      pitch: float = 0.0) -> tuple[float, float]:
+        """Measured minus planned stance ankle (relative to the hip) at ``u_s`` since touch-down."""
+        xp, zp = self.kin.ankle("I", r_i)
+        j = int(np.clip(np.searchsorted(self.kin.u, u_s), 0, self.kin.u.size - 1))
+        xm, zm = ankle_from_hip(hip, knee, self.kin.geo, pitch)
+        return float(xm - xp[j]), float(zm - zp[j])
 
     def rows(self, s0_m: float, r_values: list[float], t0_s: float) -> list[Method2Entry | None]:
         """Part of the table, as table 5.5 (one S0 and t0, several R_I')."""

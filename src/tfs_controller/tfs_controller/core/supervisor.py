@@ -17,16 +17,24 @@ Modes:
   ``R_I = R_II = R`` at the next X = 0 (default) or touch-down, with the
   stance phase-shift function (5.2.1).
 - step length method 2 (5.2.2): ``step_length_m`` S0 for ``fixed_steps``
-  steps. Each constrained step: at its touch-down ``R_I = R_II = R_I'``
-  (method 1 with the phase shift), R_I' going linearly from the scale in
-  force to the equal-scale R of S0 over the steps (our reading of table 5.5's
-  1.25, 1.17, 1.08, 1.0, 0.9); at its X = 0, ``R_II = R_II'`` from the
-  look-up table (eqs 5.7-5.15). After the last step the scale is R_I = R_II;
+  steps, from the next touch-down. Each constrained step: at its touch-down
+  ``R_I = R_II = R_I'`` (method 1 with the phase shift); at its X = 0,
+  ``R_II = R_II'`` from the look-up table (eqs 5.7-5.15). S0 is first divided
+  by k = sensed / planned step length of the steady steps walked at the scale
+  nearest R(S0) (this robot steps ~5 % longer than the kinematic plan).
+  ``M2_RAMP`` 1: R_I' = R(S0 / k) from the first step (default); < 1: R_I'
+  goes gradually from the scale in force (table 5.5's 1.25 ... 0.9), which
+  falls here: R_II' far below R_I' at X = 0 throws the swing foot down. After the last step the scale is R_I = R_II;
   a scale requested meanwhile waits for the end ("walk until R_I = R_II").
-- slope adaptation (5.3): at each touch-down the slope is sensed (eq 5.18);
-  a change of more than ``SLOPE_CHANGE_DEG`` sets c_h, c_k from the cubic
-  regressions (eqs 5.16-5.17) and the swing sole's slope, with the phase
-  shift.
+- slope adaptation (5.3): at each touch-down the slope is sensed (eq 5.18,
+  steps under SLOPE_MIN_STEP_M ignored); at the next X = 0, when the stance
+  sole (foot flat) agrees within SLOPE_AGREE_DEG and the change exceeds
+  ``SLOPE_CHANGE_DEG``, c_h, c_k from the cubic regressions (eqs 5.16-5.17)
+  and the swing sole's slope, with the phase shift.
+- phase shift (5.2.1), ``PHASE_SHIFT_MODE`` "relative" (default): the
+  controller's time + s_t(new pattern) - s_t(old pattern) at the sensed P_t;
+  "absolute" (s_t as printed) jumps ~0.1 s back on every change because the
+  real stance posture trails the plan, and trips the robot.
 
 The phase shift is no pattern parameter: ``phase_shift_s`` holds it after a
 decision (time since the stance touch-down at which the controller should
@@ -56,9 +64,16 @@ from tfs_pattern_gen.core.tfs import I_CH, I_CK, TfsPattern
 
 PATTERN_PARAMS = ("omega_h_rad_s", "R_I", "R_II", "c_h_rad", "c_k_rad")
 _TO_PATTERN = {"omega_h_rad_s": "omega_h_rad_s", "R_I": "R_I", "R_II": "R_II", "c_h_rad": "c_h", "c_k_rad": "c_k"}
-SLOPE_CHANGE_DEG = 1.5  # re-adapt c_h, c_k when the sensed slope moves this much
+SLOPE_CHANGE_DEG = 2.5  # re-adapt c_h, c_k when the sensed slope moves this much (flat noise ~1 deg)
+SLOPE_MIN_STEP_M = 0.15  # eq 5.18 is trusted only on a real step (a stumble gives nonsense slopes)
+SLOPE_AGREE_DEG = 3.0  # a new slope needs two consecutive touch-downs agreeing this well
 HIP, KNEE = 0, 1
-M2_FEEDBACK_GAIN = 0.7  # method 2: table target += gain * (S0 - sensed step), per constrained step
+M2_MEASURED_POSTURE = "planned"  # method 2 at X = 0: "lag" (stance behind the clock), "offset" or "planned"
+M2_RAMP = 1.0  # method 2: R_I' goes this fraction of the way from the scale in force to R(S0) on the first step
+M2_CALIBRATE = True  # method 2: table target S0 / k, k = sensed / planned step length of the steady steps before
+PHASE_SHIFT_MODE = "relative"  # "absolute": s_t of 5.2.1 as printed; "relative": s_t(new) - s_t(old) added
+STEADY_STEPS = 3  # touch-downs after a pattern change before a step counts as steady (calibration)
+M2_FEEDBACK_GAIN = 0.0  # method 2: table target += gain * (S0 - sensed step), per constrained step
 
 
 def to_pattern_changes(params: dict[str, float]) -> dict[str, float]:
@@ -131,6 +146,8 @@ class SupervisorState:
     slope_rad: float = 0.0
     step_lengths_m: list[float] = field(default_factory=list)  # sensed at each touch-down
     slopes_rad: list[float] = field(default_factory=list)  # sensed at each touch-down (eq 5.18)
+    method2_log: list[tuple] = field(default_factory=list)  # at each constrained X = 0: t, t0, dx, dz, S0', entry
+    sole_slopes_rad: list[float] = field(default_factory=list)  # stance sole pitch at each X = 0
     decisions: list[tuple[float, str, dict[str, float]]] = field(default_factory=list)
     method2_steps: list[int] = field(default_factory=list)  # touch-downs (indices) ending a constrained step
 
@@ -161,6 +178,11 @@ class Supervisor:
         self._m2_left = 0  # constrained steps still to come
         self._m2_plan: list[float] = []  # R_I' of the constrained steps
         self._m2_target = 0.0  # S0 fed to the table, corrected by the measured steps
+        self._td_shift_s = 0.0  # phase shift applied at the last touch-down (controller time - since TD)
+        self._td_slope: float | None = None  # eq 5.18 at the last touch-down (None: no real step)
+        self._m2_started = False  # method 2: its first touch-down has come
+        self._since_change = 0  # touch-downs since the last pattern change
+        self._steady: list[tuple[float, float]] = []  # (R, sensed / planned step length) of steady steps
         self._kin_cache: dict[tuple[float, float, float], tuple[StepKinematics, Method2Table]] = {}
 
     # --- parameters ------------------------------------------------------------
@@ -178,6 +200,7 @@ class Supervisor:
     def observe(self, params: dict[str, float]) -> None:
         """Pattern parameter changes made by others (e.g. an omega_h change): keep the pattern in step."""
         self.pattern = apply_params(self.pattern, params)
+        self._since_change = 0
 
     # --- helpers ---------------------------------------------------------------
 
@@ -194,23 +217,57 @@ class Supervisor:
         self.phase_shift_s = None
         if not changes:
             return changes
+        hip, knee = ev.leg(ev.stance)
+        p_t = float(stance_phase_value(hip, knee, self.geo, ev.imu_pitch_rad))
+        kin_old, r_old = self._kin()[0], self.pattern.R_I
         self.pattern = apply_params(self.pattern, changes)
+        self._since_change = 0
         if shift and self.params["phase_shift"]:
             kin, _ = self._kin()
-            hip, knee = ev.leg(ev.stance)
-            p_t = float(stance_phase_value(hip, knee, self.geo, ev.imu_pitch_rad))
-            self.phase_shift_s = PhaseShift(kin, self.pattern.R_I)(p_t)
+            s_new = PhaseShift(kin, self.pattern.R_I)(p_t)
+            if PHASE_SHIFT_MODE == "relative":
+                # Only the phase difference the pattern change makes at this stance posture: the
+                # robot's tracking lag (its posture trails the plan by ~0.1 s) is no reason to jump.
+                u_now = ev.since_touchdown_s + (self._td_shift_s if ev.kind == "midstance" else 0.0)
+                s_new = float(np.clip(u_now + s_new - PhaseShift(kin_old, r_old)(p_t), 0.0, kin.ts))
+            self.phase_shift_s = s_new
         self.state.decisions.append((ev.time_s, ev.kind, dict(changes)))
         return changes
 
     def _start_method2(self, s0: float) -> None:
         kin, _ = self._kin()
-        r_eq = equal_scale_for_step_length(kin, s0, self.state.slope_rad) or self.pattern.R_I
+        k = self._step_ratio(kin, s0) if M2_CALIBRATE else 1.0
+        r_eq = equal_scale_for_step_length(kin, s0 / k, self.state.slope_rad) or self.pattern.R_I
         n = max(int(self.params["fixed_steps"]), 1)  # type: ignore[call-overload]
         r0 = self.pattern.R_I
-        self._m2_plan = [r0 + (r_eq - r0) * (k + 1) / n for k in range(n)]
+        first = M2_RAMP if n > 1 else 1.0
+        self._m2_plan = [r0 + (r_eq - r0) * (first + (1.0 - first) * k / max(n - 1, 1)) for k in range(n)]
         self._m2_left = n
-        self._m2_target = s0
+        self._m2_target = s0 / k
+
+    def _step_ratio(self, kin: StepKinematics, s0: float) -> float:
+        """k = sensed / planned step length of the steady steps walked at the scale nearest R(S0).
+
+        Steady: equal scales and no pattern change for STEADY_STEPS touch-downs. 1 when unknown.
+        """
+        r0 = equal_scale_for_step_length(kin, s0, self.state.slope_rad) or 1.0
+        if not self._steady:
+            return 1.0
+        near = min(abs(r - r0) for r, _ in self._steady)
+        ks = [k for r, k in self._steady[-12:] if abs(r - r0) <= near + 0.05]
+        return float(np.median(ks)) if ks else 1.0
+
+    def _record_steady(self) -> None:
+        self._since_change += 1
+        p = self.pattern
+        if self._since_change <= STEADY_STEPS or not np.isclose(p.R_I, p.R_II):
+            return
+        kin, _ = self._kin()
+        land = kin.natural_landing(p.R_I, p.R_II, self.state.slope_rad, after_u=0.3 * kin.ts)
+        if land is not None and land[1] > 0.05:
+            k = self.state.step_lengths_m[-1] / land[1]
+            if 0.75 < k < 1.25:
+                self._steady.append((p.R_I, k))
 
     # --- events ----------------------------------------------------------------
 
@@ -220,16 +277,11 @@ class Supervisor:
         xf, _ = ankle_from_hip(*front, self.geo, ev.imu_pitch_rad)
         xr, _ = ankle_from_hip(*rear, self.geo, ev.imu_pitch_rad)
         self.state.step_lengths_m.append(float(xf - xr))
+        self._record_steady()
         alpha = sensed_slope(*rear, *front, ev.imu_pitch_rad, self.geo)
         self.state.slopes_rad.append(alpha)
         changes: dict[str, float] = {}
-        if (self.params["slope_adaptation"] and self.slope_model is not None
-                and abs(math.degrees(alpha - self.state.slope_rad)) > SLOPE_CHANGE_DEG):
-            self.state.slope_rad = alpha
-            offsets = self.slope_model.offsets(alpha)
-            x = self.base.effective_chromosome()
-            c_h, c_k = offsets if offsets is not None else (float(x[I_CH]), float(x[I_CK]))
-            changes.update(c_h_rad=c_h, c_k_rad=c_k)
+        self._td_slope = alpha if self.state.step_lengths_m[-1] >= SLOPE_MIN_STEP_M else None
         if self._m2_left > 0:
             if self.state.method2_steps and self.state.method2_steps[-1] == len(self.state.step_lengths_m) - 1:
                 # a constrained step just ended: correct the target (feedback)
@@ -238,25 +290,62 @@ class Supervisor:
             r = self._m2_plan[len(self._m2_plan) - self._m2_left]
             changes.update(R_I=r, R_II=r)  # method 1 part of method 2, before X = 0
             self.state.method2_steps.append(len(self.state.step_lengths_m))
+            self._m2_started = True
         elif self._pending_scale is not None and self.params["step_scale_at"] == "touchdown":
             changes.update(R_I=self._pending_scale, R_II=self._pending_scale)
             self._pending_scale = None
-        return self._decide(ev, changes, shift=True)
+        out = self._decide(ev, changes, shift=True)
+        self._td_shift_s = self.phase_shift_s or 0.0
+        return out
+
+    def _slope_changes(self, ev: GaitEvent) -> dict[str, float]:
+        """At X = 0: c_h, c_k for a new slope, when eq 5.18 (touch-down) and the flat stance sole agree.
+
+        Eq 5.18 at the first contact reads the ankles with the foot still heel- or toe-down
+        (+-5 deg on flat after a scale change or a push); once the stance foot lies flat on the
+        surface its sole pitch (IMU pitch + hip + knee + ankle) is the slope under it.
+        """
+        q = ev.joint_position_rad
+        sole = -(ev.imu_pitch_rad + sum(q[3 * ev.stance: 3 * ev.stance + 3]))
+        self.state.sole_slopes_rad.append(sole)
+        td, self._td_slope = self._td_slope, None
+        if not self.params["slope_adaptation"] or self.slope_model is None or td is None:
+            return {}
+        if (abs(math.degrees(sole - self.state.slope_rad)) <= SLOPE_CHANGE_DEG
+                or abs(math.degrees(sole - td)) > SLOPE_AGREE_DEG):
+            return {}
+        self.state.slope_rad = alpha = 0.5 * (sole + td)
+        offsets = self.slope_model.offsets(alpha)
+        x = self.base.effective_chromosome()
+        c_h, c_k = offsets if offsets is not None else (float(x[I_CH]), float(x[I_CK]))
+        return {"c_h_rad": c_h, "c_k_rad": c_k}
 
     def on_midstance(self, ev: GaitEvent) -> dict[str, float]:
         """X = 0: method 1 (default instant) or method 2's swing scale from the look-up table."""
-        changes: dict[str, float] = {}
-        if self._m2_left > 0:
+        changes = self._slope_changes(ev)
+        if changes:  # a slope change: c_h, c_k with the phase shift; a pending R waits a step
+            return self._decide(ev, changes, shift=True)
+        if self._m2_left > 0 and self._m2_started:
             kin, table = self._kin()
-            t0 = float(kin.step_time(ev.since_touchdown_s))
-            entry = table.lookup(self._m2_target, self.pattern.R_I, t0)
+            u = min(ev.since_touchdown_s + self._td_shift_s, kin.ts)  # the controller's time in the stance
+            t0 = float(kin.step_time(u))
+            hip, knee = ev.leg(ev.stance)
+            dx = dz = lag = 0.0
+            if M2_MEASURED_POSTURE == "offset":
+                dx, dz = table.stance_offset(self.pattern.R_I, u, hip, knee, ev.imu_pitch_rad)
+            elif M2_MEASURED_POSTURE == "lag":
+                lag = table.stance_lag(self.pattern.R_I, u, hip, knee, ev.imu_pitch_rad)
+                dx = lag
+            entry = table.lookup(self._m2_target, self.pattern.R_I, t0, 0.0, 0.0, lag)
+            self.state.method2_log.append((ev.time_s, t0, dx, dz, self._m2_target, entry))
             self._m2_left -= 1
             r_ii = self.pattern.R_I if entry is None or self._m2_left == 0 else entry.r_ii
             changes.update(R_II=r_ii)
             if self._m2_left == 0:
                 self.params["step_length_m"] = 0.0
+                self._m2_started = False
             return self._decide(ev, changes, shift=False)
-        if self._pending_scale is not None and self.params["step_scale_at"] == "midstance":
+        if self._m2_left == 0 and self._pending_scale is not None and self.params["step_scale_at"] == "midstance":
             changes.update(R_I=self._pending_scale, R_II=self._pending_scale)
             self._pending_scale = None
         return self._decide(ev, changes, shift=True)
