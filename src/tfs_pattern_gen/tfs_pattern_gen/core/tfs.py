@@ -65,7 +65,6 @@ SL_C = slice(10, 15)
 I_CH, I_CK, I_T1, I_T2 = 15, 16, 17, 18
 LEFT, RIGHT = 0, 1  # support-leg codes
 
-_ORDERS = np.arange(1, N_TERMS + 1, dtype=float)
 
 
 class LegTrajectory(NamedTuple):
@@ -89,12 +88,26 @@ def _sine_series(
     coef: NDArray[np.float64], omega: NDArray[np.float64], s: NDArray[np.float64]
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """sum_i a_i sin(i w s) and its first two time derivatives (eq 3.9 without c_f)."""
-    # coef (..., 5); omega (...,) ; s (..., T) -> arg (..., T, 5)
-    w = omega[..., None, None] * _ORDERS
-    arg = w * s[..., None]
-    sin, cos = np.sin(arg), np.cos(arg)
-    c = coef[..., None, :]
-    return (c * sin).sum(-1), (c * w * cos).sum(-1), -(c * w * w * sin).sum(-1)
+    # coef (..., 5); omega (...,) ; s (..., T). One sin and one cos per sample: the higher
+    # harmonics by the recurrences sin(n x) = 2 cos x sin((n-1) x) - sin((n-2) x) (same for
+    # cos), which keeps the GA's population evaluation off five transcendental calls a sample.
+    w = omega[..., None]
+    x = w * s
+    s1, c1 = np.sin(x), np.cos(x)
+    two_c1 = 2.0 * c1
+    sin_prev, cos_prev = np.zeros_like(x), np.ones_like(x)
+    sin_n, cos_n = s1, c1
+    pos = np.zeros_like(x)
+    vel = np.zeros_like(x)
+    acc = np.zeros_like(x)
+    for n in range(1, coef.shape[-1] + 1):
+        a = coef[..., n - 1, None]
+        pos += a * sin_n
+        vel += (a * n) * cos_n
+        acc -= (a * n * n) * sin_n
+        sin_n, sin_prev = two_c1 * sin_n - sin_prev, sin_n
+        cos_n, cos_prev = two_c1 * cos_n - cos_prev, cos_n
+    return pos, vel * w, acc * (w * w)
 
 
 def leg_trajectory(
