@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from typing import Any
 
 from rclpy.executors import Executor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
@@ -28,7 +29,7 @@ class HotPathSpinner:
         self.hot = hot
         self.executor = executor
         self.period_s = housekeeping_period_s
-        self._wait_set = None
+        self._wait_set: Any = None  # rclpy's C-extension WaitSet (untyped)
         self._wait_set_size = -1
         self._last_housekeeping = 0.0
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, field
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,6 +22,7 @@ from mujoco_bridge.core.mjcf import standing_hip_height
 from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, RobotSpec
 
 Array = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
 
 MIN_SWING_S = 0.05  # a foot must be off this long before a new contact counts as a touch-down (chatter)
 FALL_HIP_FRACTION = 0.6  # fallen once the hip drops below this share of its standing height
@@ -39,8 +41,8 @@ class Run:
     pitch: Array
     vx: Array  # forward trunk velocity
     com: Array  # (N, 2)
-    contact: dict[str, Array]  # foot -> bool (any of its 4 switches)
-    contact_switches: Array  # (N, 8) bool, CONTACT_POINTS order
+    contact: dict[str, BoolArray]  # foot -> bool (any of its 4 switches)
+    contact_switches: BoolArray  # (N, 8) bool, CONTACT_POINTS order
     point_force: Array  # (N, 8) normal force per contact point
     force: dict[str, Array]  # foot -> (N, 3) world ground reaction force
     torque: dict[str, Array]  # foot -> (N, 3) about the ankle
@@ -96,7 +98,7 @@ def build_run(bs: BagSeries, robot: RobotSpec, reference_topic: str | None = Non
     switches = _on(t, fc, fc["position"]) > 0.5
     forces = _on(t, fc, fc["effort"])
     idx = {n: i for i, n in enumerate(fc.names)}
-    contact = {f: switches[:, [idx[p] for p in CONTACT_POINTS if p.startswith(f + "_")]].any(axis=1)
+    contact = {f: cast(BoolArray, switches[:, [idx[p] for p in CONTACT_POINTS if p.startswith(f + "_")]].any(axis=1))
                for f in FEET}
     point_force = np.stack([forces[:, idx[p]] for p in CONTACT_POINTS], axis=1)
     force, torque = {}, {}

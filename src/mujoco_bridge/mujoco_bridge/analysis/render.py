@@ -65,7 +65,7 @@ def frame_poses(bs: BagSeries, fps: float = FPS, start_s: float | None = None,
     odom = bs.require("/ground_truth/odom")
     t0 = float(js.t[0]) if start_s is None else start_s
     t1 = float(js.t[-1]) if duration_s is None else min(float(js.t[-1]), t0 + duration_s)
-    t = np.arange(t0, t1 + 1e-9, 1.0 / fps)
+    t = np.arange(t0, t1 + 1e-9, 1.0 / fps, dtype=np.float64)
     q = np.empty((t.size, 3 + len(JOINT_NAMES)))
     q[:, 0] = np.interp(t, odom.t, odom["position"][:, 0])
     q[:, 1] = np.interp(t, odom.t, odom["position"][:, 2])

@@ -15,12 +15,15 @@ import struct
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
 
 from mujoco_bridge.bag.reader import BagError, open_reader
+
+if TYPE_CHECKING:
+    from typing_extensions import Buffer
 
 # Field layouts (ROS 2 message definitions flattened). Tokens:
 #   ("time", name)   builtin_interfaces/Time (int32 sec, uint32 nanosec)
@@ -240,7 +243,7 @@ def _mcap_raw(mcap: Path, topics: set[str]) -> dict[str, tuple[NDArray[np.uint8]
         for cid, off in ci.message_index_offsets.items():
             if cid not in chan:
                 continue
-            (n_bytes,) = struct.unpack_from("<I", buf, off + 9 + 2)
+            (n_bytes,) = struct.unpack_from("<I", cast("Buffer", buf), off + 9 + 2)  # numpy stubs lack __buffer__
             entries = np.frombuffer(buf, dtype="<u8", count=n_bytes // 8, offset=off + 15).reshape(-1, 2)
             parts[chan[cid]].append((entries[:, 0].astype(np.int64), records + entries[:, 1].astype(np.int64)))
     out: dict[str, tuple[NDArray[np.uint8] | list[bytes], NDArray[np.int64]]] = {}
@@ -291,6 +294,7 @@ def load_bag(bag: Path | str, topics: Iterable[str] | Callable[[str, str], bool]
 
     ``topics``: names, a predicate on (topic, msgtype), or None for every topic with a known layout.
     """
+    wanted: Callable[[str, str], bool]
     if topics is None:
         def wanted(topic: str, msgtype: str) -> bool:
             return msgtype in LAYOUTS
@@ -308,7 +312,7 @@ def load_bag(bag: Path | str, topics: Iterable[str] | Callable[[str, str], bool]
         counts = {name: info.msgcount for name, info in reader.topics.items()}
         conns = [c for c in reader.connections if wanted(c.topic, c.msgtype)]
         start, end = reader.start_time, reader.end_time
-        path = Path(reader.paths[0])
+        path = Path(cast(Path, reader.paths[0]))  # open_reader passes a pathlib.Path
         mcaps = sorted(path.glob("*.mcap"))
         fast: dict[str, tuple[Any, NDArray[np.int64]]] | None = None
         if len(mcaps) == 1:

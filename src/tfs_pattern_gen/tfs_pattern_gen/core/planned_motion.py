@@ -26,35 +26,50 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tfs_pattern_gen.core.tfs import I_T2, leg_trajectory
+from tfs_pattern_gen.core.tfs import I_T2, LegTrajectory, leg_trajectory
 
 G = 9.81
 
 
 class _Link(Protocol):
-    mass_kg: float
-    length_m: float
-    inertia_kg_m2: float
-    com_offset_m: float
+    @property
+    def mass_kg(self) -> float: ...
+    @property
+    def length_m(self) -> float: ...
+    @property
+    def inertia_kg_m2(self) -> float: ...
+    @property
+    def com_offset_m(self) -> float: ...
 
 
 class _Foot(Protocol):
-    mass_kg: float
-    inertia_kg_m2: float
-    toe_length_m: float
-    heel_length_m: float
-    height_m: float
-    com_offset_x_m: float
-    com_height_m: float
+    @property
+    def mass_kg(self) -> float: ...
+    @property
+    def inertia_kg_m2(self) -> float: ...
+    @property
+    def toe_length_m(self) -> float: ...
+    @property
+    def heel_length_m(self) -> float: ...
+    @property
+    def height_m(self) -> float: ...
+    @property
+    def com_offset_x_m(self) -> float: ...
+    @property
+    def com_height_m(self) -> float: ...
 
 
 class RobotLike(Protocol):
-    """The fields of ``mujoco_bridge.core.robot.RobotSpec`` used here."""
+    """The fields of ``mujoco_bridge.core.robot.RobotSpec`` used here (read-only, so frozen dataclasses match)."""
 
-    trunk: _Link
-    thigh: _Link
-    shank: _Link
-    foot: _Foot
+    @property
+    def trunk(self) -> _Link: ...
+    @property
+    def thigh(self) -> _Link: ...
+    @property
+    def shank(self) -> _Link: ...
+    @property
+    def foot(self) -> _Foot: ...
 
 
 Array = NDArray[np.float64]
@@ -151,7 +166,7 @@ def plan_step(
     right = leg_trajectory(x, omega_h, t)  # swing leg
     left = leg_trajectory(x, omega_h, t + ts)  # stance leg
 
-    def angles(leg, r):
+    def angles(leg: LegTrajectory, r: float) -> tuple[Array, Array]:
         h = np.stack([leg.hip_offset + r * leg.hip, r * leg.hip_d, r * leg.hip_dd])
         k = np.stack([leg.knee_offset + r * leg.knee, r * leg.knee_d, r * leg.knee_dd])
         return h, h + k  # thigh and shank world pitch (trunk upright), with derivatives
@@ -162,17 +177,17 @@ def plan_step(
     c1, c2 = robot.thigh.com_offset_m, robot.shank.com_offset_m
 
     # Stance chain from the ankle up: ankle = hip + thigh + shank vectors.
-    st_thigh = _segment(*th_s, l1)
-    st_shank = _segment(*sh_s, l2)
+    st_thigh = _segment(th_s[0], th_s[1], th_s[2], l1)
+    st_shank = _segment(sh_s[0], sh_s[1], sh_s[2], l2)
     hip = -(st_thigh + st_shank)
     trunk = hip.copy()
     trunk[0, 1] += robot.trunk.com_offset_m
-    p_st_thigh = hip + _segment(*th_s, c1)
-    p_st_shank = hip + st_thigh + _segment(*sh_s, c2)
-    p_sw_thigh = hip + _segment(*th_w, c1)
-    sw_knee = hip + _segment(*th_w, l1)
-    p_sw_shank = sw_knee + _segment(*sh_w, c2)
-    sw_ankle = sw_knee + _segment(*sh_w, l2)
+    p_st_thigh = hip + _segment(th_s[0], th_s[1], th_s[2], c1)
+    p_st_shank = hip + st_thigh + _segment(sh_s[0], sh_s[1], sh_s[2], c2)
+    p_sw_thigh = hip + _segment(th_w[0], th_w[1], th_w[2], c1)
+    sw_knee = hip + _segment(th_w[0], th_w[1], th_w[2], l1)
+    p_sw_shank = sw_knee + _segment(sh_w[0], sh_w[1], sh_w[2], c2)
+    sw_ankle = sw_knee + _segment(sh_w[0], sh_w[1], sh_w[2], l2)
 
     # Both soles parallel to the terrain: tangent u, normal n.
     u = np.array([np.cos(slope_rad), np.sin(slope_rad)])
@@ -260,7 +275,8 @@ def planned_mujoco_state(
     q, qd, qdd = jt.q, jt.qd, jt.qdd  # (6, N)
     th = np.stack([q[0], qd[0], qdd[0]])
     sh = np.stack([q[0] + q[1], qd[0] + qd[1], qdd[0] + qdd[1]])
-    hip = -(_segment(*th, robot.thigh.length_m) + _segment(*sh, robot.shank.length_m))  # (3, 2, N)
+    hip = -(_segment(th[0], th[1], th[2], robot.thigh.length_m)
+            + _segment(sh[0], sh[1], sh[2], robot.shank.length_m))  # (3, 2, N)
     ankle = robot.foot.height_m * np.array([-np.sin(slope_rad), np.cos(slope_rad)])
     hip[0] += ankle[:, None]
     n = s.size

@@ -123,32 +123,33 @@ def leg_trajectory(
     omega_h = np.broadcast_to(np.asarray(omega_h, dtype=float), x.shape[:-1])
     ts = np.pi / omega_h
     period = 2.0 * ts
-    tau = np.mod(np.asarray(tau, dtype=float), period[..., None])
+    tau_c: NDArray[np.float64] = np.mod(np.asarray(tau, dtype=float), period[..., None])
     ch = x[..., I_CH] if c_h is None else np.broadcast_to(np.asarray(c_h, float), x.shape[:-1])
     ck = x[..., I_CK] if c_k is None else np.broadcast_to(np.asarray(c_k, float), x.shape[:-1])
     t1, t2 = x[..., I_T1], x[..., I_T2]
     t5 = t2 + ts
 
     # eq 3.5 / 3.10: h- (B) on [t0, t3), h+ (A) on [t3, t6), both start at c_h.
-    first = tau < ts[..., None]
-    s_hip = np.where(first, tau, tau - ts[..., None])
+    first = tau_c < ts[..., None]
+    s_hip = np.where(first, tau_c, tau_c - ts[..., None])
     a = _sine_series(x[..., SL_A], omega_h, s_hip)
     b = _sine_series(x[..., SL_B], omega_h, s_hip)
-    hip = [np.where(first, bi, ai) for ai, bi in zip(a, b, strict=True)]
+    hip_pos, hip_d, hip_dd = [np.where(first, bi, ai) for ai, bi in zip(a, b, strict=True)]
 
     # eq 3.6 / 3.11: knee hump k1 from swing start t5 (mod T) lasting
     # (t6 - t2) + (t1 - t0); locked at c_k for the t2 - t1 left.
     hump_len = period - (t2 - t1)
     omega_k = np.pi / hump_len
-    s_knee = np.mod(tau - t5[..., None], period[..., None])
+    s_knee = np.mod(tau_c - t5[..., None], period[..., None])
     in_hump = s_knee < hump_len[..., None]
     k = _sine_series(x[..., SL_C], omega_k, s_knee)
-    knee = [np.where(in_hump, ki, 0.0) for ki in k]
+    knee_pos, knee_d, knee_dd = [np.where(in_hump, ki, 0.0) for ki in k]
 
-    stance = (tau >= t2[..., None]) & (tau < t5[..., None])
-    shape = tau.shape
+    stance = (tau_c >= t2[..., None]) & (tau_c < t5[..., None])
+    shape = tau_c.shape
     return LegTrajectory(
-        np.broadcast_to(ch[..., None], shape), *hip, np.broadcast_to(ck[..., None], shape), *knee, stance
+        np.broadcast_to(ch[..., None], shape), hip_pos, hip_d, hip_dd,
+        np.broadcast_to(ck[..., None], shape), knee_pos, knee_d, knee_dd, stance,
     )
 
 
