@@ -48,14 +48,8 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-JOINT_NAMES: tuple[str, ...] = (
-    "left_hip",
-    "left_knee",
-    "left_ankle",
-    "right_hip",
-    "right_knee",
-    "right_ankle",
-)
+from mujoco_bridge.core.robot import JOINT_NAMES as JOINT_NAMES  # the robot's joint order, re-exported
+
 N_TERMS = 5
 N_GENES = 3 * N_TERMS + 4
 # Chromosome slices: x = [A1..A5, B1..B5, C1..C5, c_h, c_k, t1, t2]
