@@ -158,3 +158,14 @@ def test_operators_get_distinct_members_and_counts_scale() -> None:
     slots = _Slots(10, np.random.default_rng(0))
     taken = np.concatenate([slots.take(2) for _ in range(5)])
     assert sorted(taken.tolist()) == list(range(10))
+
+
+def test_best_so_far_prefers_a_pattern_that_keeps_every_constraint() -> None:
+    from tfs_pattern_gen.core.ga import _best_index, _better
+
+    assert _better(1200.0, 0.0, 1300.0, 0.01)  # feasible beats a fitter pattern that breaks a constraint
+    assert not _better(1300.0, 0.01, 1200.0, 0.0)
+    assert _better(1300.0, 0.0, 1200.0, 0.0) and _better(1300.0, 2.0, 1200.0, 1.0)
+    fit, pen = np.array([1300.0, 1200.0, 1250.0]), np.array([0.5, 0.0, 0.0])
+    assert _best_index(fit, pen) == 2
+    assert _best_index(fit, np.ones(3)) == 0

@@ -221,6 +221,22 @@ FitnessFn = Callable[[Array], tuple[Array, Array]]
 ProgressFn = Callable[[int, float, float, float], None]
 
 
+def _better(f1: float, p1: float, f2: float, p2: float) -> bool:
+    """Is (f1, p1) a better best-so-far than (f2, p2)? A constraint-free pattern beats any that
+    breaks a constraint (penalty > 0), however small: eq 3.27 subtracts the penalty from the
+    fitness, and a 0.01 penalty would otherwise buy a constraint violation for 0.01 of fitness."""
+    if (p1 == 0.0) != (p2 == 0.0):
+        return p1 == 0.0
+    return f1 > f2
+
+
+def _best_index(fit: Array, pen: Array) -> int:
+    feasible = pen == 0.0
+    if feasible.any():
+        return int(np.flatnonzero(feasible)[np.argmax(fit[feasible])])
+    return int(np.argmax(fit))
+
+
 def run_ga(
     fitness_fn: FitnessFn,
     lower: Array,
@@ -240,7 +256,7 @@ def run_ga(
         pop[: init.shape[0]] = np.clip(init, a, b)
     fit, pen = fitness_fn(pop)
     evals = n
-    ib = int(np.argmax(fit))
+    ib = _best_index(fit, pen)
     best_x, best_f, best_p = pop[ib].copy(), float(fit[ib]), float(pen[ib])
     hist_b, hist_m, hist_p = [best_f], [float(fit.mean())], [best_p]
     if progress:
@@ -279,8 +295,8 @@ def run_ga(
         if cfg.elitism:
             worst = np.argsort(fit)[: cfg.elitism]
             pop[worst[0]], fit[worst[0]], pen[worst[0]] = best_x, best_f, best_p
-        ib = int(np.argmax(fit))
-        if fit[ib] > best_f:
+        ib = _best_index(fit, pen)
+        if _better(float(fit[ib]), float(pen[ib]), best_f, best_p):
             best_x, best_f, best_p = pop[ib].copy(), float(fit[ib]), float(pen[ib])
         hist_b.append(best_f)
         hist_m.append(float(fit.mean()))
