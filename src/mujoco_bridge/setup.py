@@ -21,6 +21,7 @@ setup(
         "console_scripts": [
             "mujoco_bridge = mujoco_bridge.bridge_node:main",
             "recorder = mujoco_bridge.recorder_node:main",
+            "scenario_player = mujoco_bridge.scenario_player_node:main",
             "tfs = mujoco_bridge.cli.main:main"
         ],
     },

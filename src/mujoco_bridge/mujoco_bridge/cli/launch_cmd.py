@@ -7,7 +7,7 @@ import dataclasses
 from datetime import UTC, datetime
 from pathlib import Path
 
-from mujoco_bridge.core.launch_description import load_launch
+from mujoco_bridge.core.launch_description import NodeLaunch, load_launch
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import Scenario, load_scenario
@@ -68,6 +68,11 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
         nodes = [n for n in nodes if n.executable != "recorder"]
     if not supervisor or not getattr(sc, "supervisor", True):
         nodes = [n for n in nodes if n.executable != "tfs_supervisor"]
+    if sc.parameter_changes:  # played on sim time by a node of their own, through the parameter services
+        from mujoco_bridge.scenario_player_node import changes_yaml
+
+        nodes.insert(-1, NodeLaunch("mujoco_bridge", "scenario_player", "scenario_player",
+                                    params={"changes_yaml": changes_yaml(sc.parameter_changes)}))
     print(f"[launch] {sc.name}: {len(nodes)} nodes, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
     result = Launcher(nodes).run(timeout_s=timeout_s)
     return result, bag_dir

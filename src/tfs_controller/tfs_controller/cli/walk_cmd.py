@@ -53,7 +53,7 @@ def default_bag_dir(kind: str = "walk") -> Path:
 
 def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
                push_specs: list[str], bag: Path, timeout_s: float | None = None,
-               supervisor: bool = True) -> str | None:
+               supervisor: bool = True, changes: tuple[ParameterChange, ...] = ()) -> str | None:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
     Returns None, or why the graph failed. A fall does not stop a graph run: the
@@ -64,7 +64,8 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
 
     sc = Scenario(name="walk", source=Path("tfs walk"), launch_file=workspace_dir() / "launch" / "walk.launch.yaml",
                   robot=robot_name, terrain=terrain_spec, duration_s=duration,
-                  pushes=tuple(parse_push(s) for s in push_specs), pattern=pattern_name, v0_mps=v0)
+                  pushes=tuple(parse_push(s) for s in push_specs), pattern=pattern_name, v0_mps=v0,
+                  parameter_changes=changes)
     result, _ = launch_scenario(sc, bag, timeout_s, supervisor=supervisor)
     return None if result.exit_code == 0 else f"graph exit code {result.exit_code}"
 
@@ -96,12 +97,10 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     pf = load_pattern(pattern_name)
     pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
     extra: dict[str, Any] = {}
-    if mode == "graph" and changes:
-        raise RuntimeError("graph mode does not play a scenario's time-tagged parameter changes yet "
-                           "(set them live with tfs param set): use --mode inproc")
     if mode == "graph":
-        failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration, push_specs, bag,
-                             supervisor=supervisor)
+        failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
+                             [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
+                             supervisor=supervisor, changes=tuple(changes))
         if failure is not None:
             raise RuntimeError(failure)
         fall_reason = None
