@@ -23,11 +23,11 @@ CASES = {  # pattern: (terrain, initial speeds m/s)
 }
 
 
-SLOPE_OPEN = pytest.mark.xfail(reason="slope walking with the GA patterns not solved yet (issue 4): "
-                                "+10 deg falls back in the 1st step, -10 deg runs away", strict=False)
+SLOPE_OPEN = pytest.mark.xfail(reason="up-slope walking with the GA pattern not solved yet (issue 4): "
+                                "+10 deg falls back in the 1st step", strict=False)
 
 
-@pytest.mark.parametrize("name", [pytest.param(n, marks=SLOPE_OPEN) if n.startswith("slope") else n
+@pytest.mark.parametrize("name", [pytest.param(n, marks=SLOPE_OPEN) if n == "slope_up10" else n
                                   for n in sorted(CASES)])
 def test_ga_pattern_walks_30_s(name: str) -> None:
     terrain, v0s = CASES[name]

@@ -153,3 +153,45 @@ def test_gain_rule_scales_with_the_robot_and_robot_file_gains_override() -> None
     assert mixed.swing_knee_kp_nm_rad == g.swing_knee_kp_nm_rad
     with pytest.raises(ValueError):
         WalkingGains.from_mapping({"nope": 1.0}, g)
+
+
+def test_stance_ankle_torque_stays_in_the_foot_budget() -> None:
+    """The stance ankle's toe-down torque stays within what the toe transmits (episode.ankle_budget)."""
+    import math
+
+    from mujoco_bridge.core.robot import load_robot
+    from tfs_controller.episode import ankle_budget, make_controller
+    from tfs_pattern_gen.core.pattern_file import load_pattern
+
+    robot = load_robot("nusbip")
+    lo, hi = ankle_budget(robot, math.radians(-10))
+    w = robot.total_mass_kg() * 9.81 * math.cos(math.radians(10))
+    assert lo == -math.inf and 0 < hi < w * robot.foot.toe_length_m
+    ctrl = make_controller(robot, load_pattern("x_sym").pattern)
+    q = np.zeros(6)
+    for knee_err in (-1.0, 1.0):  # large stance-knee errors, both signs
+        q_ref = np.zeros(6)
+        q_ref[4] = knee_err  # right (stance) knee
+        tau = ctrl.reaction_torques(q, np.zeros(6), 0.0, 0.0, q_ref, np.zeros(6), 1)
+        blo, bhi = ctrl.ankle_budget_nm
+        assert blo - 1e-9 <= tau[5] <= bhi + 1e-9
+
+
+def test_toe_only_contact_is_no_touchdown_when_refused() -> None:
+    """Support request (b): a toe stub early in the swing does not switch the stance."""
+    tr = SupportTracker(RIGHT)
+    open_ = np.zeros(8)
+    for _ in range(300):
+        assert not tr.update(open_, 0.001, toe_only_ok=False)
+    toe = open_.copy()
+    toe[[2, 3]] = 1.0  # left toe switches only
+    assert not any(tr.update(toe, 0.001, toe_only_ok=False) for _ in range(20))
+    assert tr.stance == RIGHT
+    heel = toe.copy()
+    heel[[0, 1]] = 1.0
+    assert any(tr.update(heel, 0.001, toe_only_ok=False) for _ in range(5))
+    assert tr.stance == LEFT
+    tr2 = SupportTracker(RIGHT)
+    for _ in range(300):
+        tr2.update(open_, 0.001)
+    assert any(tr2.update(toe, 0.001, toe_only_ok=True) for _ in range(5))

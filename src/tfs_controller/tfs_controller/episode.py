@@ -129,6 +129,31 @@ def initial_state(
     return qpos, qvel
 
 
+ANKLE_BUDGET_FRACTION = 1.0  # of the static toe moment, on level ground
+ANKLE_BUDGET_SLOPE_PER_RAD = 2.3  # fraction lost per radian of slope (-10 deg: 0.6; 0.7 still runs away)
+ANKLE_BUDGET_MIN_FRACTION = 0.5
+
+
+def ankle_budget(robot: RobotSpec, slope_rad: float = 0.0,
+                 fraction: float | None = None) -> tuple[float, float] | None:
+    """Stance-ankle torque range ``(lo, hi)``: toe side at most ``fraction m g cos(slope) l_toe``.
+
+    A larger toe-down torque than the whole weight on the toe can react only lifts the heel:
+    the foot rocks onto its toe and the stance leg loses its pivot (on the -10 deg slope the
+    robot then tips forward and runs away). On a slope the margin is larger (``fraction``
+    falls with |slope|: the sole must also brake the weight's component along the slope,
+    and the toe-side reserve is what keeps the foot flat). The heel side is left unbounded
+    (-inf): bounding it too (``-m g cos(slope) l_heel``) shrank the flat x_sym basin to 0.6-1.0 m/s.
+    """
+    if fraction is None:
+        fraction = max(ANKLE_BUDGET_FRACTION - ANKLE_BUDGET_SLOPE_PER_RAD * abs(slope_rad),
+                       ANKLE_BUDGET_MIN_FRACTION)
+    if fraction <= 0:
+        return None
+    w = robot.total_mass_kg() * 9.81 * math.cos(slope_rad) * fraction
+    return -math.inf, w * robot.foot.toe_length_m
+
+
 def make_controller(
     robot: RobotSpec,
     pattern: TfsPattern,
@@ -145,6 +170,7 @@ def make_controller(
         slope_rad=slope_rad,
         torque_limits_nm=robot.torque_limits(),
         standing=standing,
+        ankle_budget_nm=ankle_budget(robot, slope_rad),
     )
 
 

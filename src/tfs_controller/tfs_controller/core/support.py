@@ -6,7 +6,10 @@ seen airborne (every switch open) for ``airborne_ticks`` ticks, then touch
 must have passed since the last switch. The airborne requirement matters:
 right after the other foot lands, the new swing foot is still on the ground
 (double support), and its closed switches are no touch-down. ``min_swing_s``
-rejects a scuff just after lift-off.
+rejects a scuff just after lift-off. A caller may also refuse a toe-only
+contact (``toe_only_ok=False``, e.g. early and mid swing): on rising ground the
+swing toe stubs the slope long before the foot is under the body, and taking
+that stub for a touch-down hands the stance to a foot far behind its landing.
 """
 
 from __future__ import annotations
@@ -22,6 +25,9 @@ LEFT, RIGHT = 0, 1  # same codes as tfs_pattern_gen.core.tfs
 # Contact switch indices of each foot in CONTACT_POINTS order.
 FOOT_SWITCHES: tuple[tuple[int, ...], tuple[int, ...]] = tuple(  # type: ignore[assignment]
     tuple(i for i, p in enumerate(CONTACT_POINTS) if p.startswith(f + "_")) for f in FEET
+)
+HEEL_SWITCHES: tuple[tuple[int, ...], tuple[int, ...]] = tuple(  # type: ignore[assignment]
+    tuple(i for i, p in enumerate(CONTACT_POINTS) if p.startswith(f + "_heel")) for f in FEET
 )
 
 
@@ -51,11 +57,17 @@ class SupportTracker:
     def reset(self, stance: int) -> None:
         self.__init__(stance, self.config)  # type: ignore[misc]
 
-    def update(self, switches: ArrayLike, dt: float) -> bool:
-        """Feed one tick of the 8 contact switches (CONTACT_POINTS order, truthy = closed)."""
+    def update(self, switches: ArrayLike, dt: float, toe_only_ok: bool = True) -> bool:
+        """Feed one tick of the 8 contact switches (CONTACT_POINTS order, truthy = closed).
+
+        ``toe_only_ok`` False: a swing-foot contact on the toe switches alone is no touch-down
+        (it neither counts toward ``touch_ticks`` nor ends the airborne run).
+        """
         s = np.asarray(switches, dtype=float)
         self._since_switch_s += dt
         touching = bool(np.any(s[list(FOOT_SWITCHES[self.swing])] > 0.5))
+        if touching and not toe_only_ok and not np.any(s[list(HEEL_SWITCHES[self.swing])] > 0.5):
+            touching = False
         if touching:
             self._closed_run += 1
             self._open_run = 0

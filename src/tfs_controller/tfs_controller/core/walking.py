@@ -54,6 +54,9 @@ from tfs_pattern_gen.core.tfs import I_T2, TfsPattern
 
 HIP, KNEE, ANKLE = 0, 1, 2
 PHASE_SAMPLES = 4096  # pattern table resolution: 0.35 ms of a 1.44 s cycle
+# A toe-only swing-foot contact is a touch-down only from this fraction of the planned swing
+# (supervisor request b: uphill the toe stubs the slope early; undulating 1-3 walk 2-9 s longer).
+TOE_ONLY_FROM = 0.8
 
 
 def leg_slice(leg: int) -> slice:
@@ -110,8 +113,12 @@ class WalkingController:
         support: SupportConfig | None = None,
         standing: StandingController | None = None,
         mode: Literal["walk", "stand"] = "walk",
+        ankle_budget_nm: tuple[float, float] | None = None,
     ) -> None:
         self.pitch_setpoint_rad = pitch_setpoint_rad
+        # Stance-ankle torque budget (lo <= 0 <= hi, toe-down positive): what the sole can
+        # transmit without rocking onto its heel / toe (ZMP inside the foot). None: no budget.
+        self.ankle_budget_nm = ankle_budget_nm
         self.limits = None if torque_limits_nm is None else np.asarray(torque_limits_nm, dtype=np.float64)
         self.support = SupportTracker(stance, support)
         self.standing = standing or StandingController(StandingGains.for_robot(36.0, 0.6))
@@ -157,6 +164,12 @@ class WalkingController:
 
     # --- phase ------------------------------------------------------------------
 
+    def swing_progress(self) -> float:
+        """Fraction of the swing leg's planned swing done: 0 at lift-off, 1 at its planned touch-down."""
+        start = self._td_phase[self.stance]
+        span = (self._td_phase[self.support.swing] - start) % 1.0 or 1.0
+        return min(((self.phase - start) % 1.0) / span, 1.0)
+
     def _advance_phase(self, touched_down: bool, dt: float) -> None:
         if touched_down:
             # Re-synchronise: the new stance leg is at its planned touch-down.
@@ -193,7 +206,7 @@ class WalkingController:
         if self.mode == "stand":
             return self.standing.torques(q, qd, pitch, pitch_rate)
 
-        touched = self.support.update(contact_switches, dt)
+        touched = self.support.update(contact_switches, dt, self.swing_progress() >= TOE_ONLY_FROM)
         self._advance_phase(touched, dt)
         q_ref, qd_ref = self.table.sample(self.phase)
         self.q_ref, self.qd_ref = q_ref, qd_ref
@@ -235,4 +248,9 @@ class WalkingController:
             g.stance_ankle_kp_nm_rad * (qrs[KNEE] - qs[KNEE])
             + g.stance_ankle_kd_nm_s_rad * (qdrs[KNEE] - qds[KNEE])
         )
+        if self.ankle_budget_nm is not None:
+            # A larger torque only rocks the foot about its heel or toe (the foot then rolls
+            # and the stance leg loses its pivot): keep the ZMP inside the sole.
+            lo, hi = self.ankle_budget_nm
+            tau[st.start + ANKLE] = min(max(tau[st.start + ANKLE], lo), hi)
         return tau

@@ -15,7 +15,8 @@ fitness:
     s3_window: 0.05        # chosen: s3 (swing foot backward) checked from 5 % of Ts after lift-off
     land_knee_max_rad: 0.25  # chosen: touch-down knee flexion beyond c_k (x_sym 0.18)
     cg_rise_max_m: 0.025   # chosen: CG height range normal to the terrain over a step (x_sym 19 mm)
-    p_feasibility: [20, 20]  # weights of f_land (centi-rad) and f_rise (mm)
+    zmp_margin_m: 0.01     # chosen: f_zmp, planned ZMP outside the stance foot-print (mean, mm)
+    p_feasibility: [20, 20, 0]  # weights of f_land (centi-rad), f_rise (mm), f_zmp (mm; op2_down only)
   op1:                     # table 4.2 (flat, symmetric x_sym)
     w: [10, 10, 10]
     p: [60, 20, 20, 20, 70]
@@ -29,6 +30,10 @@ fitness:
   op2_down:                # table 4.6
     w: [50, 20, 30]
     p: [15, 80, 20, 30, 800]
+    # f_zmp on: the down-slope plan's ZMP ran 0.1-0.17 m ahead of the toe; the robot tipped
+    # onto its toes and ran away (1.2-2 m/s). Not for op2 (up-slope): its best plans keep the
+    # ZMP behind the heel early in the step (f_zmp > 0 always), and the up-slope is not solved.
+    p_feasibility: [20, 20, 100]
   op2_3d:                  # table 6.1 (f4 of the frontal plane not in this sagittal model)
     w: [50, 5, 10]
     p: [15, 80, 20, 30, 800]

@@ -42,6 +42,13 @@ backwards. So:
   then only push into the stop, and the step coasts;
 * f_rise: range of the CG height normal to the terrain over the step above
   ``cg_rise_max_m`` (x_sym: 11 mm), in mm;
+* f_zmp: planned ZMP (eq 4.1) outside the stance foot-print, mean over the
+  single-support step away from lift-off / touch-down (``switch_window``), in
+  mm. The stance ankle's torque is bounded by the foot: a plan whose ZMP sits
+  behind the heel (up-slope, CG far behind the ankle at touch-down) or ahead
+  of the toe (down-slope) asks for an ankle torque the sole cannot transmit,
+  the foot rocks onto its heel / toe and the robot rolls back / runs away.
+  (The thesis's slope patterns keep only the *mean* ZMP inside, s1.)
 * s3 uses its own, smaller window ``s3_window`` (the swing foot must not
   dart backward right after lift-off either: it is still at the ground).
 """
@@ -98,7 +105,9 @@ class FitnessConfig:
     s3_window: float | None = None  # None: switch_window
     land_knee_unit: float = 100.0  # centi-radians
     cg_rise_unit: float = 1000.0  # mm
-    p_feasibility: tuple[float, ...] = (0.0, 0.0)
+    zmp_margin_m: float = 0.0  # f_zmp: tolerated ZMP excursion beyond the foot-print edge
+    zmp_unit: float = 1000.0  # mm
+    p_feasibility: tuple[float, ...] = (0.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
         if self.objective not in ("op1", "op2"):
@@ -116,7 +125,7 @@ class FitnessResult:
     s: Array  # (P, 5)
     step_length_m: Array
     touchdown_error_s: Array
-    feasibility: Array | None = None  # (P, 2): f_land, f_rise (module docstring)
+    feasibility: Array | None = None  # (P, 3): f_land, f_rise, f_zmp (module docstring)
 
 
 def load_config(
@@ -222,7 +231,7 @@ def penalties(plan: PlannedStep, f: Array, cfg: FitnessConfig) -> Array:
 
 
 def feasibility(plan: PlannedStep, x: Array, omega_h: float, slope_rad: float, cfg: FitnessConfig) -> Array:
-    """f_land, f_rise (module docstring), (P, 2)."""
+    """f_land, f_rise, f_zmp (module docstring), (P, 3)."""
     # Swing (right) knee at its planned touch-down t2, beyond its lock value c_k.
     right = leg_trajectory(x, omega_h, x[:, I_T2, None])
     land = right.knee[:, 0]
@@ -233,7 +242,13 @@ def feasibility(plan: PlannedStep, x: Array, omega_h: float, slope_rad: float, c
     step = plan.in_step[None, :]
     rise = np.where(step, h, -np.inf).max(axis=1) - np.where(step, h, np.inf).min(axis=1)
     f_rise = cfg.cg_rise_unit * np.maximum(rise - cfg.cg_rise_max_m, 0)
-    return np.stack([f_land, f_rise], axis=1)
+    # ZMP outside the stance foot-print, mean over the inner single-support step.
+    ts = plan.step_period_s
+    inner = plan.in_step & (plan.s > cfg.switch_window * ts) & (plan.s < (1 - cfg.switch_window) * ts)
+    out = np.maximum(np.abs(plan.zmp_x - plan.foot_center_x) - 0.5 * plan.foot_length_x - cfg.zmp_margin_m, 0)
+    out = np.where(np.isfinite(out), out, 1.0)
+    f_zmp = cfg.zmp_unit * np.where(inner[None, :], out, 0).sum(axis=1) / max(int(inner.sum()), 1)
+    return np.stack([f_land, f_rise, f_zmp], axis=1)
 
 
 def evaluate(
