@@ -50,7 +50,9 @@ FOOT_WRENCH = {f: Topic(f"/{f}_foot/wrench", WrenchStamped, "geometry_msgs/msg/W
 ODOM = Topic("/ground_truth/odom", Odometry, "nav_msgs/msg/Odometry", False, SENSOR_QOS)
 COM = Topic("/ground_truth/com", PointStamped, "geometry_msgs/msg/PointStamped", False, SENSOR_QOS)
 PUSH = Topic("/ground_truth/push", WrenchStamped, "geometry_msgs/msg/WrenchStamped", False, SENSOR_QOS)
-JOINT_COMMANDS = Topic("/joint_commands", JointState, "sensor_msgs/msg/JointState", True, RELIABLE_QOS)
+# Reliable and, like /clock, deep enough that a recorder stalled for 0.1 s by a busy machine loses none.
+COMMAND_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+JOINT_COMMANDS = Topic("/joint_commands", JointState, "sensor_msgs/msg/JointState", True, COMMAND_QOS)
 # What the walking controller followed at each tick (pattern targets and rates): for analysis (fig. 4.9).
 REFERENCE = Topic("/tfs_controller/reference", JointState, "sensor_msgs/msg/JointState", True, SENSOR_QOS)
 
