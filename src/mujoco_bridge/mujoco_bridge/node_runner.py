@@ -33,8 +33,15 @@ def run_node(
     finished: Callable[[N], bool] = lambda _node: False,
     on_finished: Callable[[N, Callable[[float], None]], None] | None = None,
     argv: list[str] | None = None,
+    on_exit: Callable[[N], None] | None = None,
+    startup_errors: tuple[type[BaseException], ...] = (ValueError,),
 ) -> int:
-    """Run ``make_node()`` until a signal or ``finished(node)``; then ``on_finished(node, spin)``."""
+    """Run ``make_node()`` until a signal or ``finished(node)``; then ``on_finished(node, spin)``.
+
+    ``on_exit(node)`` runs however the loop ended, before the node is destroyed (a
+    recorder closes its bag there). ``startup_errors`` raised by ``make_node`` are one
+    line on stderr and exit 2.
+    """
     ensure_local_dds()
     rclpy.init(args=sys.argv if argv is None else argv, signal_handler_options=SignalHandlerOptions.NO)
     stop = False
@@ -47,7 +54,7 @@ def run_node(
     signal.signal(signal.SIGTERM, on_signal)
     try:
         node = make_node()
-    except ValueError as err:  # ConfigError included: names the file and field
+    except startup_errors as err:  # ConfigError included: names the file and field
         print(f"{name}: error: {err}", file=sys.stderr)
         rclpy.try_shutdown()
         return 2
@@ -60,6 +67,8 @@ def run_node(
         if not stop and on_finished is not None:
             on_finished(node, lambda seconds: _spin_for(spinner, seconds))
     finally:
+        if on_exit is not None:
+            on_exit(node)
         executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()

@@ -17,29 +17,23 @@ from __future__ import annotations
 import importlib
 import math
 import re
-import signal
 import sys
 import time
 from collections import deque
 from datetime import UTC, datetime
 from pathlib import Path
-from types import FrameType
 from typing import Any
 
-import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.context import Context
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
-from rclpy.signals import SignalHandlerOptions
 
 from mujoco_bridge.bag import BagWriter, qos_yaml
-from mujoco_bridge.hot_path import HotPathSpinner
-from mujoco_bridge.rosenv import ensure_local_dds
+from mujoco_bridge.node_runner import run_node
 
 DISCOVERY_PERIOD_S = 0.2  # wall time between graph polls
 HISTORY_DEPTH = 1000  # deep enough that a busy executor never drops best-effort samples
@@ -204,38 +198,15 @@ class Recorder(Node):
         return self.bag_dir.resolve()
 
 
+def _close(node: Recorder) -> None:
+    print(f"bag closed: {node.close()}", flush=True)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of ``recorder``: record until SIGINT/SIGTERM, then close the bag; exit 0."""
-    ensure_local_dds()
-    # Own handlers: rclpy's would shut the context down under us before the bag is closed.
-    rclpy.init(args=sys.argv if argv is None else argv, signal_handler_options=SignalHandlerOptions.NO)
-    stop = False
+    """Entry point of ``recorder``: record until SIGINT/SIGTERM, then close the bag; exit 0.
 
-    def on_signal(signum: int, frame: FrameType | None) -> None:
-        nonlocal stop
-        stop = True
-
-    signal.signal(signal.SIGINT, on_signal)
-    signal.signal(signal.SIGTERM, on_signal)
-    try:
-        node = Recorder()
-    except Exception as err:  # bad parameter or existing bag_dir: one line, no traceback
-        print(f"recorder: error: {err}", file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    spinner = HotPathSpinner(node, node.hot, executor)
-    try:
-        while not stop:
-            spinner.spin_once(timeout_s=0.1)
-    finally:
-        path = node.close()
-        print(f"bag closed: {path}", flush=True)
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    A bad parameter or an existing bag_dir is one line and exit 2, no traceback."""
+    return run_node("recorder", Recorder, lambda n: n.hot, argv=argv, on_exit=_close, startup_errors=(Exception,))
 
 
 if __name__ == "__main__":
