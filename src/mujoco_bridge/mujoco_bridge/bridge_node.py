@@ -91,6 +91,7 @@ class BridgeNode(Node):
         self.create_service(Trigger, "~/resume", self._on_resume)
 
         self._start_deadline = time.monotonic() + p["start_wait_s"]
+        self.recorder_node: str = p["wait_for_node"]
         self._ready_since: float | None = None
         self.create_timer(0.01 if self.mode == "lockstep" else 1.0 / p["control_rate_hz"], self._on_timer)
         self.create_timer(1.0, self._publish_diagnostics)
@@ -133,7 +134,7 @@ class BridgeNode(Node):
         now = time.monotonic()
         if not self._started:
             if now < self._start_deadline:
-                if not all(pub.get_subscription_count() > 0 for pub in self.pub.values()):
+                if not self._graph_ready():
                     return
                 if self._ready_since is None:
                     self._ready_since = now
@@ -161,6 +162,23 @@ class BridgeNode(Node):
             )
             self._publish_diagnostics()
         self.publish_state()  # the state or the command may have been lost
+
+    def _graph_ready(self) -> bool:
+        """Before tick 0 (within ``start_wait_s``): every state topic has a subscriber, in lockstep a
+        controller publishes commands, and the ``wait_for_node`` recorder subscribes to every topic
+        that has a publisher, so nothing of the run goes unrecorded."""
+        if not all(pub.get_subscription_count() > 0 for pub in self.pub.values()):
+            return False
+        if self.mode == "lockstep" and self.count_publishers(JOINT_COMMANDS.name) == 0:
+            return False
+        if not self.recorder_node:
+            return True
+        for topic, _types in self.get_topic_names_and_types():
+            if not self.get_publishers_info_by_topic(topic):
+                continue
+            if not any(s.node_name == self.recorder_node for s in self.get_subscriptions_info_by_topic(topic)):
+                return False
+        return True
 
     def _on_command(self, msg: JointState) -> None:
         efforts = self.validator.validate(msg.name, msg.effort)

@@ -19,6 +19,9 @@ BRIDGE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("pushes", "", "scripted pushes on the trunk: START_S:END_S:FORCE_N[,...] (sim time)",
               read_only=True),
     ParamSpec("start_wait_s", 10.0,
-              "wall time to wait at start for every state topic to have a subscriber (the recorder)",
+              "wall time to wait at start for subscribers, the controller and the recorder (wait_for_node)",
               "s", 0.0, 120.0, read_only=True),
+    ParamSpec("wait_for_node", "recorder",
+              "before tick 0, wait (up to start_wait_s) until this node subscribes to every published topic; "
+              "empty: do not wait for it", read_only=True),
 )
