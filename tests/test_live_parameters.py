@@ -19,7 +19,7 @@ def test_omega_h_set_while_walking_shortens_the_steps_and_bad_values_are_refused
         while "lockstep at" not in log.read_text(errors="replace"):
             assert time.monotonic() < end and proc.poll() is None, log.read_text()[-3000:]
             time.sleep(0.2)
-        time.sleep(6.0)  # a few steps at the pattern's own omega_h
+        time.sleep(8.0)  # a few steps at the pattern's own omega_h (tick 0 comes after the start-up waits)
         ok = tfs("param", "set", "/tfs_pattern_gen", "omega_h", "4.8")
         assert ok.returncode == 0, ok.stderr
         for bad in ("nan", "40"):
@@ -33,5 +33,6 @@ def test_omega_h_set_while_walking_shortens_the_steps_and_bad_values_are_refused
     idx, _ = touchdowns(a.t_s, a.switches)
     periods = np.diff(a.t_s[idx])
     assert len(periods) >= 12, periods
-    assert np.median(periods[-4:]) < 0.95 * np.median(periods[1:4]), periods  # pi/4.8 vs pi/4.36
+    # The first two steps are at the pattern's omega_h whatever the machine's speed; the last four at 4.8.
+    assert np.median(periods[-4:]) < 0.95 * np.median(periods[:2]), periods  # pi/4.8 vs pi/4.36
     assert a.trunk_z_m[-1] > 0.5, "still walking upright at the end"
