@@ -15,8 +15,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
+from mujoco_bridge.core.data_file import read_named_yaml
 from mujoco_bridge.core.errors import ConfigError
 
 JOINT_NAMES: tuple[str, ...] = (
@@ -117,22 +117,7 @@ class RobotSpec:
 
 def load_robot(name_or_path: str) -> RobotSpec:
     """Load a robot by bare name (``robots/NAME.yaml`` in this package) or by path."""
-    text = str(name_or_path)
-    is_name = "/" not in text and "\\" not in text and not text.endswith((".yaml", ".yml"))
-    path = ROBOTS_DIR / f"{text}.yaml" if is_name else Path(text)
-    source = str(path)
-    try:
-        raw = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        if is_name:
-            known = sorted(p.stem for p in ROBOTS_DIR.glob("*.yaml"))
-            raise ConfigError(source, "<file>", f"no robot named {text!r} (known: {known})") from exc
-        raise ConfigError(source, "<file>", f"cannot read: {exc.strerror or exc}") from exc
-    try:
-        data = yaml.safe_load(raw)
-    except yaml.YAMLError as exc:
-        reason = " ".join(str(exc).split())  # one line, as ConfigError promises
-        raise ConfigError(source, "<yaml>", f"not valid YAML: {reason}") from exc
+    data, source = read_named_yaml(name_or_path, ROBOTS_DIR, "robot")
     return robot_from_dict(data, source)
 
 

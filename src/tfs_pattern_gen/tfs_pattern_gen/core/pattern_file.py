@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from mujoco_bridge.core.data_file import read_named_yaml
 from mujoco_bridge.core.errors import ConfigError
 from tfs_pattern_gen.core.tfs import N_GENES, TfsPattern
 
@@ -68,21 +69,7 @@ def pattern_from_dict(data: Any, source: str) -> PatternFile:
 
 def load_pattern(name_or_path: str | Path) -> PatternFile:
     """Load ``patterns/NAME.yaml`` by bare name (e.g. ``x_sym``) or a pattern file by path."""
-    text = str(name_or_path)
-    is_name = "/" not in text and not text.endswith((".yaml", ".yml"))
-    path = PATTERNS_DIR / f"{text}.yaml" if is_name else Path(text)
-    source = str(path)
-    try:
-        raw = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        if is_name:
-            known = sorted(p.stem for p in PATTERNS_DIR.glob("*.yaml"))
-            raise ConfigError(source, "<file>", f"no pattern named {text!r} (known: {known})") from exc
-        raise ConfigError(source, "<file>", f"cannot read: {exc.strerror or exc}") from exc
-    try:
-        data = yaml.safe_load(raw)
-    except yaml.YAMLError as exc:
-        raise ConfigError(source, "<yaml>", "not valid YAML: " + " ".join(str(exc).split())) from exc
+    data, source = read_named_yaml(name_or_path, PATTERNS_DIR, "pattern")
     return pattern_from_dict(data, source)
 
 

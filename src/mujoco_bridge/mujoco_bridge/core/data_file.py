@@ -1,0 +1,33 @@
+"""Reading a shipped-or-user YAML data file (robots, patterns) with one-line errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from mujoco_bridge.core.errors import ConfigError
+
+
+def read_named_yaml(name_or_path: str | Path, directory: Path, kind: str) -> tuple[Any, str]:
+    """(parsed YAML, source path). A bare name is ``directory/NAME.yaml``; anything else a path.
+
+    A missing file, an unknown name or bad YAML is a ConfigError naming the file.
+    """
+    text = str(name_or_path)
+    is_name = "/" not in text and "\\" not in text and not text.endswith((".yaml", ".yml"))
+    path = directory / f"{text}.yaml" if is_name else Path(text)
+    source = str(path)
+    try:
+        raw = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        if is_name:
+            known = sorted(p.stem for p in directory.glob("*.yaml"))
+            raise ConfigError(source, "<file>", f"no {kind} named {text!r} (known: {known})") from exc
+        raise ConfigError(source, "<file>", f"cannot read: {exc.strerror or exc}") from exc
+    try:
+        return yaml.safe_load(raw), source
+    except yaml.YAMLError as exc:
+        reason = " ".join(str(exc).split())  # one line, as ConfigError promises
+        raise ConfigError(source, "<yaml>", f"not valid YAML: {reason}") from exc
