@@ -36,7 +36,6 @@ from mujoco_bridge.state_msgs import (
 from tfs_controller import gait_event_msg
 from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
-from tfs_controller.core.imu import pitch_from_quaternion
 from tfs_controller.core.step_length import LegGeometry
 from tfs_controller.core.supervisor import GaitEventDetector
 from tfs_controller.core.tick_sync import TickSync
@@ -135,7 +134,7 @@ class ControllerNode(Node):
             ref.position = array.array("d", c.q_ref.tobytes())
             ref.velocity = array.array("d", c.qd_ref.tobytes())
             self.pub_ref.publish(ref)
-            event = self.detector.update(stamp * 1e-9, c.stance, joints.position, pitch_from_quaternion(*q_xyzw))
+            event = self.detector.update(stamp * 1e-9, c.stance, joints.position, c.pitch_rad)
             if event is not None:
                 self.pub_events.publish(gait_event_msg.to_msg(event))
 

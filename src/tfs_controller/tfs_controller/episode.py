@@ -41,7 +41,6 @@ from mujoco_bridge.core.scenario import ParameterChange
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SimConfig
 from mujoco_bridge.core.terrain import Terrain
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
-from tfs_controller.core.imu import pitch_from_quaternion
 from tfs_controller.core.slope_adaptation import load_slope_model
 from tfs_controller.core.standing import StandingController, StandingGains
 from tfs_controller.core.step_length import LegGeometry
@@ -260,7 +259,7 @@ def run_episode(
                 ax = [float(sim.data.xanchor[j][0]) for j in ankles]
                 result.touchdown_step_lengths_m.append(ax[ctrl.stance] - ax[1 - ctrl.stance])
             if supervisor is not None:
-                pitch = pitch_from_quaternion(*(float(v) for v in s.imu_orientation_xyzw))
+                pitch = ctrl.pitch_rad
                 event = detector.update(sim.episode_time_s, ctrl.stance, s.joint_position_rad, pitch)
                 if event is not None:
                     slope_before = supervisor.slope_rad

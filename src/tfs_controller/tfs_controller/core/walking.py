@@ -128,6 +128,7 @@ class WalkingController:
         self.phase = touchdown_phase(pattern, stance) if phase is None else float(phase) % 1.0
         self.waiting = False  # phase held at the planned touch-down, swing foot not down yet
         self.set_gains(gains)
+        self.pitch_rad = 0.0  # trunk pitch of the last tick, from the IMU
         self.q_ref = np.zeros(6)
         self.qd_ref = np.zeros(6)
 
@@ -201,7 +202,7 @@ class WalkingController:
         q = np.asarray(joint_pos, dtype=np.float64)
         qd = np.asarray(joint_vel, dtype=np.float64)
         x, y, z, w = (float(v) for v in np.asarray(imu_quat_xyzw))
-        pitch = pitch_from_quaternion(x, y, z, w)
+        pitch = self.pitch_rad = pitch_from_quaternion(x, y, z, w)  # kept: the gait-event detector reads it
         pitch_rate = float(np.asarray(imu_gyro)[1])
         if self.mode == "stand":
             return self.standing.torques(q, qd, pitch, pitch_rate)
