@@ -1,7 +1,8 @@
 """The project's own GAOFSF patterns walk (issue 4): flat, +10 deg and -10 deg, 30 s each.
 
 The patterns are the shipped ``tfs optimize`` results (patterns/*.yaml, each
-with the command that made it); the gains are the derived rule
+with the command that made it; slope_up10's posture genes c_h, c_k then
+searched by walking, ``tfs posture``, its ``posture`` block); the gains are the derived rule
 (core.gains, config/gain_rule.yaml), nothing per pattern. In-process
 episodes, no bag (about 1 s of wall time each).
 """
@@ -23,12 +24,7 @@ CASES = {  # pattern: (terrain, initial speeds m/s)
 }
 
 
-SLOPE_OPEN = pytest.mark.xfail(reason="up-slope walking with the GA pattern not solved yet (issue 4): "
-                                "+10 deg falls back in the 1st step", strict=False)
-
-
-@pytest.mark.parametrize("name", [pytest.param(n, marks=SLOPE_OPEN) if n == "slope_up10" else n
-                                  for n in sorted(CASES)])
+@pytest.mark.parametrize("name", sorted(CASES))
 def test_ga_pattern_walks_30_s(name: str) -> None:
     terrain, v0s = CASES[name]
     pf = load_pattern(name)

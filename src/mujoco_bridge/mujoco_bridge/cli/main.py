@@ -24,6 +24,7 @@ COMMAND_MODULES = (
     "tfs_pattern_gen.cli.optimize_cmd",
     "tfs_controller.cli.walk_cmd",
     "tfs_controller.cli.sweep_cmd",
+    "tfs_controller.cli.posture_cmd",
     "tfs_controller.cli.bench_cmd",
 )
 

@@ -1,10 +1,12 @@
-"""``tfs sweep v0|omega|scale|speed``: converging initial speeds and stable adjustment ranges.
+"""``tfs sweep v0|omega|scale|speed|slope``: converging initial speeds and stable adjustment ranges.
 
 - ``v0``: the basin of initial speeds that converge (thesis fig. 4.7);
 - ``omega``: instantaneous stride-frequency changes while walking (table 5.1):
   after ``--change-at`` seconds omega_h jumps to each value;
 - ``scale``: the same with R_I = R_II (table 5.4);
-- ``speed``: omega x scale grid; the fastest and slowest stable mean speeds (table 5.6).
+- ``speed``: omega x scale grid; the fastest and slowest stable mean speeds (table 5.6);
+- ``slope``: c_h, c_k per slope by walking episodes (tfs_controller.posture_search) and
+  their cubic regressions (eqs 5.16-5.17), written to config/slope_regression.yaml.
 
 A change counts as stable when the robot does not fall, its touch-down speeds
 converge to a limit cycle and it still walks forward (last steps longer than
@@ -31,6 +33,7 @@ from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import ParameterChange
 from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.cli.posture_cmd import grid_triple as _triple
 from tfs_controller.cli.walk_cmd import add_walk_options
 from tfs_controller.episode import PATTERN_NODE, run_episode
 from tfs_controller.gait_summary import CYCLE_TOLERANCE, LAST_STEPS, limit_cycle_period
@@ -172,60 +175,50 @@ def _sweep_adjustment(args: argparse.Namespace) -> int:
     return 0
 
 
-def _slope_fitness(job: dict[str, Any]) -> float:
-    """Dynamic fitness of (c_h, c_k) on a slope: metres walked up/down it in the episode, -5 on a fall."""
-    robot = load_robot(job["robot"])
-    pf = load_pattern(job["pattern"])
-    pattern = pf.pattern.with_changes(c_h=job["c_h"], c_k=job["c_k"])
-    slope = float(np.radians(job["deg"]))
-    res = run_episode(robot, parse_terrain(f"profile:0@0,{job['deg']:g}@0.6"), pattern, job["v0"], job["duration"],
-                      seed=job["seed"], slope_rad=slope)
-    steps = res.touchdown_step_lengths_m[-4:]
-    forward = bool(steps) and min(steps) > MIN_STEP_M
-    return res.distance_m - (5.0 if res.fell else 0.0) - (0.0 if forward else 2.0)
-
-
 def _sweep_slope(args: argparse.Namespace) -> int:
-    """c_h, c_k per slope by the project's optimiser (run_cmaes) on the dynamic walk; cubic fits (eqs 5.16-5.17)."""
+    """c_h, c_k per slope by walking episodes (posture_search), cubic fits (eqs 5.16-5.17)."""
     import sys
 
     import yaml
 
+    from tfs_controller.cli.posture_cmd import print_grid
     from tfs_controller.core.slope_adaptation import CONFIG, fit_cubic
-    from tfs_pattern_gen.core.ga import run_cmaes
+    from tfs_controller.posture_search import PostureGrid, search_posture
 
-    base = load_pattern(args.pattern).pattern.effective_chromosome()
-    lower, upper = np.array([-0.3, 0.0]), np.array([0.3, 0.8])
-    found: list[dict[str, float]] = []
-    with multiprocessing.get_context("fork").Pool(WORKERS) as pool:
-        for deg in _values(args):
-            def fitness(pop: np.ndarray, deg: float = deg) -> tuple[np.ndarray, np.ndarray]:
-                jobs = [dict(robot=args.robot, pattern=args.pattern, c_h=float(x[0]), c_k=float(x[1]), deg=deg,
-                             v0=args.v0, duration=args.duration, seed=args.seed) for x in pop]
-                return np.array(pool.map(_slope_fitness, jobs)), np.zeros(len(pop))
-            init = np.array([float(base[15]), float(base[16])])
-            res = run_cmaes(fitness, lower, upper, args.pop, args.gens, args.seed, initial=init)
-            row = {"slope_deg": deg, "c_h": round(float(res.best_x[0]), 5), "c_k": round(float(res.best_x[1]), 5),
-                   "fitness_m": round(res.best_fitness, 4)}
-            print(row, file=sys.stderr)
-            found.append(row)
-    doc = yaml.safe_load(CONFIG.read_text()) if CONFIG.is_file() else {}
-    doc = doc or {}
+    pf = load_pattern(args.pattern)
+    target = float(pf.meta.get("target_speed_m_s", 0.45))
+    grid = PostureGrid.spanning(args.c_h, args.c_k)
+    v0s = [float(v) for v in args.v0s.split(",")]
+    found: list[dict[str, Any]] = []
+    for deg in _values(args):
+        res = search_posture(args.robot, args.pattern, deg, grid, v0s, args.duration, target, WORKERS)
+        print(f"slope {deg:g} deg:", file=sys.stderr)
+        print_grid(res, grid)
+        if res.chosen is None:
+            print(f"  no cell walks at {deg:g} deg: left out of the fit", file=sys.stderr)
+            continue
+        c = res.chosen
+        found.append({"slope_deg": deg, "c_h": c.c_h, "c_k": c.c_k, "robust": res.robust,
+                      "mean_speed_mps": round(c.mean_speed_mps, 4),
+                      "walking_cells": sum(x.walks for x in res.cells)})
+        print(found[-1], file=sys.stderr)
+    if len(found) < 2:
+        print("fewer than two slopes walk: no regression written", file=sys.stderr)
+        return 1
+    doc = (yaml.safe_load(CONFIG.read_text()) if CONFIG.is_file() else {}) or {}
     entry = doc.setdefault("patterns", {}).setdefault(args.pattern, {})
     key = "up" if args.from_ > 0 else "down"
-    ok = [r for r in found if r["fitness_m"] > 0.0] or found
-    xs = [r["slope_deg"] for r in ok]
-    c_h, res_h = fit_cubic(xs, [r["c_h"] for r in ok])
-    c_k, res_k = fit_cubic(xs, [r["c_k"] for r in ok])
-    entry[key] = {"range_deg": sorted([args.from_, args.to], key=abs if key == "up" else (lambda v: v)),
-                  "c_h": c_h, "c_k": c_k, "residual_c_h": res_h, "residual_c_k": res_k, "samples": found,
+    xs = [r["slope_deg"] for r in found]
+    c_h, res_h = fit_cubic(xs, [r["c_h"] for r in found])
+    c_k, res_k = fit_cubic(xs, [r["c_k"] for r in found])
+
+    def grid_text(t: tuple[float, float, float]) -> str:
+        return ":".join(f"{v:g}" for v in t)
+    entry[key] = {"range_deg": [min(xs), max(xs)], "c_h": c_h, "c_k": c_k,
+                  "residual_c_h": res_h, "residual_c_k": res_k, "samples": found,
                   "command": f"tfs sweep slope --from {args.from_:g} --to {args.to:g} --step {args.step:g} "
-                             f"--pattern {args.pattern} --pop {args.pop} --gens {args.gens} --v0 {args.v0:g} "
-                             f"--duration {args.duration:g} --seed {args.seed} --json {args.json}"}
-    if key == "down":
-        entry[key]["range_deg"] = [min(args.from_, args.to), max(args.from_, args.to)]
-    else:
-        entry[key]["range_deg"] = [min(args.from_, args.to), max(args.from_, args.to)]
+                             f"--pattern {args.pattern} --c-h={grid_text(args.c_h)} --c-k={grid_text(args.c_k)} "
+                             f"--v0s {args.v0s} --duration {args.duration:g} --json {args.json}"}
     CONFIG.parent.mkdir(parents=True, exist_ok=True)
     CONFIG.write_text("# c_h, c_k per slope (thesis 5.3, eqs 5.16-5.17 for this robot), written by tfs sweep slope.\n"
                       + yaml.safe_dump(doc, sort_keys=False))
@@ -275,8 +268,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--v0", type=float, default=0.8, help="omega/scale/speed: initial speed (default 0.8 m/s)")
     p.add_argument("--change-at", type=float, default=4.0, help="omega/scale/speed: time of the change (s)")
     p.add_argument("--scales", default="0.7,0.8,1.0,1.2,1.3", help="speed: R values crossed with the omegas")
-    p.add_argument("--pop", type=int, default=6, help="slope: CMA-ES population per slope (default 6)")
-    p.add_argument("--gens", type=int, default=3, help="slope: CMA-ES generations per slope (default 3)")
+    p.add_argument("--c-h", type=_triple, default=(-0.3, 0.15, 0.05), help="slope: c_h grid FIRST:LAST:STEP (rad)")
+    p.add_argument("--c-k", type=_triple, default=(0.0, 0.4, 0.1), help="slope: c_k grid FIRST:LAST:STEP (rad)")
+    p.add_argument("--v0s", default="0.5,0.8", help="slope: initial speeds every posture must walk from (m/s)")
     add_walk_options(p)
     p.add_argument("--json", type=Path, required=True, help="results JSON (the PNG goes next to it)")
     p.set_defaults(func=_sweep)
