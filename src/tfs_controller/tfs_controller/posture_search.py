@@ -15,14 +15,19 @@ ankle torque acts on the whole body) does not do; the robot rolls back within
   ``v0s`` for ``duration_s`` on the slope (in-process episodes, deterministic);
 - a cell *walks* when no episode falls and every episode still steps forward
   (its last steps longer than ``MIN_STEP_M``);
-- the chosen cell walks and so do its grid neighbours (a margin: the robot
-  meets a cell's neighbours when the slope estimate is off), and among those
-  its mean speed is the closest to the target speed (the pattern's). With no
-  such cell, the walking cell closest to the target; none walks: None.
+- the chosen cell walks and so do its grid neighbours, and among those it is
+  the one deepest inside the walking region (the largest distance in the
+  (c_h, c_k) plane to a cell that does not walk: a margin for a slope
+  estimate that is off, and a choice that moves smoothly with the slope, so
+  the regressions of eqs 5.16-5.17 fit it); ties go to the mean speed closest
+  to the target (the pattern's). With no such cell, the same order over every
+  walking cell; none walks: None. The grid's edges are no failures: a region
+  that runs past them is not known to end there.
 """
 
 from __future__ import annotations
 
+import math
 import multiprocessing
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
@@ -118,6 +123,14 @@ def evaluate_grid(robot: str, pattern: str, terrain: str, slope_rad: float, grid
     return out
 
 
+def margin_rad(cell: Cell, cells: list[Cell]) -> float:
+    """Distance (rad, in the (c_h, c_k) plane) from a cell to the nearest grid cell that does not walk."""
+    failing = [(c.c_h, c.c_k) for c in cells if not c.walks]
+    if not failing:
+        return math.inf
+    return min(math.hypot(cell.c_h - h, cell.c_k - k) for h, k in failing)
+
+
 def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float) -> tuple[Cell | None, bool]:
     """The cell to use (module docstring) and whether its neighbours walk too."""
     by_index = {(grid.c_h.index(c.c_h), grid.c_k.index(c.c_k)): c for c in cells}
@@ -131,7 +144,9 @@ def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float) -> tup
         return None, False
     robust = [c for ij, c in walking if neighbours_walk(*ij)]
     pool = robust or [c for _, c in walking]
-    best = min(pool, key=lambda c: (abs(c.mean_speed_mps - target_speed_mps), -min(c.steps)))
+    # Deepest inside the walking region first (margins equal to 1e-6 rad tie), then the target speed.
+    best = min(pool, key=lambda c: (-round(margin_rad(c, cells), 6), abs(c.mean_speed_mps - target_speed_mps),
+                                    -min(c.steps)))
     return best, bool(robust)
 
 

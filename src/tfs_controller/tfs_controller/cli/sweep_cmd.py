@@ -190,8 +190,10 @@ def _sweep_slope(args: argparse.Namespace) -> int:
     grid = PostureGrid.spanning(args.c_h, args.c_k)
     v0s = [float(v) for v in args.v0s.split(",")]
     found: list[dict[str, Any]] = []
+    searches: list[dict[str, Any]] = []
     for deg in _values(args):
         res = search_posture(args.robot, args.pattern, deg, grid, v0s, args.duration, target, WORKERS)
+        searches.append(res.as_dict())
         print(f"slope {deg:g} deg:", file=sys.stderr)
         print_grid(res, grid)
         if res.chosen is None:
@@ -223,7 +225,7 @@ def _sweep_slope(args: argparse.Namespace) -> int:
     CONFIG.write_text("# c_h, c_k per slope (thesis 5.3, eqs 5.16-5.17 for this robot), written by tfs sweep slope.\n"
                       + yaml.safe_dump(doc, sort_keys=False))
     args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps(entry[key], indent=2))
+    args.json.write_text(json.dumps({**entry[key], "searches": searches}, indent=1))
     print(f"{key}: c_h {c_h} (residual {res_h:.4g}), c_k {c_k} (residual {res_k:.4g}) -> {CONFIG}")
     return 0
 
