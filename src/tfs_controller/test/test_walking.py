@@ -129,6 +129,41 @@ def test_phase_resynchronises_at_touch_down_and_waits_for_a_late_foot() -> None:
     assert c.phase == pytest.approx(touchdown_phase(pattern, LEFT))
 
 
+def test_stance_phase_shift_resynchronises_to_the_planned_touch_down_plus_the_shift() -> None:
+    robot = load_robot("nusbip")
+    pattern = load_pattern("x_sym").pattern
+    c = WalkingController(pattern, derive_gains(robot))
+    period = pattern.cycle_period_s
+    q, z = np.zeros(6), np.zeros(6)
+    right_only = np.zeros(8)
+    right_only[list(FOOT_SWITCHES[RIGHT])] = 1
+    for _ in range(1500):  # the left foot never lands: the phase waits at its planned touch-down
+        c.torques(q, z, UPRIGHT, np.zeros(3), right_only, 0.001)
+    assert c.waiting
+    c.shift_stance_phase(0.1)
+    assert not c.waiting  # released: the stance goes on from the shift
+    assert c.phase == pytest.approx((touchdown_phase(pattern, RIGHT) + 0.1 / period) % 1.0)
+    # The same arithmetic as the in-process episode had inline (bit for bit: runs stay deterministic).
+    for shift in (0.0, 0.2375, -0.05, period):
+        c.shift_stance_phase(shift)
+        expected = touchdown_phase(c.pattern, c.stance) + shift / period
+        expected %= 1.0
+        assert c.phase == expected
+    c.walk(LEFT)
+    c.shift_stance_phase(0.05)
+    assert c.phase == pytest.approx((touchdown_phase(pattern, LEFT) + 0.05 / period) % 1.0)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf, 10.0, -10.0])
+def test_stance_phase_shift_refuses_non_finite_or_longer_than_a_cycle(bad: float) -> None:
+    c = WalkingController(load_pattern("x_sym").pattern, derive_gains(load_robot("nusbip")))
+    c.waiting = True
+    before = c.phase
+    with pytest.raises(ValueError, match="phase shift"):
+        c.shift_stance_phase(bad)
+    assert c.phase == before and c.waiting  # unchanged
+
+
 def test_standing_mode_uses_the_standing_law() -> None:
     robot = load_robot("nusbip")
     c = WalkingController(load_pattern("x_sym").pattern, derive_gains(robot), mode="stand")

@@ -5,6 +5,12 @@ object an in-process episode steps (``tfs_controller.episode.make_controller``).
 It sees only /joint_states, /imu and /foot_contacts, plus the pattern that
 /tfs_pattern_gen publishes on /tfs_pattern (parameters, latched); a pattern
 change applies from the next tick with the gait phase kept.
+
+/tfs_supervisor's stance phase shift arrives on /tfs_controller/phase_shift_s
+(std_msgs/Float64, s): the phase is re-synchronised to the stance leg's planned
+touch-down plus the shift (``WalkingController.shift_stance_phase``, as in-process
+episodes); a non-finite shift or one longer than a gait cycle is dropped, counted
+and logged.
 """
 
 from __future__ import annotations
@@ -19,7 +25,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState
-from std_msgs.msg import Float64MultiArray
+from std_msgs.msg import Float64, Float64MultiArray
 
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.node_runner import run_node
@@ -44,6 +50,7 @@ from tfs_controller.episode import make_controller
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.pattern_msg import pattern_from_array
 
+PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
@@ -78,6 +85,9 @@ class ControllerNode(Node):
                                      FOOT_CONTACTS.qos),
         ]
         self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
+        self.phase_shifts = 0
+        self.dropped_phase_shifts = 0
+        self.create_subscription(Float64, PHASE_SHIFT_TOPIC, self._on_phase_shift, RELIABLE_QOS)
         # Gait events for the supervisor: a few messages per step instead of its own 1 kHz subscriptions.
         self.detector = GaitEventDetector(LegGeometry(self.robot.thigh.length_m, self.robot.shank.length_m),
                                           self.robot.trunk.com_offset_m)
@@ -101,6 +111,15 @@ class ControllerNode(Node):
             self.controller.walk()  # the start state is a right touch-down (tfs walk, scenarios)
         self.get_logger().info(f"pattern: omega_h {pattern.omega_h_rad_s:.3f} rad/s, R_I {pattern.R_I:g}, "
                                f"R_II {pattern.R_II:g}")
+
+    def _on_phase_shift(self, msg: Float64) -> None:
+        try:
+            self.controller.shift_stance_phase(msg.data)
+        except ValueError as err:
+            self.dropped_phase_shifts += 1
+            self.get_logger().warning(f"{PHASE_SHIFT_TOPIC} dropped: {err}")
+            return
+        self.phase_shifts += 1
 
     def _on_part(self, kind: str, msg: Any) -> None:
         stamp = stamp_ns(msg.header.stamp)
@@ -150,6 +169,8 @@ class ControllerNode(Node):
                 "gait_phase": f"{c.phase:.4f}",
                 "touchdowns": c.support.touchdowns,
                 "stale_sensor_messages": self.sync.dropped_stale,
+                "phase_shifts": self.phase_shifts,
+                "dropped_phase_shifts": self.dropped_phase_shifts,
             }.items()],
         )
         msg = DiagnosticArray(status=[status])

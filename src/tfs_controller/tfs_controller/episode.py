@@ -268,10 +268,7 @@ def run_episode(
                     if supervisor.slope_rad != slope_before:
                         ctrl.set_pattern(ctrl.pattern, supervisor.slope_rad)
                     if supervisor.phase_shift_s is not None:
-                        ctrl.phase = touchdown_phase(ctrl.pattern, ctrl.stance) + (
-                            supervisor.phase_shift_s / ctrl.pattern.cycle_period_s)
-                        ctrl.phase %= 1.0
-                        ctrl.waiting = False
+                        ctrl.shift_stance_phase(supervisor.phase_shift_s)
                     if event.kind == "touchdown":
                         result.touchdown_slopes_rad.append(supervisor.state.slopes_rad[-1])
             if recorder is not None:

@@ -7,8 +7,12 @@ sent through its standard set_parameters service: the path a user takes with
 ``tfs param set``. Changes made by others arrive on /tfs_pattern and keep the
 supervisor's pattern in step.
 
-Not carried over the graph yet: the stance phase-shift (5.2.1) and the swing
-sole's slope (5.3), which are no pattern parameters; in-process runs apply them.
+The two decisions that are no pattern parameters travel too: a new swing-sole
+slope (5.3) as /tfs_pattern_gen's ``slope_rad``, in the same set_parameters call
+(last, as an in-process episode applies it after the pattern change); the
+stance phase shift (5.2.1) on ``/tfs_controller/phase_shift_s``
+(std_msgs/Float64, s), published once, right after the decision, for the
+controller to re-synchronise its stance phase (``WalkingController.shift_stance_phase``).
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64MultiArray
+from std_msgs.msg import Float64, Float64MultiArray
 
 from mujoco_bridge.core.param_spec import ParamSpec
 from mujoco_bridge.core.robot import load_robot
@@ -29,6 +33,7 @@ from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_msgs import RELIABLE_QOS
 from tfs_controller import gait_event_msg
+from tfs_controller.controller_node import PHASE_SHIFT_TOPIC
 from tfs_controller.episode import make_supervisor
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.pattern_msg import pattern_from_array
@@ -59,6 +64,8 @@ class SupervisorNode(Node):
         self.client = AsyncParameterClient(self, PATTERN_NODE)
         self.decisions = 0
         self.refused = 0
+        self.phase_shifts = 0
+        self.pub_shift = self.create_publisher(Float64, PHASE_SHIFT_TOPIC, RELIABLE_QOS)
         self.hot_subscriptions = [
             self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS),
         ]
@@ -87,12 +94,21 @@ class SupervisorNode(Node):
         except ValueError as err:
             self.get_logger().warning(f"/gait_events: dropped: {err}")
             return
+        slope_before = self.supervisor.slope_rad
         handler = self.supervisor.on_touchdown if event.kind == "touchdown" else self.supervisor.on_midstance
-        changes = handler(event)
+        changes = dict(handler(event))
+        if self.supervisor.slope_rad != slope_before:
+            changes["slope_rad"] = self.supervisor.slope_rad
         if changes:
             self.decisions += 1
             future = self.client.set_parameters([Parameter(k, value=float(v)) for k, v in changes.items()])
             future.add_done_callback(lambda f, c=changes: self._on_result(f, c))
+        if self.supervisor.phase_shift_s is not None:
+            # At once, not after the parameter service answers: the shift is a time since the stance
+            # touch-down, so every tick of delay sets the stance back a tick. The planned touch-down
+            # phase it is added to does not depend on the R, c changes still on their way.
+            self.phase_shifts += 1
+            self.pub_shift.publish(Float64(data=float(self.supervisor.phase_shift_s)))
 
     def _on_result(self, future: Any, changes: dict[str, float]) -> None:
         result = future.result()

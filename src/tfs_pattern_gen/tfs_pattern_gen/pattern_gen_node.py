@@ -5,6 +5,10 @@ Publishes, latched, on start and after every accepted parameter change:
   the pattern's parameters, which the controller plays phase-continuously;
 - ``/tfs_pattern/cycle`` (trajectory_msgs/JointTrajectory): the reference of one
   gait cycle (joint targets, rates, accelerations every 10 ms), for users and tools.
+
+Besides the pattern's online parameters it holds ``slope_rad``, the terrain slope
+the swing sole follows (/tfs_supervisor's slope adaptation sets it, 5.3); it is
+no pattern parameter, /tfs_pattern carries it next to them.
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ from mujoco_bridge.ros_params import declare_params
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.pattern_msg import FIELDS, LAYOUT_LABEL, pattern_to_array
 from tfs_pattern_gen.core.tfs import I_CH, I_CK, JOINT_NAMES, TfsPattern
-from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAMS
+from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAMS, SLOPE_PARAM
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 CYCLE_SAMPLE_S = 0.01
@@ -37,13 +41,15 @@ class PatternGenNode(Node):
         super().__init__("tfs_pattern_gen")
         files = declare_params(self, PATTERN_FILE_PARAMS)
         loaded = load_pattern(files["pattern"])
-        self.slope_rad = loaded.slope_rad  # the slope the pattern was made for, as in-process runs
         base = loaded.pattern
         x = base.chromosome
         from_file = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,
                      "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
         specs = tuple(dataclasses.replace(s, default=from_file.get(s.name, s.default)) for s in ONLINE_PARAMS)
-        p = declare_params(self, specs, self._on_change)
+        # Start: the slope the pattern was made for, as in-process runs.
+        slope = dataclasses.replace(SLOPE_PARAM, default=float(loaded.slope_rad))
+        p = declare_params(self, (*specs, slope), self._on_change)
+        self.slope_rad: float = p["slope_rad"]
         self.pattern = self._apply(base, p)
         self.frontal = {"frontal_r": p["frontal_r"], "frontal_c_rad": p["frontal_c_rad"]}
         self.pub_pattern = self.create_publisher(Float64MultiArray, "/tfs_pattern", LATCHED)
@@ -62,6 +68,7 @@ class PatternGenNode(Node):
         if not hasattr(self, "pub_pattern"):
             return  # start-up values, applied in __init__
         self.pattern = self._apply(self.pattern, changes)
+        self.slope_rad = float(changes.get("slope_rad", self.slope_rad))
         self.frontal.update({k: v for k, v in changes.items() if k in self.frontal})
         self.changes += 1
         self.publish()

@@ -19,3 +19,9 @@ ONLINE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("frontal_r", 1.0, "frontal (lateral) TFS amplitude scale, eqs 6.8/6.10 (3D robots)", "", 0.0, 3.0),
     ParamSpec("frontal_c_rad", 0.0, "frontal TFS offset, eqs 6.8/6.10 (3D robots)", "rad", -0.5, 0.5),
 )
+
+# Online too, but no pattern parameter (TfsPattern plays it, /tfs_pattern carries it): the
+# terrain slope the swing sole follows, set by /tfs_supervisor's slope adaptation (5.3).
+# Not among ONLINE_PARAMS, which scenarios change (and in-process runs apply as pattern changes).
+SLOPE_PARAM = ParamSpec("slope_rad", 0.0, "terrain slope the swing sole follows (5.3; default: the pattern "
+                        "file's)", "rad", -0.35, 0.35)

@@ -59,7 +59,8 @@ def _run(args: argparse.Namespace) -> int:
     target = args.target_speed if args.target_speed is not None else float(pf.meta.get("target_speed_m_s", 0.45))
     grid = PostureGrid.spanning(args.c_h, args.c_k)
     v0s = [float(v) for v in args.v0s.split(",")]
-    res = search_posture(args.robot, args.pattern, args.slope, grid, v0s, args.duration, target)
+    planned = (float(pf.pattern.chromosome[15]), float(pf.pattern.chromosome[16]))
+    res = search_posture(args.robot, args.pattern, args.slope, grid, v0s, args.duration, target, planned)
     print_grid(res, grid)
     if res.chosen is None:
         print(f"no (c_h, c_k) in the grid walks {args.duration:g} s from every v0 {v0s}", file=sys.stderr)
@@ -78,7 +79,7 @@ def _run(args: argparse.Namespace) -> int:
                     c_h=c.c_h, c_k=c.c_k)
         data["posture"] = {
             "command": _command(args),
-            "planned_c_h": float(pf.pattern.chromosome[15]), "planned_c_k": float(pf.pattern.chromosome[16]),
+            "planned_c_h": planned[0], "planned_c_k": planned[1],
             "slope_deg": args.slope, "v0_mps": v0s, "duration_s": args.duration, "target_speed_m_s": target,
             "robust": res.robust, "mean_speed_mps": round(c.mean_speed_mps, 4),
             "step_length_m": None if c.step_length_m is None else round(c.step_length_m, 4),

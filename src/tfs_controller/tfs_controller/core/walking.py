@@ -165,6 +165,21 @@ class WalkingController:
 
     # --- phase ------------------------------------------------------------------
 
+    def shift_stance_phase(self, shift_s: float) -> None:
+        """Re-synchronise the phase to the stance leg's planned touch-down plus ``shift_s`` (thesis 5.2.1).
+
+        The supervisor's stance phase shift after a pattern change (``Supervisor.phase_shift_s``:
+        the time since the stance touch-down at which the new pattern continues). A phase held
+        at the swing foot's landing is released. ValueError, phase unchanged, when ``shift_s`` is
+        not finite or longer than one gait cycle either way.
+        """
+        period = self.pattern.cycle_period_s
+        if not math.isfinite(shift_s) or abs(shift_s) > period:
+            raise ValueError(f"phase shift {shift_s} s: must be finite and within one cycle period ({period:.3f} s)")
+        self.phase = touchdown_phase(self.pattern, self.stance) + shift_s / period
+        self.phase %= 1.0
+        self.waiting = False
+
     def swing_progress(self) -> float:
         """Fraction of the swing leg's planned swing done: 0 at lift-off, 1 at its planned touch-down."""
         start = self._td_phase[self.stance]

@@ -1,0 +1,42 @@
+"""The supervisor's slope and phase shift reach the controller in a graph walk (tfs walk --mode graph)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from graph_harness import tfs
+
+from mujoco_bridge.bag.reader import open_messages
+from tfs_controller.controller_node import PHASE_SHIFT_TOPIC
+from tfs_pattern_gen.core.pattern_msg import HEADER_FIELDS
+
+SLOPE = HEADER_FIELDS.index("slope_rad")
+
+
+def _pattern_slopes(bag: Path) -> list[float]:
+    return [float(m.data[SLOPE]) for _t, _ty, _ns, m in open_messages(bag, ["/tfs_pattern"])]
+
+
+def _controller_diag(bag: Path) -> dict[str, Any]:
+    last: dict[str, Any] = {}
+    for _t, _ty, _ns, msg in open_messages(bag, ["/diagnostics"]):
+        for status in msg.status:
+            if status.name.startswith("tfs_controller"):
+                last = {kv.key: kv.value for kv in status.values}
+    return last
+
+
+def test_graph_supervisor_slope_and_phase_shift_reach_the_controller(tmp_path: Path) -> None:
+    # Level, then 5 degrees down from x = 1 m: x_sym's supervisor adapts at about 2.6 s (in-process
+    # and graph alike), with c_h, c_k, the swing sole's slope and the phase shift.
+    bag = tmp_path / "bag"
+    r = tfs("walk", "--terrain", "profile:0@0,-5@1.0", "--v0", "0.8", "--duration", "6", "--mode", "graph",
+            "--bag", str(bag), timeout_s=180)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    slopes = _pattern_slopes(bag)
+    assert slopes[0] == 0.0 and any(s < -0.01 for s in slopes), slopes  # the sensed slope, downhill
+    shifts = [m.data for *_, m in open_messages(bag, [PHASE_SHIFT_TOPIC])]
+    assert shifts and all(0.0 <= s < 1.0 for s in shifts), shifts
+    diag = _controller_diag(bag)
+    assert int(diag["phase_shifts"]) >= 1 and diag["dropped_phase_shifts"] == "0", diag  # applied, none dropped
