@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from tfs_controller.posture_search import Cell, PostureGrid, choose, evaluate_grid, margin_rad
+from tfs_controller.posture_search import Cell, PostureGrid, choose, evaluate_grid
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
@@ -20,26 +20,25 @@ def test_grid_spans_both_ends() -> None:
         PostureGrid.spanning((0.1, -0.1, 0.05), (0.0, 0.2, 0.1))
 
 
-def test_choice_prefers_the_deepest_cell_of_the_walking_region() -> None:
+def test_choice_prefers_the_robust_cell_nearest_the_reference() -> None:
     g = PostureGrid.spanning((-0.3, 0.3, 0.1), (0.0, 0.2, 0.1))
-    # A lone walking cell at the target speed, and a walking block (c_h -0.1 .. 0.3) a little slower.
+    # A lone walking cell at the reference and the target speed; a walking block (c_h 0 .. 0.3) slower.
     walking = {(-0.3, 0.0): 0.27}
-    walking |= {(h, k): 0.2 for h in (-0.1, 0.0, 0.1, 0.2, 0.3) for k in (0.0, 0.1, 0.2)}
-    walking[(0.3, 0.1)] = 0.24
-    cells = _cells(g, walking)
-    chosen, robust = choose(cells, g, target_speed_mps=0.27)
+    walking |= {(h, k): 0.2 for h in (0.0, 0.1, 0.2, 0.3) for k in (0.0, 0.1, 0.2)}
+    walking[(0.0, 0.2)] = 0.24
+    chosen, robust = choose(_cells(g, walking), g, target_speed_mps=0.27, reference=(-0.3, 0.0))
     assert robust and chosen is not None
-    # c_h 0.3 is 0.5 rad from the failing column at -0.2 (the grid's edge is no failure); of its
-    # three equally deep cells the one nearest the target speed.
-    assert (chosen.c_h, chosen.c_k) == (0.3, 0.1)
-    assert margin_rad(chosen, cells) == pytest.approx(0.5)
+    # The lone cell's neighbours fail, and so does (-0.1, k) beside the block's c_h 0 column:
+    # the nearest cell whose neighbours all walk is (0.1, 0).
+    assert (chosen.c_h, chosen.c_k) == (0.1, 0.0)
 
 
-def test_choice_falls_back_to_the_closest_walking_cell_then_none() -> None:
+def test_choice_falls_back_to_the_nearest_walking_cell_then_none() -> None:
     g = PostureGrid.spanning((-0.2, 0.2, 0.1), (0.0, 0.2, 0.1))
-    chosen, robust = choose(_cells(g, {(-0.2, 0.0): 0.1, (0.2, 0.2): 0.25}), g, target_speed_mps=0.27)
+    cells = _cells(g, {(-0.2, 0.0): 0.1, (0.2, 0.2): 0.25})
+    chosen, robust = choose(cells, g, target_speed_mps=0.27, reference=(0.1, 0.2))
     assert not robust and chosen is not None and (chosen.c_h, chosen.c_k) == (0.2, 0.2)
-    assert choose(_cells(g, {}), g, 0.27) == (None, False)
+    assert choose(_cells(g, {}), g, 0.27, (0.0, 0.0)) == (None, False)
 
 
 def test_shipped_up_slope_posture_walks_and_the_planned_one_does_not() -> None:

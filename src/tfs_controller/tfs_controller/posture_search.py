@@ -15,14 +15,15 @@ ankle torque acts on the whole body) does not do; the robot rolls back within
   ``v0s`` for ``duration_s`` on the slope (in-process episodes, deterministic);
 - a cell *walks* when no episode falls and every episode still steps forward
   (its last steps longer than ``MIN_STEP_M``);
-- the chosen cell walks and so do its grid neighbours, and among those it is
-  the one deepest inside the walking region (the largest distance in the
-  (c_h, c_k) plane to a cell that does not walk: a margin for a slope
-  estimate that is off, and a choice that moves smoothly with the slope, so
-  the regressions of eqs 5.16-5.17 fit it); ties go to the mean speed closest
-  to the target (the pattern's). With no such cell, the same order over every
-  walking cell; none walks: None. The grid's edges are no failures: a region
-  that runs past them is not known to end there.
+- the chosen cell walks and so do its grid neighbours (a margin for a slope
+  estimate that is off), and among those it is the nearest to a reference
+  posture (distance in the (c_h, c_k) plane): the pattern's own, planned
+  (c_h, c_k) for ``tfs posture`` (the smallest change of what the optimiser
+  planned), the previous slope's choice for ``tfs sweep slope`` (a path
+  through the walking region from the flat pattern's posture on, so the
+  samples move smoothly with the slope and the cubics of eqs 5.16-5.17 fit
+  them). Ties go to the mean speed closest to the target (the pattern's).
+  With no such cell, the same order over every walking cell; none walks: None.
 """
 
 from __future__ import annotations
@@ -123,15 +124,8 @@ def evaluate_grid(robot: str, pattern: str, terrain: str, slope_rad: float, grid
     return out
 
 
-def margin_rad(cell: Cell, cells: list[Cell]) -> float:
-    """Distance (rad, in the (c_h, c_k) plane) from a cell to the nearest grid cell that does not walk."""
-    failing = [(c.c_h, c.c_k) for c in cells if not c.walks]
-    if not failing:
-        return math.inf
-    return min(math.hypot(cell.c_h - h, cell.c_k - k) for h, k in failing)
-
-
-def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float) -> tuple[Cell | None, bool]:
+def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float,
+           reference: tuple[float, float]) -> tuple[Cell | None, bool]:
     """The cell to use (module docstring) and whether its neighbours walk too."""
     by_index = {(grid.c_h.index(c.c_h), grid.c_k.index(c.c_k)): c for c in cells}
 
@@ -144,16 +138,17 @@ def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float) -> tup
         return None, False
     robust = [c for ij, c in walking if neighbours_walk(*ij)]
     pool = robust or [c for _, c in walking]
-    # Deepest inside the walking region first (margins equal to 1e-6 rad tie), then the target speed.
-    best = min(pool, key=lambda c: (-round(margin_rad(c, cells), 6), abs(c.mean_speed_mps - target_speed_mps),
-                                    -min(c.steps)))
+    # Nearest to the reference posture (distances equal to 1e-6 rad tie), then the target speed.
+    best = min(pool, key=lambda c: (round(math.hypot(c.c_h - reference[0], c.c_k - reference[1]), 6),
+                                    abs(c.mean_speed_mps - target_speed_mps), -min(c.steps)))
     return best, bool(robust)
 
 
 def search_posture(robot: str, pattern: str, slope_deg: float, grid: PostureGrid, v0s: Sequence[float],
-                   duration_s: float, target_speed_mps: float, workers: int = WORKERS) -> PostureResult:
+                   duration_s: float, target_speed_mps: float, reference: tuple[float, float],
+                   workers: int = WORKERS) -> PostureResult:
     """(c_h, c_k) for ``pattern`` on a constant ``slope_deg`` terrain (module docstring)."""
     terrain = "flat" if slope_deg == 0 else f"slope:{slope_deg:g}"
     cells = evaluate_grid(robot, pattern, terrain, float(np.radians(slope_deg)), grid, v0s, duration_s, workers)
-    chosen, robust = choose(cells, grid, target_speed_mps)
+    chosen, robust = choose(cells, grid, target_speed_mps, reference)
     return PostureResult(slope_deg, chosen, robust, cells)

@@ -191,8 +191,10 @@ def _sweep_slope(args: argparse.Namespace) -> int:
     v0s = [float(v) for v in args.v0s.split(",")]
     found: list[dict[str, Any]] = []
     searches: list[dict[str, Any]] = []
+    base = pf.pattern.effective_chromosome()
+    reference = (float(base[15]), float(base[16]))  # the flat pattern's posture, then each slope's choice
     for deg in _values(args):
-        res = search_posture(args.robot, args.pattern, deg, grid, v0s, args.duration, target, WORKERS)
+        res = search_posture(args.robot, args.pattern, deg, grid, v0s, args.duration, target, reference, WORKERS)
         searches.append(res.as_dict())
         print(f"slope {deg:g} deg:", file=sys.stderr)
         print_grid(res, grid)
@@ -200,6 +202,7 @@ def _sweep_slope(args: argparse.Namespace) -> int:
             print(f"  no cell walks at {deg:g} deg: left out of the fit", file=sys.stderr)
             continue
         c = res.chosen
+        reference = (c.c_h, c.c_k)
         found.append({"slope_deg": deg, "c_h": c.c_h, "c_k": c.c_k, "robust": res.robust,
                       "mean_speed_mps": round(c.mean_speed_mps, 4),
                       "walking_cells": sum(x.walks for x in res.cells)})
