@@ -172,6 +172,35 @@ def test_slope_adaptation_ignores_a_heel_strike_reading_on_flat(x_sym):
     assert sup.on_midstance(_event("midstance", LEFT, (0.0, 0.0, -0.17, 0.0, 0.0, 0.0), since=0.3)) == {}
 
 
+def test_slope_adaptation_takes_the_landing_reading_first(x_sym):
+    """A flat-foot landing reading decides alone: it reads the surface even when the foot later rocks."""
+    model = SlopeModel("x_sym", SlopeRange(2, 15, (0, 0, -0.01, 0.0), (0, 0, 0.02, 0.0)), None)
+    sup = Supervisor(x_sym, GEO, model)
+    sup.on_touchdown(_event("touchdown", RIGHT, (0.3, 0.0, 0.0, -0.65, 0.0, 0.0)))
+    rocking = (0.0, 0.0, 0.0, 0.0, 0.0, -0.5)  # sole at X = 0 turned 29 deg: the foot rocks on its heel
+    ev = GaitEvent("midstance", 1.0, RIGHT, rocking, 0.0, 0.3, landing_sole_rad=math.radians(12.0))
+    d = sup.on_midstance(ev)
+    assert d["c_h_rad"] == pytest.approx(-0.12) and sup.slope_rad == pytest.approx(math.radians(12.0))
+    # On level ground a level landing reading keeps the flat posture, whatever eq 5.18 read.
+    flat = Supervisor(x_sym, GEO, model)
+    flat.on_touchdown(_event("touchdown", RIGHT, (0.3, 0.0, 0.0, -0.65, 0.0, 0.0)))
+    ev = GaitEvent("midstance", 1.0, RIGHT, rocking, 0.0, 0.3, landing_sole_rad=math.radians(0.5))
+    assert flat.on_midstance(ev) == {} and flat.slope_rad == 0.0
+
+
+def test_slope_adaptation_from_two_touchdowns_while_the_foot_rocks_uphill(x_sym):
+    """No landing reading, the sole at X = 0 turned beyond eq 5.18: two agreeing touch-downs decide."""
+    model = SlopeModel("x_sym", SlopeRange(2, 15, (0, 0, -0.01, 0.0), (0, 0, 0.02, 0.0)), None)
+    sup = Supervisor(x_sym, GEO, model)
+    rocking = (0.0, 0.0, 0.0, 0.0, 0.0, -0.5)
+    alpha = sensed_slope(0.3, 0.0, -0.65, 0.0, 0.0, GEO)
+    sup.on_touchdown(_event("touchdown", RIGHT, (0.3, 0.0, 0.0, -0.65, 0.0, 0.0)))
+    assert sup.on_midstance(_event("midstance", RIGHT, rocking, since=0.3)) == {}  # one reading only
+    sup.on_touchdown(_event("touchdown", LEFT, (-0.65, 0.0, 0.0, 0.3, 0.0, 0.0)))
+    d = sup.on_midstance(_event("midstance", LEFT, (0.0, 0.0, -0.5, 0.0, 0.0, 0.0), since=0.3))
+    assert set(d) == {"c_h_rad", "c_k_rad"} and sup.slope_rad == pytest.approx(alpha)
+
+
 def test_detector_touchdown_and_midstance():
     det = GaitEventDetector(GEO, 0.25)
     assert det.update(0.0, RIGHT, [0.0, 0, 0, -0.2, 0, 0], 0.0) is None  # stance ankle ahead: X < 0

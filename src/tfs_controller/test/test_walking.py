@@ -230,3 +230,33 @@ def test_toe_only_contact_is_no_touchdown_when_refused() -> None:
     for _ in range(300):
         tr2.update(open_, 0.001)
     assert any(tr2.update(toe, 0.001, toe_only_ok=True) for _ in range(5))
+
+
+def test_landing_sole_is_read_the_first_tick_the_new_stance_foot_lies_flat() -> None:
+    """Slope under the landed foot (thesis 5.3): IMU pitch + the leg's joints, once every switch is closed."""
+    from tfs_controller.core.support import HEEL_SWITCHES
+    from tfs_controller.core.walking import FLAT_FOOT_WINDOW_S
+
+    c = WalkingController(load_pattern("x_sym").pattern, derive_gains(load_robot("nusbip")))
+    z = np.zeros(6)
+    right_only = np.zeros(8)
+    right_only[list(FOOT_SWITCHES[RIGHT])] = 1
+    for _ in range(200):  # left foot airborne
+        c.torques(z, z, UPRIGHT, np.zeros(3), right_only, 0.001)
+    left_heel = right_only.copy()
+    left_heel[list(HEEL_SWITCHES[LEFT])] = 1
+    # The left foot lands on its heel on a 10 deg up-slope: the stance moves to it, no reading yet.
+    q = np.array([-0.3, 0.0, 0.4, 0.2, 0.0, -0.2])  # left hip + knee + ankle = 0.1 (toe up, sole -0.1)
+    pitch = 0.075
+    for _ in range(5):
+        c.torques(q, z, _quat(pitch), np.zeros(3), left_heel, 0.001)
+    assert c.stance == LEFT and c.landing_sole_rad is None
+    # Toe down too: the sole lies on the slope; its pitch is -(pitch + hip + knee + ankle).
+    for _ in range(3):
+        c.torques(q, z, _quat(pitch), np.zeros(3), np.ones(8), 0.001)
+    assert c.landing_sole_rad == pytest.approx(-(pitch + 0.1))
+    # A later flat reading does not replace the landing one.
+    c.torques(q + 0.05, z, _quat(pitch), np.zeros(3), np.ones(8), 0.001)
+    assert c.landing_sole_rad == pytest.approx(-(pitch + 0.1))
+    # A foot that never lies flat within the window after its landing gives no reading.
+    assert FLAT_FOOT_WINDOW_S < 0.5

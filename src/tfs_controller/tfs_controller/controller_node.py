@@ -153,7 +153,7 @@ class ControllerNode(Node):
             ref.position = array.array("d", c.q_ref.tobytes())
             ref.velocity = array.array("d", c.qd_ref.tobytes())
             self.pub_ref.publish(ref)
-            event = self.detector.update(stamp * 1e-9, c.stance, joints.position, c.pitch_rad)
+            event = self.detector.update(stamp * 1e-9, c.stance, joints.position, c.pitch_rad, c.landing_sole_rad)
             if event is not None:
                 self.pub_events.publish(gait_event_msg.to_msg(event))
 

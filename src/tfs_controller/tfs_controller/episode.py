@@ -260,7 +260,8 @@ def run_episode(
                 result.touchdown_step_lengths_m.append(ax[ctrl.stance] - ax[1 - ctrl.stance])
             if supervisor is not None:
                 pitch = ctrl.pitch_rad
-                event = detector.update(sim.episode_time_s, ctrl.stance, s.joint_position_rad, pitch)
+                event = detector.update(sim.episode_time_s, ctrl.stance, s.joint_position_rad, pitch,
+                                        ctrl.landing_sole_rad)
                 if event is not None:
                     slope_before = supervisor.slope_rad
                     handler = supervisor.on_touchdown if event.kind == "touchdown" else supervisor.on_midstance

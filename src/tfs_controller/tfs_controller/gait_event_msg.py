@@ -2,8 +2,9 @@
 
 header.stamp = the event's sim time; header.frame_id = its kind ("touchdown" or
 "midstance"); name/position = the six joint angles (rad), then "imu_pitch"
-(rad), "stance_leg" (0 left, 1 right), "since_touchdown_s" and
-"step_period_s" (NaN when unknown). Only sensed quantities: what the
+(rad), "stance_leg" (0 left, 1 right), "since_touchdown_s", "step_period_s"
+and "landing_sole_rad" (the slope under the stance foot read when it first lay
+flat after landing; NaN when unknown). Only sensed quantities: what the
 controller saw at that tick.
 """
 
@@ -17,7 +18,7 @@ from mujoco_bridge.core.robot import JOINT_NAMES
 from mujoco_bridge.state_msgs import stamp_ns, to_time
 from tfs_controller.core.supervisor import GaitEvent
 
-EXTRA_NAMES = ("imu_pitch", "stance_leg", "since_touchdown_s", "step_period_s")
+EXTRA_NAMES = ("imu_pitch", "stance_leg", "since_touchdown_s", "step_period_s", "landing_sole_rad")
 NAMES = (*JOINT_NAMES, *EXTRA_NAMES)
 
 
@@ -26,7 +27,8 @@ def to_msg(ev: GaitEvent) -> JointState:
     msg.header.stamp = to_time(round(ev.time_s * 1e9))
     msg.header.frame_id = ev.kind
     period = math.nan if ev.step_period_s is None else ev.step_period_s
-    msg.position = [*ev.joint_position_rad, ev.imu_pitch_rad, float(ev.stance), ev.since_touchdown_s, period]
+    sole = math.nan if ev.landing_sole_rad is None else ev.landing_sole_rad
+    msg.position = [*ev.joint_position_rad, ev.imu_pitch_rad, float(ev.stance), ev.since_touchdown_s, period, sole]
     return msg
 
 
@@ -37,9 +39,9 @@ def from_msg(msg: JointState) -> GaitEvent:
     if msg.header.frame_id not in ("touchdown", "midstance"):
         raise ValueError(f"unknown gait event kind {msg.header.frame_id!r}")
     p = list(msg.position)
-    period = p[-1]
+    period, sole = p[9], p[10]
     return GaitEvent(
         msg.header.frame_id,  # type: ignore[arg-type]
         stamp_ns(msg.header.stamp) * 1e-9, round(p[7]), tuple(p[:6]), p[6], p[8],
-        None if math.isnan(period) else period,
+        None if math.isnan(period) else period, None if math.isnan(sole) else sole,
     )

@@ -16,14 +16,16 @@ ankle torque acts on the whole body) does not do; the robot rolls back within
 - a cell *walks* when no episode falls and every episode still steps forward
   (its last steps longer than ``MIN_STEP_M``);
 - the chosen cell walks and so do its grid neighbours (a margin for a slope
-  estimate that is off), and among those it is the nearest to a reference
-  posture (distance in the (c_h, c_k) plane): the pattern's own, planned
+  estimate that is off); of those, the ones whose mean speed is within
+  ``SPEED_TOLERANCE_MPS`` of the best match to the target speed (the
+  pattern's) are kept, and of these the one nearest to a reference posture
+  (distance in the (c_h, c_k) plane) is chosen: the pattern's own, planned
   (c_h, c_k) for ``tfs posture`` (the smallest change of what the optimiser
   planned), the previous slope's choice for ``tfs sweep slope`` (a path
   through the walking region from the flat pattern's posture on, so the
   samples move smoothly with the slope and the cubics of eqs 5.16-5.17 fit
-  them). Ties go to the mean speed closest to the target (the pattern's).
-  With no such cell, the same order over every walking cell; none walks: None.
+  them). With no robust cell, the same order over every walking cell; none
+  walks: None.
 """
 
 from __future__ import annotations
@@ -42,6 +44,7 @@ from tfs_controller.episode import run_episode
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 MIN_STEP_M = 0.05  # a walking cell must still step forward (the sweeps' test)
+SPEED_TOLERANCE_MPS = 0.03  # cells this close to the best speed match count as equally good
 WORKERS = 2  # the machine has 2 cores
 
 
@@ -138,6 +141,8 @@ def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float,
         return None, False
     robust = [c for ij, c in walking if neighbours_walk(*ij)]
     pool = robust or [c for _, c in walking]
+    match = min(abs(c.mean_speed_mps - target_speed_mps) for c in pool)
+    pool = [c for c in pool if abs(c.mean_speed_mps - target_speed_mps) <= match + SPEED_TOLERANCE_MPS]
     # Nearest to the reference posture (distances equal to 1e-6 rad tie), then the target speed.
     best = min(pool, key=lambda c: (round(math.hypot(c.c_h - reference[0], c.c_k - reference[1]), 6),
                                     abs(c.mean_speed_mps - target_speed_mps), -min(c.steps)))

@@ -98,6 +98,7 @@ class GaitEvent:
     imu_pitch_rad: float
     since_touchdown_s: float  # time since the stance leg's touch-down (0 at a touch-down)
     step_period_s: float | None = None  # at a touch-down: the measured duration of the step just ended
+    landing_sole_rad: float | None = None  # at X = 0: slope under the stance foot, read flat after landing
 
     def leg(self, leg: int) -> tuple[float, float]:
         """(hip, knee) of a leg."""
@@ -121,7 +122,9 @@ class GaitEventDetector:
         ax, _ = ankle_from_hip(q[3 * stance + HIP], q[3 * stance + KNEE], self.geo, pitch)
         return float(self.trunk_com_m * math.sin(pitch) - ax)
 
-    def update(self, time_s: float, stance: int, joint_pos: ArrayLike, pitch: float) -> GaitEvent | None:
+    def update(self, time_s: float, stance: int, joint_pos: ArrayLike, pitch: float,
+               landing_sole_rad: float | None = None) -> GaitEvent | None:
+        """A touch-down or X = 0 event at this tick, or None (``landing_sole_rad``: the controller's)."""
         q = np.asarray(joint_pos, float)
         qt = tuple(float(v) for v in q)
         if self._stance is None:
@@ -135,7 +138,7 @@ class GaitEventDetector:
         if not self._mid_done and prev is not None and prev < 0.0 <= x:
             self._mid_done = True
             since = 0.0 if self._td_time is None else time_s - self._td_time
-            return GaitEvent("midstance", time_s, stance, qt, pitch, since)
+            return GaitEvent("midstance", time_s, stance, qt, pitch, since, landing_sole_rad=landing_sole_rad)
         return None
 
 
@@ -180,6 +183,7 @@ class Supervisor:
         self._m2_target = 0.0  # S0 fed to the table, corrected by the measured steps
         self._td_shift_s = 0.0  # phase shift applied at the last touch-down (controller time - since TD)
         self._td_slope: float | None = None  # eq 5.18 at the last touch-down (None: no real step)
+        self._td_before: float | None = None  # eq 5.18 at the touch-down before (None: no real step)
         self._m2_started = False  # method 2: its first touch-down has come
         self._since_change = 0  # touch-downs since the last pattern change
         self._steady: list[tuple[float, float]] = []  # (R, sensed / planned step length) of steady steps
@@ -281,6 +285,8 @@ class Supervisor:
         alpha = sensed_slope(*rear, *front, ev.imu_pitch_rad, self.geo)
         self.state.slopes_rad.append(alpha)
         changes: dict[str, float] = {}
+        self._td_before = self.state.slopes_rad[-2] if len(self.state.slopes_rad) > 1 and len(
+            self.state.step_lengths_m) > 1 and self.state.step_lengths_m[-2] >= SLOPE_MIN_STEP_M else None
         self._td_slope = alpha if self.state.step_lengths_m[-1] >= SLOPE_MIN_STEP_M else None
         if self._m2_left > 0:
             if self.state.method2_steps and self.state.method2_steps[-1] == len(self.state.step_lengths_m) - 1:
@@ -299,22 +305,44 @@ class Supervisor:
         return out
 
     def _slope_changes(self, ev: GaitEvent) -> dict[str, float]:
-        """At X = 0: c_h, c_k for a new slope, when eq 5.18 (touch-down) and the flat stance sole agree.
+        """At X = 0: c_h, c_k and the sole's slope for a new slope, from the readings (in this order).
 
-        Eq 5.18 at the first contact reads the ankles with the foot still heel- or toe-down
-        (+-5 deg on flat after a scale change or a push); once the stance foot lies flat on the
-        surface its sole pitch (IMU pitch + hip + knee + ankle) is the slope under it.
+        (1) The controller's landing reading (``ev.landing_sole_rad``): the stance sole's pitch
+        the first tick all its switches were closed after landing. The sole then lies on the
+        surface, so this is the slope under the foot, and on level ground it reads level
+        whatever the gait does. Eq 5.18 at the first contact reads the ankles with the foot
+        still heel- or toe-down (+-5 deg on flat after a scale change or a push), and at X = 0
+        the stance foot may already rock on its heel. Without a landing reading: (2) the mean of
+        eq 5.18 and the sole at X = 0 when they agree; or (3), when the stance foot rocks on its
+        heel uphill (toe downhill), its sole turned *beyond* the slope eq 5.18 reads, as while
+        the posture is still the flat one on a slope: the mean of the last two touch-downs'
+        eq 5.18, when they agree (on level ground after a push the sole stays level: no (3)).
         """
         q = ev.joint_position_rad
         sole = -(ev.imu_pitch_rad + sum(q[3 * ev.stance: 3 * ev.stance + 3]))
         self.state.sole_slopes_rad.append(sole)
         td, self._td_slope = self._td_slope, None
-        if not self.params["slope_adaptation"] or self.slope_model is None or td is None:
+        if not self.params["slope_adaptation"] or self.slope_model is None:
             return {}
-        if (abs(math.degrees(sole - self.state.slope_rad)) <= SLOPE_CHANGE_DEG
-                or abs(math.degrees(sole - td)) > SLOPE_AGREE_DEG):
+        current = self.state.slope_rad
+        before = self._td_before
+
+        def deg(a: float) -> float:
+            return abs(math.degrees(a))
+        if ev.landing_sole_rad is not None:
+            if deg(ev.landing_sole_rad - current) <= SLOPE_CHANGE_DEG:
+                return {}
+            alpha = ev.landing_sole_rad
+        elif td is None:
             return {}
-        self.state.slope_rad = alpha = 0.5 * (sole + td)
+        elif deg(sole - td) <= SLOPE_AGREE_DEG and deg(sole - current) > SLOPE_CHANGE_DEG:
+            alpha = 0.5 * (sole + td)
+        elif (before is not None and deg(td - before) <= SLOPE_AGREE_DEG and (sole - td) * td > 0
+              and deg(0.5 * (td + before) - current) > SLOPE_CHANGE_DEG):
+            alpha = 0.5 * (td + before)
+        else:
+            return {}
+        self.state.slope_rad = alpha
         offsets = self.slope_model.offsets(alpha)
         x = self.base.effective_chromosome()
         c_h, c_k = offsets if offsets is not None else (float(x[I_CH]), float(x[I_CK]))

@@ -49,7 +49,7 @@ from numpy.typing import ArrayLike, NDArray
 from tfs_controller.core.gains import WalkingGains
 from tfs_controller.core.imu import pitch_from_quaternion
 from tfs_controller.core.standing import StandingController, StandingGains
-from tfs_controller.core.support import LEFT, RIGHT, SupportConfig, SupportTracker
+from tfs_controller.core.support import FOOT_SWITCHES, LEFT, RIGHT, SupportConfig, SupportTracker
 from tfs_pattern_gen.core.tfs import I_T2, TfsPattern
 
 HIP, KNEE, ANKLE = 0, 1, 2
@@ -57,6 +57,10 @@ PHASE_SAMPLES = 4096  # pattern table resolution: 0.35 ms of a 1.44 s cycle
 # A toe-only swing-foot contact is a touch-down only from this fraction of the planned swing
 # (supervisor request b: uphill the toe stubs the slope early; undulating 1-3 walk 2-9 s longer).
 TOE_ONLY_FROM = 0.8
+# After a touch-down, the first tick within this window at which every switch of the new stance
+# foot is closed gives the slope under it: the sole lies on the surface, its pitch (IMU pitch plus
+# the leg's joint angles) is the surface's (the thesis's loosened-ankle slope reading, 5.3).
+FLAT_FOOT_WINDOW_S = 0.2
 
 
 def leg_slice(leg: int) -> slice:
@@ -129,6 +133,8 @@ class WalkingController:
         self.waiting = False  # phase held at the planned touch-down, swing foot not down yet
         self.set_gains(gains)
         self.pitch_rad = 0.0  # trunk pitch of the last tick, from the IMU
+        self.landing_sole_rad: float | None = None  # slope under the stance foot, read flat (uphill +)
+        self._since_touchdown_s = math.inf
         self.q_ref = np.zeros(6)
         self.qd_ref = np.zeros(6)
 
@@ -224,9 +230,22 @@ class WalkingController:
 
         touched = self.support.update(contact_switches, dt, self.swing_progress() >= TOE_ONLY_FROM)
         self._advance_phase(touched, dt)
+        self._read_landing_sole(touched, q, pitch, contact_switches, dt)
         q_ref, qd_ref = self.table.sample(self.phase)
         self.q_ref, self.qd_ref = q_ref, qd_ref
         return self.reaction_torques(q, qd, pitch, pitch_rate, q_ref, qd_ref, self.stance)
+
+    def _read_landing_sole(self, touched: bool, q: NDArray[np.float64], pitch: float,
+                           contact_switches: ArrayLike, dt: float) -> None:
+        if touched:
+            self.landing_sole_rad, self._since_touchdown_s = None, 0.0
+            return
+        self._since_touchdown_s += dt
+        if self.landing_sole_rad is not None or self._since_touchdown_s > FLAT_FOOT_WINDOW_S:
+            return
+        switches = np.asarray(contact_switches, dtype=float)
+        if np.all(switches[list(FOOT_SWITCHES[self.stance])] > 0.5):
+            self.landing_sole_rad = -(pitch + float(np.sum(q[leg_slice(self.stance)])))
 
     def reaction_torques(
         self,

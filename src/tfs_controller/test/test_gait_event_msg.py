@@ -1,0 +1,26 @@
+"""/gait_events round trip: every field, unknown values as NaN, malformed messages refused."""
+
+from __future__ import annotations
+
+import pytest
+
+from tfs_controller import gait_event_msg
+from tfs_controller.core.supervisor import GaitEvent
+
+
+@pytest.mark.parametrize("period, sole", [(0.71, 0.17), (None, None)])
+def test_gait_event_round_trip(period: float | None, sole: float | None) -> None:
+    ev = GaitEvent("midstance", 12.345, 1, (0.1, 0.2, -0.3, -0.4, 0.0, 0.3), 0.02, 0.31, period, sole)
+    back = gait_event_msg.from_msg(gait_event_msg.to_msg(ev))
+    assert back == ev
+
+
+def test_a_malformed_gait_event_is_refused() -> None:
+    msg = gait_event_msg.to_msg(GaitEvent("touchdown", 1.0, 0, (0.0,) * 6, 0.0, 0.0))
+    msg.position = list(msg.position)[:-1]
+    with pytest.raises(ValueError):
+        gait_event_msg.from_msg(msg)
+    msg = gait_event_msg.to_msg(GaitEvent("touchdown", 1.0, 0, (0.0,) * 6, 0.0, 0.0))
+    msg.header.frame_id = "jump"
+    with pytest.raises(ValueError):
+        gait_event_msg.from_msg(msg)
