@@ -21,7 +21,7 @@ from tfs_controller.core.step_length import (
     equal_scale_for_step_length,
     solve_method2,
 )
-from tfs_controller.core.supervisor import GaitEvent, GaitEventDetector, Supervisor
+from tfs_controller.core.supervisor import POSTURE_STEP_RAD, GaitEvent, GaitEventDetector, Supervisor
 from tfs_controller.core.support import LEFT, RIGHT
 from tfs_controller.episode import make_supervisor, run_episode
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -157,8 +157,19 @@ def test_slope_adaptation_sets_offsets_on_a_sensed_slope(x_sym):
     # X = 0: the right sole lies on the slope (hip + knee + ankle = -alpha): both readings agree.
     d = sup.on_midstance(_event("midstance", RIGHT, (0.0, 0.0, 0.0, 0.0, 0.0, -alpha), since=0.3))
     a = math.degrees(alpha)
-    assert d["c_h_rad"] == pytest.approx(-0.01 * a) and d["c_k_rad"] == pytest.approx(0.02 * a)
     assert sup.slope_rad == pytest.approx(alpha)
+    # The posture moves toward the regression's (c_h, c_k) by at most POSTURE_STEP_RAD per X = 0.
+    target = (-0.01 * a, 0.02 * a)
+    flat = x_sym.effective_chromosome()[15:17]
+    assert d["c_h_rad"] == pytest.approx(flat[0] + max(target[0] - flat[0], -POSTURE_STEP_RAD[0]))
+    assert d["c_k_rad"] == pytest.approx(flat[1] + min(target[1] - flat[1], POSTURE_STEP_RAD[1]))
+    steps = 1
+    while d:
+        sup.on_touchdown(_event("touchdown", RIGHT, (0.3, 0.0, 0.0, -0.65, 0.0, 0.0)))
+        d = sup.on_midstance(_event("midstance", RIGHT, (0.0, 0.0, 0.0, 0.0, 0.0, -alpha), since=0.3))
+        steps += 1
+    x = sup.pattern.effective_chromosome()
+    assert (x[15], x[16]) == pytest.approx(target) and 2 <= steps <= 4
 
 
 def test_slope_adaptation_ignores_a_heel_strike_reading_on_flat(x_sym):
@@ -180,7 +191,7 @@ def test_slope_adaptation_takes_the_landing_reading_first(x_sym):
     rocking = (0.0, 0.0, 0.0, 0.0, 0.0, -0.5)  # sole at X = 0 turned 29 deg: the foot rocks on its heel
     ev = GaitEvent("midstance", 1.0, RIGHT, rocking, 0.0, 0.3, landing_sole_rad=math.radians(12.0))
     d = sup.on_midstance(ev)
-    assert d["c_h_rad"] == pytest.approx(-0.12) and sup.slope_rad == pytest.approx(math.radians(12.0))
+    assert d["c_h_rad"] < x_sym.effective_chromosome()[15] and sup.slope_rad == pytest.approx(math.radians(12.0))
     # On level ground a level landing reading keeps the flat posture, whatever eq 5.18 read.
     flat = Supervisor(x_sym, GEO, model)
     flat.on_touchdown(_event("touchdown", RIGHT, (0.3, 0.0, 0.0, -0.65, 0.0, 0.0)))

@@ -67,6 +67,10 @@ _TO_PATTERN = {"omega_h_rad_s": "omega_h_rad_s", "R_I": "R_I", "R_II": "R_II", "
 SLOPE_CHANGE_DEG = 2.5  # re-adapt c_h, c_k when the sensed slope moves this much (flat noise ~1 deg)
 SLOPE_MIN_STEP_M = 0.15  # eq 5.18 is trusted only on a real step (a stumble gives nonsense slopes)
 SLOPE_AGREE_DEG = 3.0  # a new slope needs two consecutive touch-downs agreeing this well
+# Largest change of c_h / c_k at one X = 0 (rad): a slope's posture is reached over a few steps
+# (0 -> 15 deg: c_k 0 -> 0.4 in four), since a jump of the whole posture in one stance throws the
+# robot off its limit cycle (undulating terrain 1 rolled back after c_k 0.25 -> 0.40 at once).
+POSTURE_STEP_RAD = (0.05, 0.1)
 HIP, KNEE = 0, 1
 M2_MEASURED_POSTURE = "planned"  # method 2 at X = 0: "lag" (stance behind the clock), "offset" or "planned"
 M2_RAMP = 1.0  # method 2: R_I' goes this fraction of the way from the scale in force to R(S0) on the first step
@@ -172,6 +176,7 @@ class Supervisor:
                  slope_rad: float = 0.0) -> None:
         self.geo = geo
         self.base = pattern  # the basic pattern (its c_h, c_k are the flat values)
+        self._posture_target: tuple[float, float] | None = None  # a slope's (c_h, c_k) still to reach
         self.pattern = pattern
         self.slope_model = slope_model
         self.params: dict[str, object] = dict(SUPERVISOR_PARAMS)
@@ -345,12 +350,26 @@ class Supervisor:
         self.state.slope_rad = alpha
         offsets = self.slope_model.offsets(alpha)
         x = self.base.effective_chromosome()
-        c_h, c_k = offsets if offsets is not None else (float(x[I_CH]), float(x[I_CK]))
-        return {"c_h_rad": c_h, "c_k_rad": c_k}
+        self._posture_target = offsets if offsets is not None else (float(x[I_CH]), float(x[I_CK]))
+        return self._posture_step()
+
+    def _posture_step(self) -> dict[str, float]:
+        """The next step of c_h, c_k toward the slope's posture (at most POSTURE_STEP_RAD each)."""
+        if self._posture_target is None:
+            return {}
+        x = self.pattern.effective_chromosome()
+        now = (float(x[I_CH]), float(x[I_CK]))
+        new = tuple(c + float(np.clip(t - c, -d, d)) for c, t, d in zip(now, self._posture_target, POSTURE_STEP_RAD,
+                                                                          strict=True))
+        if all(abs(t - n) < 1e-9 for t, n in zip(self._posture_target, new, strict=True)):
+            self._posture_target = None
+        if all(abs(a - b) < 1e-9 for a, b in zip(now, new, strict=True)):
+            return {}
+        return {"c_h_rad": new[0], "c_k_rad": new[1]}
 
     def on_midstance(self, ev: GaitEvent) -> dict[str, float]:
         """X = 0: method 1 (default instant) or method 2's swing scale from the look-up table."""
-        changes = self._slope_changes(ev)
+        changes = self._slope_changes(ev) or self._posture_step()
         if changes:  # a slope change: c_h, c_k with the phase shift; a pending R waits a step
             return self._decide(ev, changes, shift=True)
         if self._m2_left > 0 and self._m2_started:
