@@ -260,3 +260,16 @@ def test_landing_sole_is_read_the_first_tick_the_new_stance_foot_lies_flat() -> 
     assert c.landing_sole_rad == pytest.approx(-(pitch + 0.1))
     # A foot that never lies flat within the window after its landing gives no reading.
     assert FLAT_FOOT_WINDOW_S < 0.5
+
+
+def test_stance_ankle_budget_follows_the_slope_the_pattern_is_played_for() -> None:
+    """Slope adaptation changes the sole's slope: the toe-side budget (episode.ankle_budget) follows it."""
+    from tfs_controller.episode import ankle_budget, make_controller
+
+    robot = load_robot("nusbip")
+    pattern = load_pattern("x_sym").pattern
+    c = make_controller(robot, pattern)
+    assert c.ankle_budget_nm == ankle_budget(robot, 0.0)
+    c.set_pattern(pattern, math.radians(-10.0))
+    assert c.ankle_budget_nm == ankle_budget(robot, math.radians(-10.0))
+    assert c.ankle_budget_nm is not None and c.ankle_budget_nm[1] < ankle_budget(robot, 0.0)[1]  # type: ignore[index]

@@ -170,6 +170,7 @@ def make_controller(
         torque_limits_nm=robot.torque_limits(),
         standing=standing,
         ankle_budget_nm=ankle_budget(robot, slope_rad),
+        ankle_budget_for=lambda slope: ankle_budget(robot, slope),
     )
 
 

@@ -67,10 +67,12 @@ _TO_PATTERN = {"omega_h_rad_s": "omega_h_rad_s", "R_I": "R_I", "R_II": "R_II", "
 SLOPE_CHANGE_DEG = 2.5  # re-adapt c_h, c_k when the sensed slope moves this much (flat noise ~1 deg)
 SLOPE_MIN_STEP_M = 0.15  # eq 5.18 is trusted only on a real step (a stumble gives nonsense slopes)
 SLOPE_AGREE_DEG = 3.0  # a new slope needs two consecutive touch-downs agreeing this well
-# Largest change of c_h / c_k at one X = 0 (rad): a slope's posture is reached over a few steps
-# (0 -> 15 deg: c_k 0 -> 0.4 in four), since a jump of the whole posture in one stance throws the
-# robot off its limit cycle (undulating terrain 1 rolled back after c_k 0.25 -> 0.40 at once).
-POSTURE_STEP_RAD = (0.05, 0.1)
+# Largest change of c_h / c_k at one X = 0 (rad): a slope's posture is reached over a few steps,
+# since a jump of the whole posture in one stance throws the robot off its limit cycle (undulating
+# terrain 1 rolled back after c_k 0.25 -> 0.40 at once). Chosen from a scan of c_h 0.05 / 0.1 /
+# 0.15 x c_k 0.1 / 0.2 over the three undulating terrains: only (0.05, 0.2) walked all three
+# (c_h steps of 0.1 and more fell on terrain 3, downhill; c_k 0.1 fell there late).
+POSTURE_STEP_RAD = (0.05, 0.2)
 HIP, KNEE = 0, 1
 M2_MEASURED_POSTURE = "planned"  # method 2 at X = 0: "lag" (stance behind the clock), "offset" or "planned"
 M2_RAMP = 1.0  # method 2: R_I' goes this fraction of the way from the scale in force to R(S0) on the first step

@@ -41,6 +41,7 @@ and gyro, the eight contact switches; plus the pattern.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Literal
 
 import numpy as np
@@ -118,11 +119,14 @@ class WalkingController:
         standing: StandingController | None = None,
         mode: Literal["walk", "stand"] = "walk",
         ankle_budget_nm: tuple[float, float] | None = None,
+        ankle_budget_for: Callable[[float], tuple[float, float] | None] | None = None,
     ) -> None:
         self.pitch_setpoint_rad = pitch_setpoint_rad
         # Stance-ankle torque budget (lo <= 0 <= hi, toe-down positive): what the sole can
         # transmit without rocking onto its heel / toe (ZMP inside the foot). None: no budget.
         self.ankle_budget_nm = ankle_budget_nm
+        # The budget for another slope (the sole's slope changes with slope adaptation, 5.3).
+        self._ankle_budget_for = ankle_budget_for
         self.limits = None if torque_limits_nm is None else np.asarray(torque_limits_nm, dtype=np.float64)
         self.support = SupportTracker(stance, support)
         self.standing = standing or StandingController(StandingGains.for_robot(36.0, 0.6))
@@ -149,6 +153,8 @@ class WalkingController:
     def set_pattern(self, pattern: TfsPattern, slope_rad: float | None = None) -> None:
         """Use a changed pattern from the next tick (phase unchanged, as TfsClock)."""
         if slope_rad is not None:
+            if slope_rad != self._slope and self._ankle_budget_for is not None:
+                self.ankle_budget_nm = self._ankle_budget_for(slope_rad)
             self._slope = slope_rad
         self.pattern = pattern
         self.table = PatternTable(pattern, self._slope)
