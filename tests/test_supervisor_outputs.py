@@ -87,8 +87,12 @@ def test_pattern_gen_refuses_a_bad_slope_and_republishes_a_good_one(nodes: tuple
 def test_controller_applies_a_phase_shift_and_drops_bad_ones(nodes: tuple[Probe, Path]) -> None:
     probe, logs = nodes
     assert wait_until(lambda: probe.node.count_subscribers(PHASE_SHIFT_TOPIC) >= 1, 10.0, probe.spin)
-    for value in (math.nan, 10.0, 0.1):  # 10 s: longer than x_sym's 1.44 s cycle
+    # A shift waits for the pattern change it goes with (the next /tfs_pattern): one change each.
+    for value, slope in ((math.nan, None), (10.0, "0.02"), (0.1, "0.03")):  # 10 s: beyond x_sym's 1.44 s cycle
         probe.shifts.publish(Float64(data=value))
+        time.sleep(0.3)
+        if slope is not None:
+            assert tfs("param", "set", "/tfs_pattern_gen", "slope_rad", slope).returncode == 0
 
     def counted() -> bool:
         return probe.diag.get("phase_shifts") == "1" and probe.diag.get("dropped_phase_shifts") == "2"

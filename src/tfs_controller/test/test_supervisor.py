@@ -275,3 +275,9 @@ def test_short_run_with_frequency_and_scale_changes(x_sym):
     names = [(src, k) for _, src, k, _ in res.applied_changes]
     assert ("scenario", "omega_h_rad_s") in names and ("supervisor@midstance", "R_I") in names
     assert min(res.touchdown_step_lengths_m[1:]) > 0.2
+
+
+def test_slope_regression_never_asks_for_a_knee_beyond_straight():
+    rng = SlopeRange(2, 15, (0, 0, 0.0, -0.03), (0, 0, 0.02, -0.1))  # c_k < 0 below 5 degrees
+    assert rng.evaluate(3.0) == (pytest.approx(-0.03), 0.0)
+    assert rng.evaluate(10.0)[1] == pytest.approx(0.1)

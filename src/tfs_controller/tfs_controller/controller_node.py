@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import array
 import dataclasses
+import math
 import sys
 from typing import Any
 
@@ -51,6 +52,7 @@ from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.pattern_msg import pattern_from_array
 
 PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
+PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s goes alone
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
@@ -87,6 +89,9 @@ class ControllerNode(Node):
         self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
         self.phase_shifts = 0
         self.dropped_phase_shifts = 0
+        # A phase shift waits for the pattern change it belongs to (it arrives first, straight from
+        # the supervisor; the change comes through /tfs_pattern_gen a few ms later): (shift, stamp, stance).
+        self._pending_shift: tuple[float, int, int] | None = None
         self.create_subscription(Float64, PHASE_SHIFT_TOPIC, self._on_phase_shift, RELIABLE_QOS)
         # Gait events for the supervisor: a few messages per step instead of its own 1 kHz subscriptions.
         self.detector = GaitEventDetector(LegGeometry(self.robot.thigh.length_m, self.robot.shank.length_m),
@@ -107,14 +112,35 @@ class ControllerNode(Node):
         first = not self.have_pattern
         self.controller.set_pattern(pattern, slope)
         self.have_pattern = True
+        self._apply_pending_shift()
         if first and self.walking:
             self.controller.walk()  # the start state is a right touch-down (tfs walk, scenarios)
         self.get_logger().info(f"pattern: omega_h {pattern.omega_h_rad_s:.3f} rad/s, R_I {pattern.R_I:g}, "
                                f"R_II {pattern.R_II:g}")
 
     def _on_phase_shift(self, msg: Float64) -> None:
+        if not math.isfinite(msg.data):
+            self.dropped_phase_shifts += 1
+            self.get_logger().warning(f"{PHASE_SHIFT_TOPIC} dropped: {msg.data} is not finite")
+            return
+        self._pending_shift = (float(msg.data), max(self._last_stamp, 0), self.controller.stance)
+
+    def _apply_pending_shift(self) -> None:
+        """The shift with its pattern change, advanced by the sim time since it was decided.
+
+        In-process both apply at the deciding tick; here the change arrives later, and the
+        shift (a time since the stance touch-down) is moved on by the time that passed. A
+        touch-down in between voids it (it was for the stance that ended).
+        """
+        if self._pending_shift is None:
+            return
+        shift, stamp, stance = self._pending_shift
+        self._pending_shift = None
+        if stance != self.controller.stance:
+            self.dropped_phase_shifts += 1
+            return
         try:
-            self.controller.shift_stance_phase(msg.data)
+            self.controller.shift_stance_phase(shift + max(self._last_stamp - stamp, 0) / 1e9)
         except ValueError as err:
             self.dropped_phase_shifts += 1
             self.get_logger().warning(f"{PHASE_SHIFT_TOPIC} dropped: {err}")
@@ -128,6 +154,8 @@ class ControllerNode(Node):
             return
         if self._last_stamp >= 0 and stamp > self._last_stamp:
             self.dt = (stamp - self._last_stamp) / 1e9  # 1e6 / 1e9 is exactly the in-process 1 / 1000
+        if self._pending_shift is not None and stamp - self._pending_shift[1] > PENDING_SHIFT_TIMEOUT_NS:
+            self._apply_pending_shift()  # its pattern change was refused: the shift alone
         self._last_stamp = stamp
         joints: JointState = parts["joints"]
         imu: Imu = parts["imu"]

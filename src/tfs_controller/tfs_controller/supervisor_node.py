@@ -101,21 +101,22 @@ class SupervisorNode(Node):
             changes["slope_rad"] = self.supervisor.slope_rad
         if changes:
             self.decisions += 1
-            future = self.client.set_parameters([Parameter(k, value=float(v)) for k, v in changes.items()])
+            # Atomically: one accepted change is one /tfs_pattern message (the controller applies
+            # c_h, c_k and the slope together, as in-process), and a refused value refuses them all.
+            future = self.client.set_parameters_atomically(
+                [Parameter(k, value=float(v)) for k, v in changes.items()])
             future.add_done_callback(lambda f, c=changes: self._on_result(f, c))
         if self.supervisor.phase_shift_s is not None:
-            # At once, not after the parameter service answers: the shift is a time since the stance
-            # touch-down, so every tick of delay sets the stance back a tick. The planned touch-down
-            # phase it is added to does not depend on the R, c changes still on their way.
+            # At once: the controller holds it until the pattern change it goes with arrives, and
+            # moves it on by the sim time that passed (controller_node._apply_pending_shift).
             self.phase_shifts += 1
             self.pub_shift.publish(Float64(data=float(self.supervisor.phase_shift_s)))
 
     def _on_result(self, future: Any, changes: dict[str, float]) -> None:
-        result = future.result()
-        for (name, value), r in zip(changes.items(), result.results if result else [], strict=False):
-            if not r.successful:
-                self.refused += 1
-                self.get_logger().warning(f"{PATTERN_NODE} refused {name} = {value}: {r.reason}")
+        response = future.result()
+        if response is not None and not response.result.successful:
+            self.refused += 1
+            self.get_logger().warning(f"{PATTERN_NODE} refused {changes}: {response.result.reason}")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -61,8 +61,10 @@ class SlopeRange:
         return self.low_deg - 1e-9 <= alpha_deg <= self.high_deg + 1e-9
 
     def evaluate(self, alpha_deg: float) -> tuple[float, float]:
+        """(c_h, c_k) at a slope; c_k not below 0 (a cubic between samples at 0 can dip below the
+        straight knee, which the knee's stop and /tfs_pattern_gen's c_k range both refuse)."""
         a = min(max(alpha_deg, self.low_deg), self.high_deg)
-        return float(np.polyval(self.c_h, a)), float(np.polyval(self.c_k, a))
+        return float(np.polyval(self.c_h, a)), max(float(np.polyval(self.c_k, a)), 0.0)
 
 
 @dataclass(frozen=True)
