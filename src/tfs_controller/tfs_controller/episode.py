@@ -17,8 +17,9 @@ a change to ``/tfs_pattern_gen`` is applied to the controller's pattern at once
 (phase kept, as the node republishes /tfs_pattern); one to ``/tfs_supervisor``
 sets a supervisor parameter. With a supervisor, its decisions at touch-down
 and X = 0 (core.supervisor) are applied the same way, plus the stance phase
-shift and the swing sole's slope; this is what the graph does through
-parameter services.
+shift and the swing sole's slope, all at the deciding tick; the graph does the
+same through /tfs_pattern_gen's parameter services and /tfs_controller/phase_shift_s,
+a few ms of sim time later (supervisor_node, controller_node).
 
 The recording follows the bridge's tick order: the state and ground-truth
 messages of a tick at ``sim.clock_ns``, then the controller's JointState

@@ -3,16 +3,17 @@
 Gait events come from the controller on /gait_events (a few per step). The
 decisions of ``tfs_controller.core.supervisor.Supervisor`` (the object an
 in-process episode asks too) become parameter changes of /tfs_pattern_gen,
-sent through its standard set_parameters service: the path a user takes with
-``tfs param set``. Changes made by others arrive on /tfs_pattern and keep the
-supervisor's pattern in step.
+sent through its standard set_parameters_atomically service (one decision,
+one /tfs_pattern message): the services a user's ``tfs param set`` reaches.
+Changes made by others arrive on /tfs_pattern and keep the supervisor's
+pattern in step.
 
 The two decisions that are no pattern parameters travel too: a new swing-sole
-slope (5.3) as /tfs_pattern_gen's ``slope_rad``, in the same set_parameters call
-(last, as an in-process episode applies it after the pattern change); the
+slope (5.3) as /tfs_pattern_gen's ``slope_rad``, in the same atomic call; the
 stance phase shift (5.2.1) on ``/tfs_controller/phase_shift_s``
-(std_msgs/Float64, s), published once, right after the decision, for the
-controller to re-synchronise its stance phase (``WalkingController.shift_stance_phase``).
+(std_msgs/Float64, s), published once, right after the decision; the
+controller holds it until the pattern change it goes with arrives and then
+re-synchronises its stance phase (``WalkingController.shift_stance_phase``).
 """
 
 from __future__ import annotations
