@@ -89,6 +89,7 @@ class ControllerNode(Node):
         self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
         self.phase_shifts = 0
         self.dropped_phase_shifts = 0
+        self.superseded_phase_shifts = 0  # a touch-down came before the shift's pattern change
         # A phase shift waits for the pattern change it belongs to (it arrives first, straight from
         # the supervisor; the change comes through /tfs_pattern_gen a few ms later): (shift, stamp, stance).
         self._pending_shift: tuple[float, int, int] | None = None
@@ -137,7 +138,7 @@ class ControllerNode(Node):
         shift, stamp, stance = self._pending_shift
         self._pending_shift = None
         if stance != self.controller.stance:
-            self.dropped_phase_shifts += 1
+            self.superseded_phase_shifts += 1  # the touch-down re-synchronised the phase already
             return
         try:
             self.controller.shift_stance_phase(shift + max(self._last_stamp - stamp, 0) / 1e9)
@@ -199,6 +200,7 @@ class ControllerNode(Node):
                 "stale_sensor_messages": self.sync.dropped_stale,
                 "phase_shifts": self.phase_shifts,
                 "dropped_phase_shifts": self.dropped_phase_shifts,
+                "superseded_phase_shifts": self.superseded_phase_shifts,
             }.items()],
         )
         msg = DiagnosticArray(status=[status])
