@@ -13,7 +13,7 @@ from tfs_controller.gait_summary import load_gait_arrays, touchdowns
 
 def test_omega_h_set_while_walking_shortens_the_steps_and_bad_values_are_refused(tmp_path: Path) -> None:
     bag, log = tmp_path / "bag", tmp_path / "launch.log"
-    proc = launch("walk", "--duration", "14", "--bag", str(bag), log=log)
+    proc = launch("walk", "--duration", "20", "--bag", str(bag), log=log)  # room for the three tfs calls
     try:
         end = time.monotonic() + 60
         while "lockstep at" not in log.read_text(errors="replace"):
