@@ -258,8 +258,18 @@ def test_landing_sole_is_read_the_first_tick_the_new_stance_foot_lies_flat() -> 
     # A later flat reading does not replace the landing one.
     c.torques(q + 0.05, z, _quat(pitch), np.zeros(3), np.ones(8), 0.001)
     assert c.landing_sole_rad == pytest.approx(-(pitch + 0.1))
-    # A foot that never lies flat within the window after its landing gives no reading.
-    assert FLAT_FOOT_WINDOW_S < 0.5
+    # A foot that does not lie flat within the window after its landing gives no reading.
+    left_only = np.zeros(8)
+    left_only[list(FOOT_SWITCHES[LEFT])] = 1
+    for _ in range(200):  # right foot airborne
+        c.torques(q, z, _quat(pitch), np.zeros(3), left_only, 0.001)
+    right_heel = left_only.copy()
+    right_heel[list(HEEL_SWITCHES[RIGHT])] = 1
+    for _ in range(round(FLAT_FOOT_WINDOW_S / 0.001) + 20):  # lands on its heel, stays there
+        c.torques(q, z, _quat(pitch), np.zeros(3), right_heel, 0.001)
+    assert c.stance == RIGHT and c.landing_sole_rad is None
+    c.torques(q, z, _quat(pitch), np.zeros(3), np.ones(8), 0.001)  # flat, but too late
+    assert c.landing_sole_rad is None
 
 
 def test_stance_ankle_budget_follows_the_slope_the_pattern_is_played_for() -> None:

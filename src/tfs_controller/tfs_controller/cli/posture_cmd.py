@@ -26,6 +26,11 @@ def grid_triple(text: str) -> tuple[float, float, float]:
     return first, last, step
 
 
+def format_triple(t: tuple[float, float, float]) -> str:
+    """FIRST:LAST:STEP, as grid_triple reads it back."""
+    return ":".join(f"{v:g}" for v in t)
+
+
 def print_grid(res: PostureResult, grid: PostureGrid) -> None:
     """One row per c_h, one column per c_k: W walks from every v0, '.' does not; * the chosen cell."""
     by = {(c.c_h, c.c_k): c for c in res.cells}
@@ -41,10 +46,9 @@ def print_grid(res: PostureResult, grid: PostureGrid) -> None:
 
 def _command(args: argparse.Namespace) -> str:
     """The command line that reproduces this search (written into the pattern file)."""
-    def grid(t: tuple[float, float, float]) -> str:
-        return ":".join(f"{v:g}" for v in t)
     parts = ["tfs posture", shlex.quote(args.pattern), f"--slope {args.slope:g}", f"--robot {shlex.quote(args.robot)}",
-             f"--c-h={grid(args.c_h)}", f"--c-k={grid(args.c_k)}", f"--v0s {args.v0s}", f"--duration {args.duration:g}"]
+             f"--c-h={format_triple(args.c_h)}", f"--c-k={format_triple(args.c_k)}", f"--v0s {args.v0s}",
+             f"--duration {args.duration:g}"]
     if args.target_speed is not None:
         parts.append(f"--target-speed {args.target_speed:g}")
     if args.out:

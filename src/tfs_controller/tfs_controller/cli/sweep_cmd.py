@@ -33,14 +33,13 @@ from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import ParameterChange
 from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.cli.posture_cmd import format_triple
 from tfs_controller.cli.posture_cmd import grid_triple as _triple
 from tfs_controller.cli.walk_cmd import add_walk_options
 from tfs_controller.episode import PATTERN_NODE, run_episode
 from tfs_controller.gait_summary import CYCLE_TOLERANCE, LAST_STEPS, limit_cycle_period
+from tfs_controller.posture_search import MIN_STEP_M, WORKERS
 from tfs_pattern_gen.core.pattern_file import load_pattern
-
-WORKERS = 2
-MIN_STEP_M = 0.05  # a "stable" gait must still step forward
 
 
 def steps_to_converge(speeds: list[float], period: int | None, tol: float = CYCLE_TOLERANCE) -> int | None:
@@ -217,12 +216,11 @@ def _sweep_slope(args: argparse.Namespace) -> int:
     c_h, res_h = fit_cubic(xs, [r["c_h"] for r in found])
     c_k, res_k = fit_cubic(xs, [r["c_k"] for r in found])
 
-    def grid_text(t: tuple[float, float, float]) -> str:
-        return ":".join(f"{v:g}" for v in t)
     entry[key] = {"range_deg": [min(xs), max(xs)], "c_h": c_h, "c_k": c_k,
                   "residual_c_h": res_h, "residual_c_k": res_k, "samples": found,
                   "command": f"tfs sweep slope --from {args.from_:g} --to {args.to:g} --step {args.step:g} "
-                             f"--pattern {args.pattern} --c-h={grid_text(args.c_h)} --c-k={grid_text(args.c_k)} "
+                             f"--pattern {args.pattern} --c-h={format_triple(args.c_h)} "
+                             f"--c-k={format_triple(args.c_k)} "
                              f"--v0s {args.v0s} --duration {args.duration:g} --json {args.json}"}
     CONFIG.parent.mkdir(parents=True, exist_ok=True)
     CONFIG.write_text("# c_h, c_k per slope (thesis 5.3, eqs 5.16-5.17 for this robot), written by tfs sweep slope.\n"

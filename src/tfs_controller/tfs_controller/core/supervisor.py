@@ -292,9 +292,11 @@ class Supervisor:
         alpha = sensed_slope(*rear, *front, ev.imu_pitch_rad, self.geo)
         self.state.slopes_rad.append(alpha)
         changes: dict[str, float] = {}
-        self._td_before = self.state.slopes_rad[-2] if len(self.state.slopes_rad) > 1 and len(
-            self.state.step_lengths_m) > 1 and self.state.step_lengths_m[-2] >= SLOPE_MIN_STEP_M else None
-        self._td_slope = alpha if self.state.step_lengths_m[-1] >= SLOPE_MIN_STEP_M else None
+        # Eq 5.18 of this touch-down and the one before, each only from a real step.
+        recent = [a if length >= SLOPE_MIN_STEP_M else None
+                  for length, a in zip(self.state.step_lengths_m[-2:], self.state.slopes_rad[-2:], strict=True)]
+        self._td_before = recent[0] if len(recent) == 2 else None
+        self._td_slope = recent[-1]
         if self._m2_left > 0:
             if self.state.method2_steps and self.state.method2_steps[-1] == len(self.state.step_lengths_m) - 1:
                 # a constrained step just ended: correct the target (feedback)
