@@ -65,3 +65,14 @@ def test_7_1_7_2_derivative_and_phi_drift() -> None:
     # phi is the mean lateral velocity over a step: the body ends phi*T from where it started.
     assert lateral_position_7_1(T, ry, w, phi) - lateral_position_7_1(0.0, ry, w, phi) == pytest.approx(phi * T)
     assert damping_torque_7_3(0.1, 0.05, 20.0) == pytest.approx(1.0)
+
+
+def test_6_10_sums_every_order() -> None:
+    # eq 6.10: sum over i = 1 .. 2k + 1, even orders included (sin(2 w1 t) with w1 = pi / (2 Tm)).
+    d1, tm = [0.2, 0.05, 0.01], 0.3
+    t = tm / 2
+    w1 = np.pi / (2 * tm)
+    expected = 0.02 + 1.0 * sum(d * np.sin((i + 1) * w1 * t) for i, d in enumerate(d1))
+    v = lateral_tfs_6_10(np.array([t]), T, tm, d1, [0.2], 0.02, 1.0, 0.0, 1.0)
+    assert v[0] == pytest.approx(expected)
+    assert v[0] != pytest.approx(0.02 + 0.2 * np.sin(w1 * t) + 0.01 * np.sin(3 * w1 * t))

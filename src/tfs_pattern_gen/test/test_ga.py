@@ -169,3 +169,50 @@ def test_best_so_far_prefers_a_pattern_that_keeps_every_constraint() -> None:
     fit, pen = np.array([1300.0, 1200.0, 1250.0]), np.array([0.5, 0.0, 0.0])
     assert _best_index(fit, pen) == 2
     assert _best_index(fit, np.ones(3)) == 0
+
+
+def test_fitness_proportional_selection_expected_counts() -> None:
+    # Section 3.3.1 / after eq 3.27: each member drawn with probability f_i / sum f.
+    f = np.array([100.0, 300.0, 600.0, 1000.0])
+    rng = np.random.default_rng(11)
+    draws = 4000
+    counts = np.zeros(f.size)
+    for _ in range(draws):
+        counts += np.bincount(select(f, rng, "roulette"), minlength=f.size)
+    expected = draws * f.size * f / f.sum()
+    sigma = np.sqrt(expected * (1 - f / f.sum()))
+    assert np.all(np.abs(counts - expected) < 4 * sigma)
+
+
+@pytest.mark.parametrize("k", [1, 3, 5])
+def test_elitism_keeps_k_individuals(k: int) -> None:
+    # Every member is mutated each generation and a member never seen before scores 0, so
+    # only elitism can carry a scoring member over: exactly the k best must come through.
+    lo, hi = np.full(3, -1.0), np.full(3, 1.0)
+    rng0 = np.random.default_rng(3)
+    initial = rng0.uniform(lo, hi, size=(20, 3))
+    seen: dict[bytes, float] = {m.tobytes(): 1000.0 - i for i, m in enumerate(initial)}
+
+    def first_seen_only(pop):  # members never seen before score 0
+        return np.array([seen.get(m.tobytes(), 0.0) for m in pop]), np.zeros(len(pop))
+
+    cfg = GaConfig(pop_size=20, generations=4, elitism=k, counts={"uniform_mutation": 20}, counts_pop=20)
+    history: list[np.ndarray] = []
+
+    def record(g, best, mean, pen):  # noqa: ARG001
+        history.append(np.array([best, mean]))
+
+    res = run_ga(first_seen_only, lo, hi, cfg, np.random.default_rng(5), record, initial=initial)
+    assert res.best_fitness == 1000.0
+    top_k = sum(1000.0 - i for i in range(k))
+    assert history[-1][1] == pytest.approx(top_k / 20)
+
+
+def test_ga_defaults_are_the_thesis_set() -> None:
+    cfg = ga_config_from_yaml()
+    assert (cfg.pop_size, cfg.generations, cfg.selection) == (150, 250, "roulette")  # table 4.2, 3.3.1
+    assert set(cfg.counts) == {"heuristic_crossover", "simple_crossover", "arithmetic_crossover",
+                               "multi_nonuniform_mutation", "uniform_mutation", "boundary_mutation"}  # table 4.2
+    op2 = ga_config_from_yaml(objective_code="op2")
+    assert set(op2.counts) == set(cfg.counts) - {"boundary_mutation"}  # tables 4.5, 4.6
+    assert GaConfig().selection == "roulette" and set(GaConfig().counts) == set(cfg.counts)

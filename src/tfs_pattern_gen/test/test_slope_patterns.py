@@ -25,7 +25,7 @@ def test_slope_pattern_meets_targets(name: str) -> None:
     assert meta["objective"] == "op2" and meta["target_step_length_m"] == length
     assert meta["target_speed_m_s"] == speed
     assert "tfs optimize" in meta["command"] and "--seed" in meta["command"]
-    cfg = load_config("op2", section=section, step_length_m=length, speed_m_s=speed)
+    cfg = load_config("op2_walkable", section=section, step_length_m=length, speed_m_s=speed)
     assert tuple(meta["weights_w"]) == cfg.w and tuple(meta["weights_p"]) == cfg.p
     res = evaluate(pf.pattern.chromosome, pf.pattern.omega_h_rad_s, load_robot("nusbip"), pf.slope_rad, cfg)
     assert res.penalty[0] == 0.0

@@ -2,7 +2,7 @@
 
 nusbip.yaml copied with other masses and lengths (thigh/shank 0.35 m, trunk
 15 kg, heavier legs); the same ``tfs optimize`` command as for NUSBIP-I
-(op1, flat, 0.33 m at 0.45 m/s, omega_h 4.36) must find a pattern with
+(op1_walkable, flat, 0.33 m at 0.45 m/s, omega_h 4.36) must find a pattern with
 penalty 0 that meets the step-length and touch-down targets. Reduced budget
 here for speed; the full 150 x 250 run is in README-numbers.md.
 """
@@ -40,7 +40,7 @@ def test_optimize_unseen_robot_penalty_zero(tmp_path) -> None:
     optimize_cmd.register(parser.add_subparsers())
     out = tmp_path / "unseen_pattern.yaml"
     args = parser.parse_args([
-        "optimize", "--robot", str(robot_file), "--terrain", "flat", "--objective", "op1",
+        "optimize", "--robot", str(robot_file), "--terrain", "flat", "--objective", "op1_walkable",
         "--step-length", "0.33", "--speed", "0.45", "--omega-h", "4.36",
         "--pop", "100", "--gens", "120", "--seed", "1", "--out", str(out), "--json", str(tmp_path / "run.json"),
     ])
@@ -49,6 +49,6 @@ def test_optimize_unseen_robot_penalty_zero(tmp_path) -> None:
     assert run["penalty"] == 0.0
     assert abs(run["step_length_m"] - 0.33) <= 0.005 + 1e-9
     assert abs(run["touchdown_error_s"]) <= 0.005 + 1e-9
-    # Longer legs, lower natural frequency than NUSBIP-I (same push).
+    # Longer legs, lower natural frequency than NUSBIP-I.
     assert estimate_natural_frequency(robot, 0.33).omega_h_rad_s < estimate_natural_frequency(
         load_robot("nusbip"), 0.33).omega_h_rad_s

@@ -12,10 +12,19 @@ from typing import Any
 
 import numpy as np
 
-from tfs_pattern_gen.core.fitness import GENE_NAMES, evaluate, load_bounds, load_config
+from tfs_pattern_gen.core.fitness import (
+    GENE_NAMES,
+    OBJECTIVES,
+    FitnessConfig,
+    FitnessResult,
+    evaluate,
+    load_bounds,
+    load_config,
+    objective_code,
+)
 from tfs_pattern_gen.core.ga import OptimResult, ga_config_from_yaml, run_cmaes, run_ga
-from tfs_pattern_gen.core.natural_frequency import DEFAULT_PUSH_M_S, estimate_natural_frequency
-from tfs_pattern_gen.core.pattern_file import save_pattern
+from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
+from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
 
 DEFAULT_OPTIMIZER = "cmaes"  # median best fitness 1361 vs GA 1282, seeds 1-3 (README-numbers.md)
 
@@ -24,24 +33,26 @@ THESIS_OMEGA_H = 4.36  # NUSBIP-I natural-frequency estimate (section 4.2)
 
 def register(subparsers: Any) -> None:
     """Add the ``optimize`` command to the ``tfs`` parser."""
-    p = subparsers.add_parser("optimize", help="GAOFSF pattern optimisation (GA or CMA-ES)")
-    p.add_argument("--robot", required=True, help="robot name or YAML path (e.g. nusbip)")
-    p.add_argument("--terrain", required=True, help="flat, slope:DEG or profile:... (slope at x = 0 used)")
-    p.add_argument("--objective", required=True, choices=("op1", "op2"))
-    p.add_argument("--step-length", type=float, required=True, metavar="M", help="desired step length L0 (m)")
-    p.add_argument("--speed", type=float, required=True, metavar="M_S", help="desired average speed (m/s)")
+    p = subparsers.add_parser("optimize", help="GAOFSF pattern optimisation (GA or CMA-ES), or --evaluate one")
+    p.add_argument("--evaluate", default=None, metavar="PATTERN",
+                   help="print f_i, s_i and the fitness of a pattern (name or YAML) instead of optimising; "
+                        "robot, terrain, omega_h and targets default to the pattern file's")
+    p.add_argument("--robot", default=None, help="robot name or YAML path (e.g. nusbip); required to optimise")
+    p.add_argument("--terrain", default=None, help="flat, slope:DEG or profile:... (slope at x = 0 used)")
+    p.add_argument("--objective", default=None, choices=OBJECTIVES,
+                   help="op1 / op2: the thesis's fitness; *_walkable: the project's variant (README)")
+    p.add_argument("--step-length", type=float, default=None, metavar="M", help="desired step length L0 (m)")
+    p.add_argument("--speed", type=float, default=None, metavar="M_S", help="desired average speed (m/s)")
     p.add_argument("--omega-h", type=float, default=None, metavar="W",
-                   help="stride frequency (rad/s); default: the robot's natural frequency estimated in "
-                        f"simulation (thesis 4.2, core/natural_frequency.py; NUSBIP-I thesis value {THESIS_OMEGA_H})")
-    p.add_argument("--push", type=float, default=DEFAULT_PUSH_M_S, metavar="M_S",
-                   help=f"push (CG speed) of the natural-frequency estimate (default {DEFAULT_PUSH_M_S})")
+                   help="stride frequency (rad/s); default: the robot's natural frequency (thesis 4.2, "
+                        f"core/natural_frequency.py; NUSBIP-I thesis value {THESIS_OMEGA_H})")
     p.add_argument("--optimizer", choices=("ga", "cmaes"), default=DEFAULT_OPTIMIZER,
                    help=f"default {DEFAULT_OPTIMIZER} (README-numbers.md); ga = the thesis's GA")
     p.add_argument("--pop", type=int, default=None, help="population size (default 150, table 4.2)")
     p.add_argument("--gens", type=int, default=None, help="generations (default 250, table 4.2)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--weights", default=None, help="weights section of config/gaofsf.yaml (e.g. op2_down)")
-    p.add_argument("--out", required=True, type=Path, metavar="PATTERN.yaml")
+    p.add_argument("--out", default=None, type=Path, metavar="PATTERN.yaml", help="required to optimise")
     p.add_argument("--json", type=Path, default=None, metavar="RUN.json")
     p.set_defaults(func=run)
 
@@ -69,7 +80,7 @@ def _plot(path: Path, result: OptimResult, title: str) -> None:
 def _command_line(args: argparse.Namespace, pop: int, gens: int) -> str:
     """The ``tfs optimize`` command that reproduces this run (every option spelled out)."""
     parts = ["tfs optimize"]
-    for key in ("robot", "terrain", "objective", "step_length", "speed", "omega_h", "push", "optimizer",
+    for key in ("robot", "terrain", "objective", "step_length", "speed", "omega_h", "optimizer",
                 "pop", "gens", "seed", "weights"):
         value = {"pop": pop, "gens": gens}.get(key, getattr(args, key))
         if value is not None:
@@ -78,12 +89,74 @@ def _command_line(args: argparse.Namespace, pop: int, gens: int) -> str:
     return " ".join(parts)
 
 
+def _print_terms(res: FitnessResult, cfg: FitnessConfig) -> dict[str, Any]:
+    """Each f_i, s_i with its weighted cost, the penalty and the fitness (eqs 3.12, 3.26, 3.27)."""
+    rows: dict[str, Any] = {}
+    print(f"{'term':<8}{'value':>12}{'weight':>9}{'cost':>10}")
+    for names, values, weights in (("f", res.f[0], cfg.w), ("s", res.s[0], cfg.p)):
+        for i, (v, w) in enumerate(zip(values, weights, strict=True)):
+            rows[f"{names}{i + 1}"] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
+            print(f"{names}{i + 1:<7}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
+    if res.feasibility is not None and any(cfg.p_feasibility):
+        for name, v, w in zip(("f_land", "f_rise", "f_zmp"), res.feasibility[0], cfg.p_feasibility, strict=True):
+            rows[name] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
+            print(f"{name:<8}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
+    out = {"terms": rows, "objective_value": float(res.objective[0]), "penalty": float(res.penalty[0]),
+           "fitness": float(res.fitness[0]), "c_max": cfg.c_max, "step_length_m": float(res.step_length_m[0]),
+           "touchdown_error_s": float(res.touchdown_error_s[0])}
+    print(f"f = sum w_i f_i = {out['objective_value']:.2f}   P = sum p_i s_i = {out['penalty']:.2f}   "
+          f"fitness = C_max - f - P = {cfg.c_max:g} - {out['objective_value']:.2f} - {out['penalty']:.2f} "
+          f"= {out['fitness']:.2f}")
+    print(f"planned step {out['step_length_m']:.4f} m, touch-down {out['touchdown_error_s']:+.4f} s from t2")
+    return out
+
+
+def _evaluate(args: argparse.Namespace) -> int:
+    """``tfs optimize --evaluate PATTERN``: the fitness terms of one pattern."""
+    from mujoco_bridge.core.errors import ConfigError
+    from mujoco_bridge.core.robot import load_robot
+    from mujoco_bridge.core.terrain import parse_terrain
+
+    pf = load_pattern(args.evaluate)
+    meta = pf.meta
+
+    def pick(value: Any, key: str, default: Any = None) -> Any:
+        chosen = value if value is not None else meta.get(key, default)
+        if chosen is None:
+            raise ConfigError(args.evaluate, key, f"not in the pattern file: give --{key.replace('_', '-')}")
+        return chosen
+
+    robot = load_robot(str(pick(args.robot, "robot", "nusbip")))
+    terrain = str(pick(args.terrain, "terrain", "flat"))
+    slope = parse_terrain(terrain).slope_at(0.0)
+    objective = str(pick(args.objective, "objective", "op1"))
+    if objective not in OBJECTIVES:
+        raise ConfigError(args.evaluate, "objective", f"must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
+    omega = float(args.omega_h if args.omega_h is not None else pf.pattern.omega_h_rad_s)
+    cfg = load_config(objective, section=args.weights or meta.get("weights"),
+                      step_length_m=float(pick(args.step_length, "target_step_length_m")),
+                      speed_m_s=float(pick(args.speed, "target_speed_m_s")))
+    print(f"pattern {pf.name} on {robot.name}, {terrain}, objective {objective}, omega_h {omega:g} rad/s, "
+          f"target {cfg.step_length_m:g} m at {cfg.speed_m_s:g} m/s")
+    out = _print_terms(evaluate(pf.pattern.chromosome, omega, robot, slope, cfg), cfg)
+    if args.json is not None:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps({"pattern": pf.name, "objective": objective, **out}, indent=2),
+                             encoding="utf-8")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the optimisation; write the pattern YAML, its convergence plot and RUN.json."""
     from mujoco_bridge.core.errors import ConfigError
     from mujoco_bridge.core.robot import load_robot
     from mujoco_bridge.core.terrain import parse_terrain
 
+    if args.evaluate is not None:
+        return _evaluate(args)
+    for key in ("robot", "terrain", "objective", "step_length", "speed", "out"):
+        if getattr(args, key) is None:
+            raise ConfigError(f"--{key.replace('_', '-')}", "value", "required to optimise (or give --evaluate)")
     robot = load_robot(args.robot)
     terrain = parse_terrain(args.terrain)
     slope = terrain.slope_at(0.0)
@@ -93,19 +166,17 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError("--speed", "value", "must be > 0")
     if args.omega_h is not None and not args.omega_h > 0:
         raise ConfigError("--omega-h", "value", "must be > 0")
-    if not args.push > 0:
-        raise ConfigError("--push", "value", "must be > 0")
-    natural = estimate_natural_frequency(robot, args.step_length, args.push)
+    natural = estimate_natural_frequency(robot, args.step_length)
     omega = args.omega_h if args.omega_h is not None else natural.omega_h_rad_s
     omega_source = "--omega-h" if args.omega_h is not None else "natural frequency estimate (thesis 4.2)"
     print(
-        f"natural frequency (rigid robot pushed at {natural.push_speed_m_s:g} m/s, CG to "
-        f"{natural.cg_target_m:.3f} m): step period {natural.natural_step_period_s:.3f} s, "
-        f"omega_h {natural.omega_h_rad_s:.3f} rad/s; using omega_h {omega:.4f} rad/s ({omega_source}), "
-        f"pattern speed {args.step_length * omega / math.pi:.3f} m/s",
+        f"natural frequency (rigid swing leg, half its pendulum period at {natural.amplitude_rad:.3f} rad): "
+        f"step period {natural.natural_step_period_s:.3f} s, omega_h {natural.omega_h_rad_s:.3f} rad/s; "
+        f"using omega_h {omega:.4f} rad/s ({omega_source}), pattern speed {args.step_length * omega / math.pi:.3f} m/s",
         file=sys.stderr,
     )
-    ga_cfg = ga_config_from_yaml(pop_size=args.pop, generations=args.gens)
+    ga_cfg = ga_config_from_yaml(objective_code=objective_code(args.objective), pop_size=args.pop,
+                                 generations=args.gens)
     cfg = load_config(args.objective, section=args.weights, step_length_m=args.step_length,
                       speed_m_s=args.speed)
     bounds = load_bounds(args.objective, omega)
@@ -135,6 +206,7 @@ def run(args: argparse.Namespace) -> int:
         "terrain": args.terrain,
         "slope_rad": float(slope),
         "objective": args.objective,
+        "weights": args.weights,
         "omega_h_rad_s": float(omega),
         "chromosome": [round(float(v), 6) for v in result.best_x],
         "genes": list(GENE_NAMES),
@@ -165,7 +237,7 @@ def run(args: argparse.Namespace) -> int:
         "omega_h_source": omega_source,
         "natural_step_period_s": natural.natural_step_period_s,
         "natural_omega_h_rad_s": natural.omega_h_rad_s,
-        "natural_push_m_s": natural.push_speed_m_s,
+        "natural_amplitude_rad": natural.amplitude_rad,
         "optimizer": args.optimizer,
         "seed": args.seed,
         "pattern": str(args.out),

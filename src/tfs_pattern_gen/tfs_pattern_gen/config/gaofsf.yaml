@@ -1,6 +1,16 @@
 # GAOFSF defaults (thesis ch. 3.2-3.3, tables 4.2, 4.5, 4.6, 6.1).
-# Units (core/fitness.py): f1 (op1) N m s, f2 (op1) s, velocity terms (f3 op1, f1 op2) cm/s,
-# f2, f3 (op2) m; s1 SI, s2 mm summed over samples, s3 cm/s, s4 mm, s5 ms.
+#
+# Two readings of the fitness (core/fitness.py docstring):
+# * op1, op2: the thesis's. Every term in SI units (the thesis states none) except f2 of op1,
+#   in percent of the step period (table 4.3's b_min = 6 must be a mild asymmetry of f2: in
+#   seconds no f2 reaches 6, in ms x_sym's own 13 ms would already count as asymmetric). The
+#   thesis's x_sym (eq 4.5) then scores 1314 here against the thesis's 1309.
+# * op1_walkable, op2_walkable: the project's earlier variant, kept because it walks better
+#   (README "Where we depart from the thesis"): units that give every term tens to hundreds of
+#   points and the feasibility terms f_land, f_rise, f_zmp. The `walkable` block applies to every
+#   *_walkable section.
+# A section is picked by the objective code, or by --weights (e.g. op2_down, table 4.6); the
+# walkable objectives read "<section>_walkable".
 fitness:
   common:
     c_max: 1400.0          # section 4.2: "C_max value is just set at 1400"
@@ -10,6 +20,23 @@ fitness:
     switch_window: 0.2     # chosen: samples near lift-off / touch-down left out of s2, s3
     n_samples: 80          # samples per step
     extend: 0.3            # window past the planned touch-down, fraction of Ts
+    # SI units (factor 1): velocities m/s, s2 m summed over samples, s3 m/s, s4 m, s5 s.
+    velocity_unit: 1.0
+    s2_unit: 1.0
+    s3_unit: 1.0
+    s4_unit: 1.0
+    s5_unit: 1.0
+    s1_f2_unit: 1.0
+    p_feasibility: [0, 0, 0]
+  walkable:
+    # Units so every term weighs tens to hundreds of points: velocities (eq 3.16) in cm/s,
+    # s2 and s4 in mm, s3 in cm/s, s5 and the t_m terms of s1 in ms.
+    velocity_unit: 100.0
+    s2_unit: 1000.0
+    s3_unit: 100.0
+    s4_unit: 1000.0
+    s5_unit: 1000.0
+    s1_f2_unit: 1000.0
     # Feasibility terms (ours, core/fitness.py docstring): what a soft stance controller
     # (eq 4.3) can walk. Without them the GA's patterns met every s_i and fell in 2 s.
     s3_window: 0.05        # chosen: s3 (swing foot backward) checked from 5 % of Ts after lift-off
@@ -20,21 +47,38 @@ fitness:
   op1:                     # table 4.2 (flat, symmetric x_sym)
     w: [10, 10, 10]
     p: [60, 20, 20, 20, 70]
+    f2_percent_of_step: true  # f2 in % of Ts (see the top of this file)
     a_min: 0.0             # eq 3.20: a_min = b_min = 0 for symmetric motion
-    a_max: 1.0             # chosen: |S+| - |S-| within 1 N m s
+    a_max: 10.0            # chosen: where table 4.3's asymmetric patterns begin (a_min = 10 N m s)
     b_min: 0.0
-    b_max: 0.05            # chosen: t_m within 50 ms of Ts / 2 (x_sym: 13 ms)
-  op2:                     # table 4.5 (up-slope); table 4.6 (down-slope) in op2_down
+    b_max: 6.0             # chosen: idem, table 4.3's b_min = 6 (% of Ts; x_sym 1.8)
+  op2:                     # table 4.5 (up-slope)
     w: [50, 10, 40]
     p: [15, 50, 20, 30, 500]
-  op2_down:                # table 4.6
+  op2_down:                # table 4.6 (down-slope)
+    w: [50, 20, 30]
+    p: [15, 80, 20, 30, 800]
+  op2_3d:                  # table 6.1 (f4 of the frontal plane not in this sagittal model)
+    w: [50, 5, 10]
+    p: [15, 80, 20, 30, 800]
+  op1_walkable:
+    w: [10, 10, 10]
+    p: [60, 20, 20, 20, 70]
+    a_min: 0.0
+    a_max: 1.0             # chosen: |S+| - |S-| within 1 N m s
+    b_min: 0.0
+    b_max: 0.05            # chosen: t_m within 50 ms of Ts / 2 (x_sym: 13 ms); f2 itself in s
+  op2_walkable:
+    w: [50, 10, 40]
+    p: [15, 50, 20, 30, 500]
+  op2_down_walkable:
     w: [50, 20, 30]
     p: [15, 80, 20, 30, 800]
     # f_zmp on: the down-slope plan's ZMP ran 0.1-0.17 m ahead of the toe; the robot tipped
     # onto its toes and ran away (1.2-2 m/s). Not for op2 (up-slope): its best plans keep the
-    # ZMP behind the heel early in the step (f_zmp > 0 always), and the up-slope is not solved.
+    # ZMP behind the heel early in the step (f_zmp > 0 always).
     p_feasibility: [20, 20, 100]
-  op2_3d:                  # table 6.1 (f4 of the frontal plane not in this sagittal model)
+  op2_3d_walkable:
     w: [50, 5, 10]
     p: [15, 80, 20, 30, 800]
 
@@ -64,37 +108,36 @@ bounds:
   op1:
     c_k: [0.0, 0.0]        # section 4.2: "c_k = 0" for the symmetric pattern
 
-# GA set-up (table 4.2): M = 150, T = 250, the thesis's operator set (eqs 3.28-3.37).
-# Parameters are ours (the thesis gives none); tuned on seeds 11-14 of the flat op1
-# x_sym problem, see README-numbers.md. What made the GA stall on some seeds:
-# * selection pressure: normalised geometric ranking with GAOT's q = 0.08 puts ~90 %
-#   of the parents among the best ~28 of 150, so the population collapses into the
-#   first feasible basin found (seeds ending at 620-900). q = 0.01 (best member drawn
-#   with p ~ 0.013, worst ~ 0.003) keeps the basins alive; seeds then end 1289-1315;
-# * budget use: the old counts changed 44 of 150 members a generation, the other ~106
-#   were clones re-evaluated for nothing; now the counts hand every member to exactly
-#   one operator per generation (150 = 2 x 35 crossover members + 80 mutations);
-# * non-uniform shape b = 6 (GAOT 3): smaller steps earlier, so fine tuning of the
-#   touch-down / step-length constraints does not wait for the last 50 generations;
-# * heuristic crossover used stale fitness (of members already changed by another
-#   operator that generation) to decide which parent is better; it now runs first, on
-#   unchanged members. Retries t = 3 (GAOT); more retries or more heuristic pairs
-#   did not help.
+# GA set-up (table 4.2): M = 150, T = 250, fitness-proportional selection (section 3.3.1 and
+# after eq 3.27: "based on probabilities, not ranking"), the operator set of the objective's
+# table: table 4.2 (op1) three crossovers and multi-non-uniform, uniform and boundary
+# mutation; tables 4.5-4.6 (op2) the same without boundary mutation. Plain non-uniform
+# mutation (eq 3.30) is in no table's set; it can be given a count here.
+# The operator counts, b, t and elitism are ours (the thesis gives none). Every member
+# gets exactly one operator per generation (150 = 2 x 35 crossover members + 80 mutations);
+# the heuristic crossover runs first, on unchanged members (it is the one operator that reads
+# fitness). Ranking selection ("normgeom", normalised geometric, q) is selectable; it was the
+# default before and suits the walkable objectives (README-numbers.md).
 # Counts are per generation for counts_pop members, scaled for other population sizes.
 ga:
   pop_size: 150
   generations: 250
-  selection: normgeom      # normalised geometric ranking; "roulette" = fitness-proportional
-  selection_q: 0.01        # probability of the best rank (GAOT default 0.08: premature convergence)
+  selection: roulette      # fitness-proportional; "normgeom" = normalised geometric ranking
+  selection_q: 0.01        # normgeom only: probability of the best rank
   nonuniform_b: 6.0        # shape parameter b of eq 3.30 (GAOT 3)
   heuristic_retries: 3     # t of the heuristic crossover (eqs 3.35-3.37)
-  elitism: 1
+  elitism: 1               # the best k of a generation replace the worst k of the next
   counts_pop: 150
-  counts:                  # crossovers in pairs: 2 x (15 + 10 + 10) + 80 mutations = 150 members
+  counts:                  # table 4.2 (op1): crossovers in pairs, 2 x (15 + 10 + 10) + 80 = 150
     heuristic_crossover: 15
     simple_crossover: 10
     arithmetic_crossover: 10
-    multi_nonuniform_mutation: 30
-    nonuniform_mutation: 30
-    uniform_mutation: 15
-    boundary_mutation: 5
+    multi_nonuniform_mutation: 50
+    uniform_mutation: 20
+    boundary_mutation: 10
+  counts_op2:              # tables 4.5, 4.6 (op2): no boundary mutation
+    heuristic_crossover: 15
+    simple_crossover: 10
+    arithmetic_crossover: 10
+    multi_nonuniform_mutation: 55
+    uniform_mutation: 25

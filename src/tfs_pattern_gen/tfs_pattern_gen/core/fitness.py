@@ -16,12 +16,17 @@ it is coded):
 * eqs 3.24-3.25: "within a small specified value" -> dead bands
   ``max(|L - L0| - tol, 0)``, ``max(|t2 - t_d| - tol, 0)``; a touch-down never
   reached in the window counts as the window's end.
-* Units are chosen so the thesis weights (tables 4.2, 4.5, 4.6) balance the
-  terms (section 3.2.2: "about equally important"): velocities (eq 3.16) in
-  cm/s, s2 and s4 in mm, s3 in cm/s, s5 and the t_m terms of s1 in ms, the rest SI (FitnessConfig.*_unit).
+* Units. The thesis states none, only that the weights were chosen to make
+  the terms "about equally important" (3.2.2). Objective ``op1`` / ``op2``
+  (the thesis's reading, config/gaofsf.yaml): SI, except op1's f2 in percent
+  of Ts; with these the thesis's x_sym scores 1314 against its reported 1309
+  (``tfs optimize --evaluate x_sym``). ``op1_walkable`` / ``op2_walkable``
+  (the project's variant): velocities (eq 3.16) in cm/s, s2 and s4 in mm, s3
+  in cm/s, s5 and the t_m terms of s1 in ms, plus the feasibility terms
+  below (FitnessConfig.*_unit, p_feasibility).
 
 Feasibility terms (ours, ``FitnessResult.feasibility``, added to the penalty
-with weights ``p_feasibility``). The planned motion is kinematic: it does not
+with weights ``p_feasibility``; zero in the thesis's op1 / op2). The planned motion is kinematic: it does not
 ask whether a soft stance controller (eq 4.3) can realise it. The thesis
 states what makes a pattern walkable with low gains (4.2, 4.5): "the pattern
 does not involve any major system CG accelerations", uniform velocity,
@@ -74,7 +79,7 @@ Array = NDArray[np.float64]
 class FitnessConfig:
     """Objective code, targets and weights (defaults: config/gaofsf.yaml)."""
 
-    objective: str = "op1"  # "op1" (symmetry) or "op2" (robustness)
+    objective: str = "op1"  # objective code: "op1" (symmetry) or "op2" (robustness)
     step_length_m: float = 0.33
     speed_m_s: float = 0.45  # V_B1 = V_B2
     speed_after_m_s: float | None = None  # V_B2 for asymmetric patterns (op1 f3)
@@ -96,6 +101,7 @@ class FitnessConfig:
     s2_unit: float = 1000.0  # eq 3.22 in mm (summed over samples)
     s3_unit: float = 100.0  # eq 3.23 in cm/s
     s1_f2_unit: float = 1000.0  # the f2 (t_m) terms of eq 3.20 in ms
+    f2_percent_of_step: bool = False  # op1 f2 (eq 3.14) in % of Ts (True) or in s
     s4_unit: float = 1000.0  # eq 3.24 in mm
     s5_unit: float = 1000.0  # eq 3.25 in ms
     # Feasibility terms (module docstring): limits, units and weights.
@@ -128,25 +134,41 @@ class FitnessResult:
     feasibility: Array | None = None  # (P, 3): f_land, f_rise, f_zmp (module docstring)
 
 
+OBJECTIVES = ("op1", "op2", "op1_walkable", "op2_walkable")
+WALKABLE = "_walkable"
+
+
+def objective_code(objective: str) -> str:
+    """The thesis's objective code (op1 / op2) of an objective name (``op1_walkable`` -> op1)."""
+    return objective.removesuffix(WALKABLE)
+
+
 def load_config(
     objective: str, path: Path | None = None, section: str | None = None, **overrides: Any
 ) -> FitnessConfig:
-    """Thesis weights for an objective code from the YAML, with keyword overrides.
+    """Weights and units of an objective (``OBJECTIVES``) from the YAML, with keyword overrides.
 
-    ``section`` picks another weight set (e.g. ``op2_down``, table 4.6); default: the objective's.
+    ``section`` picks another weight set (e.g. ``op2_down``, table 4.6); default: the objective
+    code's. A walkable objective reads the section's ``_walkable`` twin and the ``walkable`` block.
     """
+    if objective not in OBJECTIVES:
+        raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
+    code = objective_code(objective)
+    walkable = objective != code
     data = yaml.safe_load((path or CONFIG_PATH).read_text(encoding="utf-8"))
-    name = section or objective
+    name = (section or code) + (WALKABLE if walkable else "")
     if name not in data["fitness"]:
         raise ValueError(f"no weight section {name!r} in {path or CONFIG_PATH}")
     values = dict(data["fitness"]["common"])
+    if walkable:
+        values.update(data["fitness"]["walkable"])
     values.update(data["fitness"][name])
     values.update({k: v for k, v in overrides.items() if v is not None})
     for key in ("w", "p", "p_feasibility"):
         if key not in values:
             continue
         values[key] = tuple(float(v) for v in values[key])
-    return FitnessConfig(objective=objective, **values)
+    return FitnessConfig(objective=code, **values)
 
 
 def _split_masks(plan: PlannedStep) -> tuple[NDArray[np.bool_], NDArray[np.bool_], Array]:
@@ -186,7 +208,7 @@ def objectives(plan: PlannedStep, cfg: FitnessConfig) -> Array:
         ts = plan.step_period_s
         span = np.where(tmax - tmin > 0, tmax - tmin, 1.0)
         t_m = -tmin * ts / span
-        f2 = np.abs(t_m - 0.5 * ts)
+        f2 = np.abs(t_m - 0.5 * ts) * (100.0 / ts if cfg.f2_percent_of_step else 1.0)
         f3 = cfg.velocity_unit * _velocity_deviation(plan.trunk_vel_x, before, after, vb1, vb2)  # eq 3.16
     else:
         f1 = cfg.velocity_unit * _velocity_deviation(plan.trunk_vel_x, before, after, vb1, vb1)  # eq 3.16, V_B1 = V_B2
@@ -285,7 +307,7 @@ def load_bounds(objective: str, omega_h: float, path: Path | None = None) -> Gen
     """Gene bounds for an objective code; t1/t2 converted to seconds at omega_h."""
     data = yaml.safe_load((path or CONFIG_PATH).read_text(encoding="utf-8"))
     b = dict(data["bounds"]["common"])
-    b.update(data["bounds"].get(objective, {}) or {})
+    b.update(data["bounds"].get(objective_code(objective), {}) or {})
     lo, hi = np.empty(19), np.empty(19)
     for i, name in enumerate(GENE_NAMES):
         lo[i], hi[i] = (float(v) for v in b[name])

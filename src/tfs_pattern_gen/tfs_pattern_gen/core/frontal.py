@@ -3,6 +3,10 @@
 Plain functions of time within one step (``t`` in ``[0, T]``, ``T`` the step
 period), vectorised over numpy arrays.
 
+Eq 6.10 sums every order ``i = 1 .. 2k + 1`` (an odd number of terms, the
+printed upper limit), not odd orders only: ``sum_i D_i sin(i w t)``, with
+``D`` given as ``[D_1, D_2, ..., D_n]``.
+
 Eq 6.10 / 6.11, second half. As printed, the second piece is
 ``c2 + R2 sum D2i sin(i w2 (t - Tm))``, which starts at c2, yet the printed
 continuity condition ``c1 + R1 sum D1i = c2 + R2 sum D2i`` (and the text: "to
@@ -10,8 +14,9 @@ ensure continuity at t = T/2", fig. 6.6) needs the second piece to start at
 its peak and return to c2 at t = T. We therefore write the second piece
 mirrored, ``c2 + R2 sum D2i sin(i w2 (T - t))``: it is c2 at T and
 ``c2 + R2 sum D2i sin(i pi / 2)`` at Tm. For the single-term eq 6.11 this is
-exactly the printed condition; with odd higher terms (i = 2k + 1) the sines
-are (-1)^k, which `continuity_gap_6_10` accounts for.
+exactly the printed condition; with higher orders ``sin(i pi / 2)`` is
+1, 0, -1, 0, ... and the printed ``sum D_i`` is not the value at Tm, so
+`continuity_gap_6_10` uses the value at Tm.
 """
 
 from __future__ import annotations
@@ -29,9 +34,9 @@ def lateral_tfs_6_8(t: ArrayLike, d: ArrayLike, step_period_s: float, r: float =
     return r * (d * np.sin(np.multiply.outer(t, i * w))).sum(-1) + c
 
 
-def _odd_sines(coef: NDArray, arg: NDArray) -> NDArray:
-    """sum_j coef_j sin((2j + 1) arg): only odd orders in eq 6.10 (i = 2k + 1)."""
-    orders = 2 * np.arange(coef.size) + 1
+def _sines(coef: NDArray, arg: NDArray) -> NDArray:
+    """sum_i coef_i sin(i arg), i = 1 .. n (eq 6.10: every order up to 2k + 1)."""
+    orders = np.arange(1, coef.size + 1)
     return (coef * np.sin(np.multiply.outer(arg, orders))).sum(-1)
 
 
@@ -46,7 +51,7 @@ def lateral_tfs_6_10(
     c2: float,
     r2: float,
 ) -> NDArray:
-    """Two-piece lateral reference joined at ``Tm`` (eq 6.10; d1, d2 the odd-order amplitudes).
+    """Two-piece lateral reference joined at ``Tm`` (eq 6.10; d1, d2 the amplitudes of orders 1 .. n).
 
     ``w1 = pi / (2 Tm)`` on ``[0, Tm]``, ``w2 = pi / (2 (T - Tm))`` on ``[Tm, T]``
     (second piece mirrored, see the module docstring).
@@ -56,8 +61,8 @@ def lateral_tfs_6_10(
     d2 = np.atleast_1d(np.asarray(d2, dtype=float))
     w1 = np.pi / (2.0 * t_m)
     w2 = np.pi / (2.0 * (step_period_s - t_m))
-    first = c1 + r1 * _odd_sines(d1, w1 * t)
-    second = c2 + r2 * _odd_sines(d2, w2 * (step_period_s - t))
+    first = c1 + r1 * _sines(d1, w1 * t)
+    second = c2 + r2 * _sines(d2, w2 * (step_period_s - t))
     return np.where(t <= t_m, first, second)
 
 
@@ -66,7 +71,7 @@ def continuity_gap_6_10(d1: ArrayLike, d2: ArrayLike, c1: float, r1: float, c2: 
     d1 = np.atleast_1d(np.asarray(d1, dtype=float))
     d2 = np.atleast_1d(np.asarray(d2, dtype=float))
     half = np.array(np.pi / 2.0)
-    return float(c2 + r2 * _odd_sines(d2, half) - (c1 + r1 * _odd_sines(d1, half)))
+    return float(c2 + r2 * _sines(d2, half) - (c1 + r1 * _sines(d1, half)))
 
 
 def lateral_tfs_6_11(

@@ -7,10 +7,12 @@ eq 3.29 gives ``a_i`` twice (the second is ``b_i``); eq 3.30 writes
 ``x_i - (x_i - a_i) f(G)`` (Michalewicz's operator: it stays inside [a, b]).
 
 One generation (the thesis's steps 3-5, GAOT-style as the thesis's operator
-set is GAOT's): probabilistic selection of a new population, then each
-operator applied a fixed number of times to randomly drawn members (the
-children replace them), the best individual so far carried over (elitism),
-then one vectorised evaluation of the population. All randomness comes from
+set is GAOT's): probabilistic selection of a new population (fitness-
+proportional by default, as the thesis states after eq 3.27; ranking
+selectable), then each operator of the objective's table applied a fixed
+number of times to randomly drawn members (the children replace them), one
+vectorised evaluation, then the previous generation's best ``elitism``
+members replace the worst as many (elitism). All randomness comes from
 the one ``numpy.random.Generator``: a seed gives the same run.
 """
 
@@ -156,24 +158,31 @@ class GaConfig:
 
     pop_size: int = 150
     generations: int = 250
-    selection: str = "normgeom"
+    selection: str = "roulette"
     selection_q: float = 0.08
     nonuniform_b: float = 3.0
     heuristic_retries: int = 3
     elitism: int = 1
     counts_pop: int = 150  # population size the counts are given for (scaled to pop_size)
-    counts: dict[str, int] = field(default_factory=lambda: {
-        "simple_crossover": 4, "arithmetic_crossover": 4, "heuristic_crossover": 4,
-        "uniform_mutation": 8, "boundary_mutation": 4, "nonuniform_mutation": 8,
-        "multi_nonuniform_mutation": 12,
+    counts: dict[str, int] = field(default_factory=lambda: {  # table 4.2's six operators
+        "heuristic_crossover": 15, "simple_crossover": 10, "arithmetic_crossover": 10,
+        "multi_nonuniform_mutation": 50, "uniform_mutation": 20, "boundary_mutation": 10,
     })
 
 
-def ga_config_from_yaml(path: Path | None = None, **overrides: int | None) -> GaConfig:
-    """GaConfig from the ``ga`` section of config/gaofsf.yaml; None overrides are ignored."""
+def ga_config_from_yaml(
+    path: Path | None = None, objective_code: str = "op1", **overrides: int | str | None
+) -> GaConfig:
+    """GaConfig from the ``ga`` section of config/gaofsf.yaml; None overrides are ignored.
+
+    The operator counts are the objective code's table's (``counts_op2`` for op2, else ``counts``).
+    """
     path = path or Path(__file__).resolve().parent.parent / "config" / "gaofsf.yaml"
     data = dict(yaml.safe_load(path.read_text(encoding="utf-8"))["ga"])
-    data["counts"] = {str(k): int(v) for k, v in data.get("counts", {}).items()}
+    counts = data.pop(f"counts_{objective_code}", None) or data.get("counts", {})
+    for key in [k for k in data if k.startswith("counts_") and k != "counts_pop"]:
+        del data[key]
+    data["counts"] = {str(k): int(v) for k, v in counts.items()}
     data.update({k: v for k, v in overrides.items() if v is not None})
     return GaConfig(**data)
 
@@ -230,6 +239,11 @@ def _better(f1: float, p1: float, f2: float, p2: float) -> bool:
     return f1 > f2
 
 
+def _ranked(fit: Array, pen: Array) -> NDArray[np.int_]:
+    """Member indices best first: penalty-free before penalised (as `_better`), then by fitness."""
+    return np.lexsort((-fit, pen != 0.0))
+
+
 def _best_index(fit: Array, pen: Array) -> int:
     feasible = pen == 0.0
     if feasible.any():
@@ -263,6 +277,8 @@ def run_ga(
         progress(0, best_f, hist_m[-1], best_p)
     counts = scaled_counts(cfg, n)
     for g in range(1, cfg.generations + 1):
+        elite = _ranked(fit, pen)[: cfg.elitism]
+        elite_x, elite_f, elite_p = pop[elite].copy(), fit[elite].copy(), pen[elite].copy()
         idx = select(fit, rng, cfg.selection, cfg.selection_q)
         pop, fit = pop[idx].copy(), fit[idx].copy()
         slots = _Slots(n, rng)
@@ -291,10 +307,10 @@ def run_ga(
             pop[i] = uniform_mutation(pop[i], a, b, rng)
         fit, pen = fitness_fn(pop)
         evals += n
-        # Elitism: the best so far replaces the worst.
-        if cfg.elitism:
-            worst = np.argsort(fit)[: cfg.elitism]
-            pop[worst[0]], fit[worst[0]], pen[worst[0]] = best_x, best_f, best_p
+        # Elitism: the previous generation's best k replace this one's worst k.
+        if elite.size:
+            worst = _ranked(fit, pen)[n - elite.size:]
+            pop[worst], fit[worst], pen[worst] = elite_x, elite_f, elite_p
         ib = _best_index(fit, pen)
         if _better(float(fit[ib]), float(pen[ib]), best_f, best_p):
             best_x, best_f, best_p = pop[ib].copy(), float(fit[ib]), float(pen[ib])

@@ -1,101 +1,115 @@
-"""Natural stride frequency of a robot, estimated in simulation (thesis section 4.2).
+"""Natural stride frequency of a robot from its robot file (thesis sections 4.2, 4.5).
 
-The thesis: "making all the joints rigid and then push the robot to fall. The
-time period that the robot CG bypasses the desired CG magnitude for a step
-motion is estimated as the natural step-period". Reading used here:
+The thesis estimates it "by making all the joints rigid and then push the
+robot to fall": the time the CG of the rigid robot, falling about its stance
+foot, takes to reach the step's CG magnitude. That time is set by the push:
+an inverted pendulum released at rest above its pivot never falls, and the
+falling time grows as ``tau ln(1 / v)`` as the push speed v shrinks (NUSBIP-I:
+0.956 s at 0.035 m/s, 0.780 s at 0.07 m/s, 0.597 s at 0.14 m/s). The thesis
+does not say how hard it pushed, so its method leaves the result to a free
+choice.
 
-* the robot stands in its home pose (legs straight, trunk upright) with every
-  leg joint locked (MuJoCo joint equality constraints) so it is one rigid body;
-* it stands on the support point of the planned motion, the sole point under
-  the stance (left) ankle (X = 0 of the pattern), as a pivot (a ``connect``
-  equality to the world; ground contacts off), so it falls like the stance
-  leg of a step, an inverted pendulum;
-* a small forward push, ``push_speed_m_s`` of horizontal CG speed, starts the
-  fall from upright (CG over the pivot);
-* the natural step period is the time the CG takes to reach the step's CG
-  magnitude, half the desired step length ahead of the pivot (a symmetric
-  step runs from X- = -L0/2 to X+ = +L0/2 about the stance foot).
+What is used here instead has no such choice: the natural step period is
+half the period of the rigid swing leg (knee straight, ankle locked)
+swinging as a physical pendulum about the hip,
 
-``omega_h = pi / T_s``. The falling time depends on the push only
-logarithmically (T ~ tau asinh(L0 / (2 v tau)), tau = sqrt(I_p / (m g h)));
-the default push is recorded in the result.
+    T_s = (1/2) * 4 sqrt(I_hip / (m g d)) K(sin(theta_0 / 2)),
+
+with ``I_hip`` the leg's inertia about the hip axis (links, foot and the hip
+actuator's armature), ``m`` its mass, ``d`` the hip-to-leg-CoM distance,
+``K`` the complete elliptic integral of the first kind and ``theta_0 =
+asin(L0 / (2 l))`` the half angle the leg sweeps for a step of ``L0`` with a
+leg of length ``l`` (ankle to hip). Reasons: in a step the swing leg swings
+from behind to ahead of the body in one step period, and a leg swung at its
+own pendulum frequency needs the least hip torque (the "natural" cadence of
+passive-dynamic walkers and, to within ~10 %, of people); the stance leg's
+inverted pendulum has no period of its own (above). The amplitude enters
+only through K: halving or doubling ``theta_0`` moves the result by less
+than 2 % for NUSBIP-I (``amplitude_sensitivity``). NUSBIP-I: 0.667 s
+(omega_h 4.71 rad/s) against the thesis's 0.77 s (and its omega_h 4.36 rad/s,
+0.72 s).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from collections.abc import Mapping
+from typing import Protocol
 
-import mujoco
 import numpy as np
 
-DEFAULT_PUSH_M_S = 0.07
+from tfs_pattern_gen.core.planned_motion import G, RobotLike
+
+
+class _Joint(Protocol):
+    @property
+    def armature_kg_m2(self) -> float: ...
+
+
+class RobotWithJoints(RobotLike, Protocol):
+    @property
+    def joints(self) -> Mapping[str, _Joint]: ...
 
 
 @dataclass(frozen=True)
 class NaturalFrequency:
-    """Estimate and how it was obtained."""
+    """Estimate and the quantities it came from."""
 
-    omega_h_rad_s: float
-    natural_step_period_s: float
-    push_speed_m_s: float
-    cg_target_m: float  # CG distance ahead of the pivot that ends the step (L0 / 2)
-    cg_height_m: float  # CG height above the pivot, upright
-    pendulum_time_constant_s: float  # tau = sqrt(I_pivot / (m g h)) from the model
-
-
-def _rigid_pivot_xml(robot, terrain) -> str:
-    from mujoco_bridge.core.mjcf import build_mjcf
-    from mujoco_bridge.core.robot import JOINT_NAMES
-
-    xml = build_mjcf(robot, terrain, timestep_s=0.001)
-    sole = -robot.foot.height_m
-    eq = "<equality>" + "".join(
-        f'<joint joint1="{name}" solref="0.004 1"/>' for name in JOINT_NAMES
-    ) + f'<connect body1="left_foot" anchor="0 0 {sole:.9g}" solref="0.004 1"/></equality>'
-    return xml.replace("</mujoco>", eq + "</mujoco>", 1)
+    omega_h_rad_s: float  # pi / T_s
+    natural_step_period_s: float  # T_s, half the swing leg's pendulum period
+    amplitude_rad: float  # theta_0, half the angle the leg sweeps in a step
+    leg_mass_kg: float
+    hip_to_com_m: float  # d
+    hip_inertia_kg_m2: float  # I_hip, armature included
+    small_swing_period_s: float  # 2 pi sqrt(I_hip / (m g d)), the linear pendulum's full period
 
 
-def estimate_natural_frequency(
-    robot,
-    step_length_m: float,
-    push_speed_m_s: float = DEFAULT_PUSH_M_S,
-    max_time_s: float = 3.0,
-) -> NaturalFrequency:
-    """Simulate the rigid robot falling from upright about its stance pivot; see the module docstring."""
-    from mujoco_bridge.core.terrain import parse_terrain
+def _elliptic_k(m: float) -> float:
+    """Complete elliptic integral of the first kind K(m), m = k^2 < 1 (arithmetic-geometric mean)."""
+    a, b = 1.0, math.sqrt(1.0 - m)
+    while abs(a - b) > 1e-15:
+        a, b = 0.5 * (a + b), math.sqrt(a * b)
+    return math.pi / (2.0 * a)
 
-    if not step_length_m > 0 or not push_speed_m_s > 0:
-        raise ValueError("step length and push speed must be > 0")
-    model = mujoco.MjModel.from_xml_string(_rigid_pivot_xml(robot, parse_terrain("flat")))
-    model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
-    data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, 0)
-    mujoco.mj_forward(model, data)
-    trunk = model.body("trunk").id
-    pivot = data.xpos[model.body("left_foot").id] - np.array([0.0, 0.0, robot.foot.height_m])
-    cg = data.subtree_com[trunk].copy()
-    h = float(cg[2] - pivot[2])
-    # Rigid rotation about the pivot at rate w (about +y): v = w (dz, -dx) for a point (dx, dz) from it.
-    w = push_speed_m_s / h
-    hip = data.xpos[trunk] - pivot
-    data.qvel[:] = 0.0
-    data.qvel[0], data.qvel[1], data.qvel[2] = w * hip[2], -w * hip[0], w
-    # Pendulum constant from the model's inertia about the pivot (for the record).
-    mass = float(model.body_subtreemass[trunk])
-    i_pivot = 0.0
-    for b in range(1, model.nbody):
-        r = data.xipos[b] - pivot
-        i_pivot += model.body_mass[b] * (r[0] ** 2 + r[2] ** 2) + model.body_inertia[b][1]
-    tau = math.sqrt(i_pivot / (mass * 9.81 * h))
 
-    target = 0.5 * step_length_m
-    x_prev, t_prev = float(cg[0] - pivot[0]), 0.0
-    while data.time < max_time_s:
-        mujoco.mj_step(model, data)
-        x = float(data.subtree_com[trunk][0] - pivot[0])
-        if x >= target:
-            t = t_prev + (target - x_prev) / (x - x_prev) * (data.time - t_prev)
-            return NaturalFrequency(math.pi / t, t, push_speed_m_s, target, h, tau)
-        x_prev, t_prev = x, data.time
-    raise RuntimeError(f"the CG did not reach {target:.3f} m within {max_time_s} s")
+def swing_leg(robot: RobotWithJoints) -> tuple[float, float, float]:
+    """(mass kg, hip-to-CoM distance m, inertia about the hip kg m^2) of the straight rigid leg."""
+    t, s, f = robot.thigh, robot.shank, robot.foot
+    l1, l2 = t.length_m, s.length_m
+    # Link CoMs below the hip (x forward, z down), the foot's ahead of and above its sole.
+    parts = (
+        (t.mass_kg, t.inertia_kg_m2, np.array([0.0, t.com_offset_m])),
+        (s.mass_kg, s.inertia_kg_m2, np.array([0.0, l1 + s.com_offset_m])),
+        (f.mass_kg, f.inertia_kg_m2, np.array([f.com_offset_x_m, l1 + l2 + f.height_m - f.com_height_m])),
+    )
+    mass = sum(m for m, _, _ in parts)
+    com = sum(m * r for m, _, r in parts) / mass
+    inertia = sum(i + m * float(r @ r) for m, i, r in parts) + robot.joints["hip"].armature_kg_m2
+    return mass, float(np.linalg.norm(com)), inertia
+
+
+def estimate_natural_frequency(robot: RobotWithJoints, step_length_m: float,
+                               amplitude_scale: float = 1.0) -> NaturalFrequency:
+    """The natural step period of the module docstring for a step of ``step_length_m``.
+
+    ``amplitude_scale`` multiplies theta_0 (1: the step's own); only for the sensitivity check.
+    """
+    if not step_length_m > 0 or not amplitude_scale > 0:
+        raise ValueError("step length and amplitude scale must be > 0")
+    leg = robot.thigh.length_m + robot.shank.length_m
+    theta0 = amplitude_scale * math.asin(min(0.5 * step_length_m / leg, 1.0))
+    if not theta0 < math.pi:
+        raise ValueError(f"swing amplitude {theta0:.3f} rad must be below pi")
+    mass, d, inertia = swing_leg(robot)
+    root = math.sqrt(inertia / (mass * G * d))
+    period = 4.0 * root * _elliptic_k(math.sin(0.5 * theta0) ** 2)
+    ts = 0.5 * period
+    return NaturalFrequency(math.pi / ts, ts, theta0, mass, d, inertia, 2.0 * math.pi * root)
+
+
+def amplitude_sensitivity(robot: RobotWithJoints, step_length_m: float) -> float:
+    """Largest relative change of the estimate when theta_0 is halved or doubled."""
+    base = estimate_natural_frequency(robot, step_length_m).natural_step_period_s
+    return max(abs(estimate_natural_frequency(robot, step_length_m, k).natural_step_period_s / base - 1.0)
+               for k in (0.5, 2.0))

@@ -11,3 +11,5 @@ chromosome: [0.277, -0.087, 0.022, -0.008, -0.000,
              -0.397, -0.118, -0.024, -0.017, -0.006,
              0.457, 0.200, -0.038, -0.077, -0.046,
              -0.036, 0.000, 0.050, 0.440]
+target_step_length_m: 0.33   # section 4.2: "step-length 0.33 m and the average walking speed 0.45 m/s"
+target_speed_m_s: 0.45
