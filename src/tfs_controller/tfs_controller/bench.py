@@ -148,8 +148,8 @@ def ga_figures(plan: BenchPlan) -> dict[str, Any]:
     from tfs_pattern_gen.core.ga import ga_config_from_yaml, run_cmaes, run_ga
 
     robot, omega = load_robot("nusbip"), 4.36
-    cfg = load_config("op1", step_length_m=0.33, speed_m_s=0.45)
-    bounds = load_bounds("op1", omega)
+    cfg = load_config("op1_walkable", step_length_m=0.33, speed_m_s=0.45)  # the project's patterns' objective
+    bounds = load_bounds("op1_walkable", omega)
     rng = np.random.default_rng(0)
     pop = bounds.lower + rng.random((150, bounds.lower.size)) * (bounds.upper - bounds.lower)
     vec = _timed(lambda: evaluate(pop, omega, robot, 0.0, cfg), plan.ga_evals_repeats)

@@ -5,11 +5,14 @@
   here from sensed joint angles and the IMU pitch only (both ankles relative
   to the hip, world frame).
 - Eqs 5.16-5.17: cubic regressions ``c = a3 alpha^3 + a2 alpha^2 + a1 alpha + a0``
-  (alpha in degrees) fitted for this robot over [2, 15] and [-15, -2] degrees
-  to the (c_h, c_k) the project's optimiser found per slope
-  (config/slope_regression.yaml, with the command that made it). Gentler than
-  2 degrees: the basic (flat) pattern's c_h, c_k; steeper than the fitted
-  range: clamped to its end.
+  (alpha in degrees) fitted for this robot over [3, 15] and [-15, -3] degrees
+  (the thesis: 2-15, from its optimiser) to the (c_h, c_k) that ``tfs sweep
+  slope`` chose per slope by walking episodes over a (c_h, c_k) grid
+  (tfs_controller.posture_search; config/slope_regression.yaml, with the
+  command that made it), not by the GA on the planned motion: the planned
+  optimum for +10 deg does not walk (README "Where we depart from the
+  thesis"). Gentler than ``FLAT_BAND_DEG``: the basic (flat) pattern's c_h,
+  c_k; steeper than the fitted range: clamped to its end.
 """
 
 from __future__ import annotations

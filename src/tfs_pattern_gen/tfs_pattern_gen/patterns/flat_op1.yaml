@@ -1,12 +1,12 @@
 name: flat_op1
-source: tfs optimize (GAOFSF op1, cmaes, seed 1)
-command: tfs optimize --robot nusbip --terrain flat --objective op1 --step-length
-  0.33 --speed 0.45 --omega-h 4.36 --push 0.07 --optimizer cmaes --pop 150 --gens
+source: tfs optimize (GAOFSF op1_walkable, cmaes, seed 1)
+command: tfs optimize --robot nusbip --terrain flat --objective op1_walkable --step-length
+  0.33 --speed 0.45 --omega-h 4.36 --optimizer cmaes --pop 150 --gens
   250 --seed 1 --out src/tfs_pattern_gen/tfs_pattern_gen/patterns/flat_op1.yaml
 robot: nusbip
 terrain: flat
 slope_rad: 0.0
-objective: op1
+objective: op1_walkable
 omega_h_rad_s: 4.36
 chromosome:
 - 0.317612

@@ -1,12 +1,13 @@
 name: slope_down10
-source: tfs optimize (GAOFSF op2, cmaes, seed 2)
-command: tfs optimize --robot nusbip --terrain slope:-10 --objective op2 --step-length
-  0.35 --speed 0.6 --omega-h 5.3856 --push 0.07 --optimizer cmaes --pop 150 --gens
+source: tfs optimize (GAOFSF op2_walkable, cmaes, seed 2)
+command: tfs optimize --robot nusbip --terrain slope:-10 --objective op2_walkable --step-length
+  0.35 --speed 0.6 --omega-h 5.3856 --optimizer cmaes --pop 150 --gens
   250 --seed 2 --weights op2_down --out src/tfs_pattern_gen/tfs_pattern_gen/patterns/slope_down10.yaml
 robot: nusbip
 terrain: slope:-10
 slope_rad: -0.17453292519943295
-objective: op2
+objective: op2_walkable
+weights: op2_down
 omega_h_rad_s: 5.3856
 chromosome:
 - 0.351802

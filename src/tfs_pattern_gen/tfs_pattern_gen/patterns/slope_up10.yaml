@@ -1,11 +1,11 @@
 name: slope_up10
-source: tfs optimize (GAOFSF op2, cmaes, seed 1)
-command: tfs optimize --robot nusbip --terrain slope:10 --objective op2 --step-length
-  0.26 --speed 0.27 --omega-h 3.2623 --push 0.07 --optimizer cmaes --pop 150 --gens
+source: tfs optimize (GAOFSF op2_walkable, cmaes, seed 1)
+command: tfs optimize --robot nusbip --terrain slope:10 --objective op2_walkable --step-length
+  0.26 --speed 0.27 --omega-h 3.2623 --optimizer cmaes --pop 150 --gens
   250 --seed 1 --weights op2 --out src/tfs_pattern_gen/tfs_pattern_gen/patterns/slope_up10.yaml
 robot: nusbip
 terrain: slope:10
-objective: op2
+objective: op2_walkable
 genes:
 - A1
 - A2
