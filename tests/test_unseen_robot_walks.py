@@ -27,8 +27,9 @@ def _unseen_robot(path: Path) -> Path:
 def test_unseen_robot_walks_30_s_on_its_own_pattern_and_derived_gains(tmp_path: Path) -> None:
     robot = _unseen_robot(tmp_path)
     pattern = tmp_path / "unseen_op1.yaml"
-    opt = tfs("optimize", "--robot", str(robot), "--terrain", "flat", "--objective", "op1", "--step-length", "0.33",
-              "--speed", "0.45", "--seed", "1", "--out", str(pattern), "--json", str(tmp_path / "opt.json"),
+    opt = tfs("optimize", "--robot", str(robot), "--terrain", "flat", "--objective", "op1_walkable",
+              "--step-length", "0.33", "--speed", "0.45", "--seed", "1", "--out", str(pattern),
+              "--json", str(tmp_path / "opt.json"),
               timeout_s=300)
     assert opt.returncode == 0, opt.stderr[-2000:]
     assert json.loads((tmp_path / "opt.json").read_text())["penalty"] == 0.0

@@ -199,7 +199,7 @@ def test_elitism_keeps_k_individuals(k: int) -> None:
     cfg = GaConfig(pop_size=20, generations=4, elitism=k, counts={"uniform_mutation": 20}, counts_pop=20)
     history: list[np.ndarray] = []
 
-    def record(g, best, mean, pen):  # noqa: ARG001
+    def record(g, best, mean, pen):
         history.append(np.array([best, mean]))
 
     res = run_ga(first_seen_only, lo, hi, cfg, np.random.default_rng(5), record, initial=initial)

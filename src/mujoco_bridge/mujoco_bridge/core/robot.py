@@ -238,3 +238,14 @@ def _check_geometry(spec: RobotSpec) -> None:
         raise ConfigError(src, "foot.com_height_m", f"above the ankle height {foot.height_m}")
     if foot.contact_radius_m >= min(foot.height_m, foot.heel_length_m, foot.toe_length_m, foot.width_m / 2):
         raise ConfigError(src, "foot.contact_radius_m", "too large for the foot")
+    sole = foot.toe_length_m + foot.heel_length_m
+    if sole < 4.0 * foot.contact_radius_m:
+        raise ConfigError(src, "foot.toe_length_m", f"the sole (toe + heel, {sole:g} m) is shorter than the ankle's "
+                          f"footprint, its heel and toe contact spheres (4 x contact_radius_m = "
+                          f"{4 * foot.contact_radius_m:g} m)")
+    # Standing (every leg joint at 0: legs straight, soles flat) must be a pose the joints can take.
+    for kind, joint in spec.joints.items():
+        low, high = joint.range_rad
+        if not low <= 0.0 <= high:
+            raise ConfigError(src, f"joints.{kind}.range_rad",
+                              f"[{low:g}, {high:g}] excludes standing (0 rad: legs straight, soles flat)")

@@ -6,24 +6,15 @@ import argparse
 import json
 import math
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from tfs_pattern_gen.core.fitness import (
-    GENE_NAMES,
-    OBJECTIVES,
-    FitnessConfig,
-    FitnessResult,
-    evaluate,
-    load_bounds,
-    load_config,
-    objective_code,
-)
-from tfs_pattern_gen.core.ga import OptimResult, ga_config_from_yaml, run_cmaes, run_ga
+from tfs_pattern_gen.core.fitness import OBJECTIVES, FitnessConfig, FitnessResult, evaluate, load_config
+from tfs_pattern_gen.core.ga import OptimResult
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
+from tfs_pattern_gen.core.optimise import OPTIMIZERS, PatternProblem, pattern_record, timed_optimise
 from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
 
 DEFAULT_OPTIMIZER = "cmaes"  # median best fitness 1361 vs GA 1282, seeds 1-3 (README-numbers.md)
@@ -46,7 +37,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("--omega-h", type=float, default=None, metavar="W",
                    help="stride frequency (rad/s); default: the robot's natural frequency (thesis 4.2, "
                         f"core/natural_frequency.py; NUSBIP-I thesis value {THESIS_OMEGA_H})")
-    p.add_argument("--optimizer", choices=("ga", "cmaes"), default=DEFAULT_OPTIMIZER,
+    p.add_argument("--optimizer", choices=OPTIMIZERS, default=DEFAULT_OPTIMIZER,
                    help=f"default {DEFAULT_OPTIMIZER} (README-numbers.md); ga = the thesis's GA")
     p.add_argument("--pop", type=int, default=None, help="population size (default 150, table 4.2)")
     p.add_argument("--gens", type=int, default=None, help="generations (default 250, table 4.2)")
@@ -175,54 +166,19 @@ def run(args: argparse.Namespace) -> int:
         f"using omega_h {omega:.4f} rad/s ({omega_source}), pattern speed {args.step_length * omega / math.pi:.3f} m/s",
         file=sys.stderr,
     )
-    ga_cfg = ga_config_from_yaml(objective_code=objective_code(args.objective), pop_size=args.pop,
-                                 generations=args.gens)
-    cfg = load_config(args.objective, section=args.weights, step_length_m=args.step_length,
-                      speed_m_s=args.speed)
-    bounds = load_bounds(args.objective, omega)
-
-    def fitness_fn(pop: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        res = evaluate(pop, omega, robot, slope, cfg)
-        return res.fitness, res.penalty
+    problem = PatternProblem(args.objective, args.step_length, args.speed, omega, slope, args.weights)
 
     def progress(g: int, best: float, mean: float, penalty: float) -> None:
         print(f"gen {g:4d}  best {best:9.2f}  mean {mean:9.2f}  penalty {penalty:8.3f}", file=sys.stderr)
 
-    start = time.perf_counter()
-    if args.optimizer == "ga":
-        result = run_ga(fitness_fn, bounds.lower, bounds.upper, ga_cfg, np.random.default_rng(args.seed), progress)
-    else:
-        result = run_cmaes(fitness_fn, bounds.lower, bounds.upper, ga_cfg.pop_size, ga_cfg.generations,
-                           args.seed, progress)
-    wall = time.perf_counter() - start
-    best = evaluate(result.best_x, omega, robot, slope, cfg)
+    run, wall = timed_optimise(robot, problem, optimizer=args.optimizer, pop_size=args.pop,
+                               generations=args.gens, seed=args.seed, progress=progress)
+    result, best = run.result, run.best
     td_err = float(best.touchdown_error_s[0])
     length = float(best.step_length_m[0])
-    data: dict[str, Any] = {
-        "name": args.out.stem,
-        "source": f"tfs optimize (GAOFSF {args.objective}, {args.optimizer}, seed {args.seed})",
-        "command": _command_line(args, ga_cfg.pop_size, ga_cfg.generations),
-        "robot": robot.name,
-        "terrain": args.terrain,
-        "slope_rad": float(slope),
-        "objective": args.objective,
-        "weights": args.weights,
-        "omega_h_rad_s": float(omega),
-        "chromosome": [round(float(v), 6) for v in result.best_x],
-        "genes": list(GENE_NAMES),
-        "target_step_length_m": args.step_length,
-        "target_speed_m_s": args.speed,
-        "fitness": float(best.fitness[0]),
-        "objective_value": float(best.objective[0]),
-        "penalty": float(best.penalty[0]),
-        "f": {f"f{i + 1}": float(v) for i, v in enumerate(best.f[0])},
-        "s": {f"s{i + 1}": float(v) for i, v in enumerate(best.s[0])},
-        "weights_w": list(cfg.w),
-        "weights_p": list(cfg.p),
-        "c_max": cfg.c_max,
-        "step_length_m": length,
-        "touchdown_error_s": td_err,
-    }
+    data = pattern_record(run, problem, args.out.stem, robot.name, args.terrain,
+                          f"tfs optimize (GAOFSF {args.objective}, {args.optimizer}, seed {args.seed})",
+                          _command_line(args, run.pop_size, run.generations))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     save_pattern(args.out, data)
     _plot(args.out.with_suffix(".png"), result, f"{args.objective} {args.optimizer} seed {args.seed}")

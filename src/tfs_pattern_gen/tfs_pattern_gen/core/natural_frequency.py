@@ -33,8 +33,8 @@ than 2 % for NUSBIP-I (``amplitude_sensitivity``). NUSBIP-I: 0.667 s
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np

@@ -1,0 +1,121 @@
+"""One GAOFSF run (thesis 3.2-3.3): a robot, a terrain slope, targets -> the best chromosome and its record.
+
+Shared by ``tfs optimize`` (one run, written to a pattern file) and ``tfs fit``
+(several seeds screened by walking). Plain Python and numpy: no MuJoCo, no ROS.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from tfs_pattern_gen.core.fitness import (
+    GENE_NAMES,
+    FitnessConfig,
+    FitnessResult,
+    evaluate,
+    load_bounds,
+    load_config,
+    objective_code,
+)
+from tfs_pattern_gen.core.ga import OptimResult, ProgressFn, ga_config_from_yaml, run_cmaes, run_ga
+from tfs_pattern_gen.core.planned_motion import RobotLike
+
+OPTIMIZERS = ("cmaes", "ga")
+
+
+@dataclass(frozen=True)
+class PatternProblem:
+    """What a run optimises: the objective (core.fitness.OBJECTIVES), targets and stride frequency."""
+
+    objective: str
+    step_length_m: float
+    speed_m_s: float
+    omega_h_rad_s: float
+    slope_rad: float = 0.0
+    weights: str | None = None  # weight section of config/gaofsf.yaml (e.g. op2_down)
+
+    def config(self) -> FitnessConfig:
+        return load_config(self.objective, section=self.weights, step_length_m=self.step_length_m,
+                           speed_m_s=self.speed_m_s)
+
+
+@dataclass(frozen=True)
+class PatternRun:
+    """A finished run: the optimiser's history and the best chromosome's fitness terms."""
+
+    result: OptimResult
+    best: FitnessResult
+    config: FitnessConfig
+    pop_size: int
+    generations: int
+
+    @property
+    def chromosome(self) -> np.ndarray:
+        return self.result.best_x
+
+
+def optimise_pattern(robot: RobotLike, problem: PatternProblem, optimizer: str = "cmaes",
+                     pop_size: int | None = None, generations: int | None = None, seed: int = 0,
+                     progress: ProgressFn | None = None) -> PatternRun:
+    """Run the GA (the thesis's) or CMA-ES on ``problem``; deterministic for a seed."""
+    if optimizer not in OPTIMIZERS:
+        raise ValueError(f"optimizer must be one of {OPTIMIZERS}, got {optimizer!r}")
+    ga_cfg = ga_config_from_yaml(objective_code=objective_code(problem.objective), pop_size=pop_size,
+                                 generations=generations)
+    cfg = problem.config()
+    bounds = load_bounds(problem.objective, problem.omega_h_rad_s)
+    omega, slope = problem.omega_h_rad_s, problem.slope_rad
+
+    def fitness_fn(pop: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        res = evaluate(pop, omega, robot, slope, cfg)
+        return res.fitness, res.penalty
+
+    if optimizer == "ga":
+        result = run_ga(fitness_fn, bounds.lower, bounds.upper, ga_cfg, np.random.default_rng(seed), progress)
+    else:
+        result = run_cmaes(fitness_fn, bounds.lower, bounds.upper, ga_cfg.pop_size, ga_cfg.generations,
+                           seed, progress)
+    best = evaluate(result.best_x, omega, robot, slope, cfg)
+    return PatternRun(result, best, cfg, ga_cfg.pop_size, ga_cfg.generations)
+
+
+def pattern_record(run: PatternRun, problem: PatternProblem, name: str, robot_name: str, terrain: str,
+                   source: str, command: str) -> dict[str, Any]:
+    """The pattern file's fields (core.pattern_file) for a run."""
+    best, cfg = run.best, run.config
+    return {
+        "name": name,
+        "source": source,
+        "command": command,
+        "robot": robot_name,
+        "terrain": terrain,
+        "slope_rad": float(problem.slope_rad),
+        "objective": problem.objective,
+        "weights": problem.weights,
+        "omega_h_rad_s": float(problem.omega_h_rad_s),
+        "chromosome": [round(float(v), 6) for v in run.chromosome],
+        "genes": list(GENE_NAMES),
+        "target_step_length_m": problem.step_length_m,
+        "target_speed_m_s": problem.speed_m_s,
+        "fitness": float(best.fitness[0]),
+        "objective_value": float(best.objective[0]),
+        "penalty": float(best.penalty[0]),
+        "f": {f"f{i + 1}": float(v) for i, v in enumerate(best.f[0])},
+        "s": {f"s{i + 1}": float(v) for i, v in enumerate(best.s[0])},
+        "weights_w": list(cfg.w),
+        "weights_p": list(cfg.p),
+        "c_max": cfg.c_max,
+        "step_length_m": float(best.step_length_m[0]),
+        "touchdown_error_s": float(best.touchdown_error_s[0]),
+    }
+
+
+def timed_optimise(robot: RobotLike, problem: PatternProblem, **kwargs: Any) -> tuple[PatternRun, float]:
+    """`optimise_pattern` and its wall time (s)."""
+    start = time.perf_counter()
+    run = optimise_pattern(robot, problem, **kwargs)
+    return run, time.perf_counter() - start
