@@ -22,7 +22,7 @@ def test_slope_pattern_meets_targets(name: str) -> None:
     pf = load_pattern(name)
     assert pf.slope_rad == pytest.approx(math.radians(deg))
     meta = pf.meta
-    assert meta["objective"] == "op2" and meta["target_step_length_m"] == length
+    assert meta["objective"] == "op2_walkable" and meta["target_step_length_m"] == length
     assert meta["target_speed_m_s"] == speed
     assert "tfs optimize" in meta["command"] and "--seed" in meta["command"]
     cfg = load_config("op2_walkable", section=section, step_length_m=length, speed_m_s=speed)

@@ -3,8 +3,8 @@
 nusbip.yaml copied with other masses and lengths (thigh/shank 0.35 m, trunk
 15 kg, heavier legs); the same ``tfs optimize`` command as for NUSBIP-I
 (op1_walkable, flat, 0.33 m at 0.45 m/s, omega_h 4.36) must find a pattern with
-penalty 0 that meets the step-length and touch-down targets. Reduced budget
-here for speed; the full 150 x 250 run is in README-numbers.md.
+penalty 0 that meets the step-length and touch-down targets, with
+the full 150 x 250 budget (about 10 s).
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ def test_optimize_unseen_robot_penalty_zero(tmp_path) -> None:
     args = parser.parse_args([
         "optimize", "--robot", str(robot_file), "--terrain", "flat", "--objective", "op1_walkable",
         "--step-length", "0.33", "--speed", "0.45", "--omega-h", "4.36",
-        "--pop", "100", "--gens", "120", "--seed", "1", "--out", str(out), "--json", str(tmp_path / "run.json"),
+        "--seed", "1", "--out", str(out), "--json", str(tmp_path / "run.json"),
     ])
     assert args.func(args) == 0
     run = json.loads((tmp_path / "run.json").read_text())

@@ -26,6 +26,7 @@ COMMAND_MODULES = (
     "tfs_controller.cli.sweep_cmd",
     "tfs_controller.cli.posture_cmd",
     "tfs_controller.cli.bench_cmd",
+    "tfs_controller.cli.fit_cmd",
 )
 
 

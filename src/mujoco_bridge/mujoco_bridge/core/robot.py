@@ -97,6 +97,7 @@ class RobotSpec:
     joints: dict[str, JointSpec]
     gains: dict[str, float]
     hip_spacing_m: float = 0.2  # lateral distance between the hip axes
+    gains_source: str = ""  # where the file's gains came from (e.g. tfs fit: "rule", "search")
 
     def joint(self, name: str) -> JointSpec:
         """``"left_knee"`` -> ``joints["knee"]``."""
@@ -125,7 +126,7 @@ def robot_from_dict(data: Any, source: str) -> RobotSpec:
     """Validate a parsed robot file; raise ConfigError naming the dotted field."""
     top = _mapping(data, source, "<root>")
     required = {"name", "trunk", "thigh", "shank", "foot", "joints", "hip_spacing_m"}
-    _check_keys(top, required, {"gains"}, source, "")
+    _check_keys(top, required, {"gains", "gains_source"}, source, "")
     name = top["name"]
     if not isinstance(name, str) or not name.strip():
         raise ConfigError(source, "name", "must be a non-empty string")
@@ -135,6 +136,9 @@ def robot_from_dict(data: Any, source: str) -> RobotSpec:
     _check_keys(joints_raw, set(JOINT_TYPES), set(), source, "joints")
     joints = {k: _joint(joints_raw[k], source, f"joints.{k}") for k in JOINT_TYPES}
     gains = _gains(top.get("gains"), source)
+    gains_source = top.get("gains_source", "")
+    if not isinstance(gains_source, str):
+        raise ConfigError(source, "gains_source", f"must be a string, got {gains_source!r}")
     spec = RobotSpec(
         name=name,
         source=source,
@@ -144,6 +148,7 @@ def robot_from_dict(data: Any, source: str) -> RobotSpec:
         foot=foot,
         joints=joints,
         gains=gains,
+        gains_source=gains_source,
         hip_spacing_m=_number(top["hip_spacing_m"], source, "hip_spacing_m", "pos"),
     )
     _check_geometry(spec)

@@ -11,7 +11,14 @@ from typing import Any
 
 import numpy as np
 
-from tfs_pattern_gen.core.fitness import OBJECTIVES, FitnessConfig, FitnessResult, evaluate, load_config
+from tfs_pattern_gen.core.fitness import (
+    FEASIBILITY_NAMES,
+    OBJECTIVES,
+    FitnessConfig,
+    FitnessResult,
+    evaluate,
+    load_config,
+)
 from tfs_pattern_gen.core.ga import OptimResult
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
 from tfs_pattern_gen.core.optimise import OPTIMIZERS, PatternProblem, pattern_record, timed_optimise
@@ -89,7 +96,7 @@ def _print_terms(res: FitnessResult, cfg: FitnessConfig) -> dict[str, Any]:
             rows[f"{names}{i + 1}"] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
             print(f"{names}{i + 1:<7}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
     if res.feasibility is not None and any(cfg.p_feasibility):
-        for name, v, w in zip(("f_land", "f_rise", "f_zmp"), res.feasibility[0], cfg.p_feasibility, strict=True):
+        for name, v, w in zip(FEASIBILITY_NAMES, res.feasibility[0], cfg.p_feasibility, strict=False):
             rows[name] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
             print(f"{name:<8}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
     out = {"terms": rows, "objective_value": float(res.objective[0]), "penalty": float(res.penalty[0]),

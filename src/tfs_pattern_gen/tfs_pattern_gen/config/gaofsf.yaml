@@ -43,7 +43,11 @@ fitness:
     land_knee_max_rad: 0.25  # chosen: touch-down knee flexion beyond c_k (x_sym 0.18)
     cg_rise_max_m: 0.025   # chosen: CG height range normal to the terrain over a step (x_sym 19 mm)
     zmp_margin_m: 0.01     # chosen: f_zmp, planned ZMP outside the stance foot-print (mean, mm)
-    p_feasibility: [20, 20, 0]  # weights of f_land (centi-rad), f_rise (mm), f_zmp (mm; op2_down only)
+    knee_stop_rad: 0.0     # f_knee: planned knee never beyond full extension (every knee range starts at 0)
+    land_knee_rate_max: 0.2  # f_land_rate: |knee rate| / omega_h at touch-down (x_sym 0.176; falls 0.22-0.61)
+    # weights of f_land (centi-rad), f_rise (mm), f_zmp (mm; op2_down only), f_knee (centi-rad) and
+    # f_land_rate (hundredths; op1 only: the slope patterns land faster, 0.28 and 0.42, and walk)
+    p_feasibility: [20, 20, 0]
   op1:                     # table 4.2 (flat, symmetric x_sym)
     w: [10, 10, 10]
     p: [60, 20, 20, 20, 70]
@@ -68,6 +72,7 @@ fitness:
     a_max: 1.0             # chosen: |S+| - |S-| within 1 N m s
     b_min: 0.0
     b_max: 0.05            # chosen: t_m within 50 ms of Ts / 2 (x_sym: 13 ms); f2 itself in s
+    p_feasibility: [20, 20, 0, 20, 20]
   op2_walkable:
     w: [50, 10, 40]
     p: [15, 50, 20, 30, 500]

@@ -54,6 +54,23 @@ backwards. So:
   of the toe (down-slope) asks for an ankle torque the sole cannot transmit,
   the foot rocks onto its heel / toe and the robot rolls back / runs away.
   (The thesis's slope patterns keep only the *mean* ZMP inside, s1.)
+* f_knee: the planned knee beyond its hard stop (``knee_stop_rad``, 0 = full
+  extension, every robot file's knee range starts there) anywhere in the gait
+  cycle, largest excursion, in centi-radians. The TFS knee hump (eq 3.6)
+  with its harmonics C2..C5 can dip below c_k; the planned motion then
+  computes a stance leg bent backwards. Such plans met every s_i and f_land /
+  f_rise, but the stance ankle, which drives the stance knee angle (eq 4.3,
+  line 3), then pushes a knee already on its stop: its toe-down torque sits
+  at the foot's budget, the foot rocks onto its toe, the CG is braked behind
+  the ankle and the robot falls backward (robots of README "Bring your own robot");
+* f_land_rate: the swing knee's extension rate at the planned touch-down t2
+  per unit of hip phase (``|dk/dt| / omega_h``, dimensionless, so it holds
+  for robots of any size) above ``land_knee_rate_max`` (x_sym 0.176), in
+  hundredths. The thesis wants the swing foot's velocity "constrained before
+  landing"; the knee is what still moves then. A leg that lands while its
+  knee still straightens fast hits its stop at the impact, the stance ankle
+  answers with its whole toe-down budget and the robot stops and falls
+  backward within a few steps (every pattern of 30 that fell had 0.22-0.61);
 * s3 uses its own, smaller window ``s3_window`` (the swing foot must not
   dart backward right after lift-off either: it is still at the ground).
 """
@@ -113,7 +130,11 @@ class FitnessConfig:
     cg_rise_unit: float = 1000.0  # mm
     zmp_margin_m: float = 0.0  # f_zmp: tolerated ZMP excursion beyond the foot-print edge
     zmp_unit: float = 1000.0  # mm
-    p_feasibility: tuple[float, ...] = (0.0, 0.0, 0.0)
+    knee_stop_rad: float = 0.0  # f_knee: the knee's hard stop (full extension)
+    knee_stop_unit: float = 100.0  # centi-radians
+    land_knee_rate_max: float = 1.0e9  # f_land_rate: |knee rate| / omega_h at the touch-down
+    land_knee_rate_unit: float = 100.0  # hundredths
+    p_feasibility: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 0.0)  # f_land, f_rise, f_zmp, f_knee, f_land_rate
 
     def __post_init__(self) -> None:
         if self.objective not in ("op1", "op2"):
@@ -131,10 +152,11 @@ class FitnessResult:
     s: Array  # (P, 5)
     step_length_m: Array
     touchdown_error_s: Array
-    feasibility: Array | None = None  # (P, 3): f_land, f_rise, f_zmp (module docstring)
+    feasibility: Array | None = None  # (P, 5): f_land, f_rise, f_zmp, f_knee, f_land_rate (module docstring)
 
 
 OBJECTIVES = ("op1", "op2", "op1_walkable", "op2_walkable")
+FEASIBILITY_NAMES = ("f_land", "f_rise", "f_zmp", "f_knee", "f_land_rate")
 WALKABLE = "_walkable"
 
 
@@ -253,7 +275,7 @@ def penalties(plan: PlannedStep, f: Array, cfg: FitnessConfig) -> Array:
 
 
 def feasibility(plan: PlannedStep, x: Array, omega_h: float, slope_rad: float, cfg: FitnessConfig) -> Array:
-    """f_land, f_rise, f_zmp (module docstring), (P, 3)."""
+    """f_land, f_rise, f_zmp, f_knee, f_land_rate (module docstring), (P, 5)."""
     # Swing (right) knee at its planned touch-down t2, beyond its lock value c_k.
     right = leg_trajectory(x, omega_h, x[:, I_T2, None])
     land = right.knee[:, 0]
@@ -270,7 +292,14 @@ def feasibility(plan: PlannedStep, x: Array, omega_h: float, slope_rad: float, c
     out = np.maximum(np.abs(plan.zmp_x - plan.foot_center_x) - 0.5 * plan.foot_length_x - cfg.zmp_margin_m, 0)
     out = np.where(np.isfinite(out), out, 1.0)
     f_zmp = cfg.zmp_unit * np.where(inner[None, :], out, 0).sum(axis=1) / max(int(inner.sum()), 1)
-    return np.stack([f_land, f_rise, f_zmp], axis=1)
+    # Knee beyond its stop anywhere in the cycle (the stance leg's is what the plan walks on).
+    cycle = np.linspace(0.0, 2.0 * ts, 2 * cfg.n_samples, endpoint=False)
+    knee = leg_trajectory(x, omega_h, np.broadcast_to(cycle, (x.shape[0], cycle.size)))
+    f_knee = cfg.knee_stop_unit * np.maximum(cfg.knee_stop_rad - (knee.knee_offset + knee.knee).min(axis=1), 0)
+    # Swing knee rate at the planned touch-down, per unit of hip phase.
+    f_land_rate = cfg.land_knee_rate_unit * np.maximum(np.abs(right.knee_d[:, 0]) / omega_h
+                                                       - cfg.land_knee_rate_max, 0)
+    return np.stack([f_land, f_rise, f_zmp, f_knee, f_land_rate], axis=1)
 
 
 def evaluate(
@@ -283,7 +312,9 @@ def evaluate(
     s = penalties(plan, f, cfg)
     obj = f @ np.asarray(cfg.w, dtype=float)  # eq 3.12
     feas = feasibility(plan, x, omega_h, slope_rad, cfg)
-    pen = s @ np.asarray(cfg.p, dtype=float) + feas @ np.asarray(cfg.p_feasibility, dtype=float)  # eq 3.26 + ours
+    weights = np.zeros(feas.shape[1])
+    weights[: len(cfg.p_feasibility)] = cfg.p_feasibility  # a shorter list leaves the later terms off
+    pen = s @ np.asarray(cfg.p, dtype=float) + feas @ weights  # eq 3.26 + ours
     still = (np.abs(x[:, SL_A]).sum(1) == 0) | (np.abs(x[:, SL_B]).sum(1) == 0) | (np.abs(x[:, SL_C]).sum(1) == 0)
     fitness = np.where(still, 0.0, cfg.c_max - obj - pen)  # eq 3.27
     fitness = np.where(np.isfinite(fitness), fitness, 0.0)

@@ -1,0 +1,121 @@
+"""``tfs fit ROBOT --out DIR``: pattern, gains and the v0 basin of a robot from its file alone (tfs_controller.fit)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from mujoco_bridge.core.errors import ConfigError
+from tfs_controller.fit import FitConfig, FitReport, Fitter, robot_file_with_gains
+from tfs_pattern_gen.core.optimise import OPTIMIZERS
+from tfs_pattern_gen.core.pattern_file import save_pattern
+
+WALK_KEYS = ("fell", "fall_time_s", "steps", "mean_speed_mps", "step_length_m", "step_period_s",
+             "limit_cycle_period_steps", "trunk_pitch_max_abs_rad", "velocity_min_phase")
+
+
+def _progress_bars() -> Callable[[str, int], Callable[[], None]]:
+    from tqdm import tqdm
+
+    def stage(name: str, total: int) -> Callable[[], None]:
+        bar = tqdm(total=total, desc=f"{name:8s}", unit="run" if name == "pattern" else "walk", file=sys.stderr,
+                   leave=True, dynamic_ncols=True, mininterval=0.5)
+
+        def tick() -> None:
+            bar.update(1)
+            if bar.n >= total:
+                bar.close()
+        return tick
+    return stage
+
+
+def _log(text: str) -> None:
+    print(f"tfs fit: {text}", file=sys.stderr, flush=True)
+
+
+def _report_lines(rep: FitReport) -> list[str]:
+    lines = [f"robot {rep.robot}: targets step {rep.targets.step_length_m:.3f} m at {rep.targets.speed_mps:.3f} m/s, "
+             f"omega_h {rep.targets.omega_h_rad_s:.3f} rad/s ({rep.targets.source})"]
+    for c in rep.candidates:
+        walked = sum(not r["fell"] for r in c.screen)
+        mark = " <- chosen" if c is rep.chosen else ""
+        lines.append(f"  candidate seed {c.seed}: fitness {c.record['fitness']:.1f}, "
+                     f"penalty {c.record['penalty']:.3f}, planned {c.planned_speed_mps:.3f} m/s, "
+                     f"screen {c.screen_score:.2f} ({walked}/{len(c.screen)} walked){mark}")
+    lines.append(f"  gains: {rep.gain_source}")
+    if rep.basin:
+        cells = " ".join(f"{r['v0_mps']:.2f}:{'F' if r['fell'] else r['limit_cycle_period_steps'] or '-'}"
+                         for r in rep.basin)
+        lines.append(f"  basin (v0:cycle, F fell): {cells}")
+    lines.append(f"  converging v0: {rep.converging_v0_mps}, chosen v0: {rep.v0_mps}")
+    return lines
+
+
+def _fit(args: argparse.Namespace) -> int:
+    for name in ("step_length", "speed"):
+        value = getattr(args, name)
+        if value is not None and not value > 0:
+            raise ConfigError(f"--{name.replace('_', '-')}", "value", f"must be > 0, got {value}")
+    cfg = FitConfig(terrain=args.terrain, step_length_m=args.step_length, speed_mps=args.speed, seed=args.seed,
+                    optimizer=args.optimizer, candidates=args.candidates, workers=args.workers)
+    fitter = Fitter(args.robot, cfg, _progress_bars(), _log)  # a malformed robot file: ConfigError, exit 2
+    out: Path = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    rep = fitter.run(out)
+    robot_file, pattern_file = out / "robot.yaml", out / "pattern.yaml"
+    if rep.chosen is not None:
+        robot_file.write_text(yaml.safe_dump(robot_file_with_gains(args.robot, rep.gains, rep.gain_source),
+                                             sort_keys=False), encoding="utf-8")
+        record = dict(rep.chosen.record, name="pattern", robot=str(robot_file))
+        save_pattern(pattern_file, record)
+    for line in _report_lines(rep):
+        print(line)
+    result: dict[str, Any] = {
+        "ok": rep.ok, "robot_file": str(robot_file), "pattern_file": str(pattern_file),
+        "omega_h_rad_s": rep.targets.omega_h_rad_s, "step_length_m": rep.targets.step_length_m,
+        "speed_mps": rep.targets.speed_mps, "planned_speed_mps": rep.chosen.planned_speed_mps if rep.chosen else None,
+        "v0_mps": rep.v0_mps, "converging_v0_mps": rep.converging_v0_mps, "gain_source": rep.gain_source,
+        "candidates": [{"seed": c.seed, "fitness": c.record["fitness"], "penalty": c.record["penalty"],
+                        "screen_score": c.screen_score, "screen": c.screen} for c in rep.candidates],
+        "basin": rep.basin, "reason": rep.reason, "walk": None,
+    }
+    status = 0
+    if rep.ok and rep.v0_mps is not None:
+        from tfs_controller.cli.walk_cmd import walk_once
+
+        summary = walk_once(str(robot_file), args.terrain, str(pattern_file), rep.v0_mps, cfg.walk_duration_s, [],
+                            args.seed, out / "walk")
+        result["walk"] = {k: summary[k] for k in WALK_KEYS}
+        print("  walk from v0 {:.2f}: {}".format(rep.v0_mps, ", ".join(f"{k} {summary[k]}" for k in WALK_KEYS)))
+        print(f"robot file: {robot_file}\npattern file: {pattern_file}")
+    else:
+        print(f"tfs fit: could not make {rep.robot} walk: {rep.reason}", file=sys.stderr)
+        status = 1
+    result["wall_time_s"] = rep.wall_time_s
+    print(f"wall time {rep.wall_time_s:.0f} s (before the final recorded walk)")
+    if args.json is not None:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(result, indent=2), encoding="utf-8")
+    return status
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("fit", help="bring up a robot from its file: natural frequency, pattern, gains, v0 basin")
+    p.add_argument("robot", help="robot name or YAML path")
+    p.add_argument("--terrain", default="flat", help='"flat" or "slope:DEG" (default flat)')
+    p.add_argument("--speed", type=float, default=None, metavar="M_S", help="target speed (default: step x omega / pi)")
+    p.add_argument("--step-length", type=float, default=None, metavar="M",
+                   help="target step length (default: 0.55 x leg length, as x_sym's on NUSBIP-I)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--optimizer", choices=OPTIMIZERS, default="cmaes", help="cmaes (default) or ga (the thesis's)")
+    p.add_argument("--candidates", type=int, default=4, help="pattern optimisations screened by walking (default 4)")
+    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--out", type=Path, required=True, metavar="DIR", help="writes DIR/robot.yaml, DIR/pattern.yaml")
+    p.add_argument("--json", type=Path, default=None, metavar="F")
+    p.set_defaults(func=_fit)

@@ -1,0 +1,336 @@
+"""Bring-up of a biped from its robot file alone (thesis 4.2, 8: "general for robots of different
+mass and inertia properties"): ``tfs fit``.
+
+Stages, each deterministic for ``FitConfig.seed``:
+
+1. **Targets.** The natural stride frequency (thesis 4.2, core.natural_frequency). Step length
+   and speed when the user gives none: the step scaled to the leg as x_sym's is (0.33 m on
+   0.6 m legs, ``STEP_PER_LEG``), speed = L0 omega_h / pi (thesis 4.2: "given the step-length
+   ... the walking speed is thus specified").
+2. **Pattern.** ``FitConfig.candidates`` GAOFSF runs (CMA-ES by default, the GA selectable;
+   objective ``op1_walkable``), one seed each, in worker processes; every candidate is then
+   walked from ``SCREEN_V0_FACTORS`` x its planned speed with the gain rule's gains
+   (``screen_duration_s``), scored as ``gain_search.episode_score``; the best-scoring one is kept.
+3. **Gains.** The rule (core.gains). Only when no candidate walks with them: a search in
+   simulation (``gain_search.search``) on the best candidate, "so that the step ends at the
+   planned CG magnitude" (thesis 4.1), within ``gain_budget_s``; then the candidates are
+   screened again with the searched gains.
+4. **Basin.** 30 s walks from a grid of v0 (``V0_STEP_MPS`` apart, ``V0_GRID_FACTORS`` x the
+   planned speed): the converging range (no fall, one-step limit cycle), and ``v0_mps``, the
+   middle of the widest run of v0 that also walk within ``SPEED_TOLERANCE`` of the planned
+   speed, so that v0 +- ``V0_MARGIN_MPS`` lie in it too.
+
+Every episode is the one ``tfs walk`` runs (the supervisor included), so the fit's verdict is
+what a user sees. Outputs: ``DIR/robot.yaml`` (the input and a ``gains:`` block with
+``gains_source``) and ``DIR/pattern.yaml``.
+"""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from mujoco_bridge.core.robot import RobotSpec, load_robot
+from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.core.gains import WalkingGains, derive_gains, gains_for_robot
+from tfs_controller.episode import make_supervisor, run_episode
+from tfs_controller.gain_search import episode_score
+from tfs_controller.gait_summary import limit_cycle_period
+from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
+from tfs_pattern_gen.core.optimise import PatternProblem, optimise_pattern, pattern_record
+from tfs_pattern_gen.core.pattern_file import pattern_from_dict
+from tfs_pattern_gen.core.planned_motion import plan_step
+from tfs_pattern_gen.core.tfs import TfsPattern
+
+STEP_PER_LEG = 0.33 / 0.6  # x_sym's step length over NUSBIP-I's leg length (section 4.2)
+SCREEN_V0_FACTORS = (1.2, 1.7, 2.3)  # screening v0 / planned speed (x_sym: touch-down ~1.7 x mean)
+V0_GRID_FACTORS = (0.5, 3.5)  # the basin grid, x the planned speed
+V0_STEP_MPS = 0.05
+V0_MARGIN_MPS = 0.15  # v0 +- this must walk too
+SPEED_TOLERANCE = 0.3  # mean speed within 30 % of the planned speed
+WORKERS = 2  # the machine has 2 cores
+
+Progress = Callable[[str, int], Callable[[], None]]  # (stage, total) -> tick
+
+
+@dataclass(frozen=True)
+class FitConfig:
+    terrain: str = "flat"
+    step_length_m: float | None = None
+    speed_mps: float | None = None
+    seed: int = 0
+    optimizer: str = "cmaes"
+    objective: str = "op1_walkable"
+    candidates: int = 4
+    pop_size: int | None = None  # None: config/gaofsf.yaml's (150)
+    generations: int | None = None  # None: 250
+    screen_duration_s: float = 15.0
+    walk_duration_s: float = 30.0
+    gain_budget_s: float = 300.0
+    workers: int = WORKERS
+
+
+@dataclass(frozen=True)
+class Targets:
+    step_length_m: float
+    speed_mps: float
+    omega_h_rad_s: float
+    natural_step_period_s: float
+    source: str
+
+
+@dataclass
+class Candidate:
+    seed: int
+    record: dict[str, Any]  # the pattern file's fields
+    planned_speed_mps: float
+    screen_score: float = -1.0
+    screen: list[dict[str, Any]] = field(default_factory=list)
+
+    @property
+    def pattern(self) -> TfsPattern:
+        return pattern_from_dict(self.record, f"candidate seed {self.seed}").pattern
+
+
+@dataclass
+class FitReport:
+    """What ``tfs fit`` found, and what it tried (also when it failed)."""
+
+    robot: str
+    ok: bool
+    targets: Targets
+    candidates: list[Candidate]
+    chosen: Candidate | None
+    gain_source: str
+    gains: WalkingGains
+    basin: list[dict[str, Any]] = field(default_factory=list)
+    converging_v0_mps: list[float] | None = None
+    v0_mps: float | None = None
+    reason: str = ""
+    wall_time_s: float = 0.0
+
+
+def targets_for(robot: RobotSpec, step_length_m: float | None, speed_mps: float | None) -> Targets:
+    """Stage 1 (module docstring): omega_h, L0 and speed, the user's where given."""
+    leg = robot.thigh.length_m + robot.shank.length_m
+    if step_length_m is None and speed_mps is not None:
+        nat = estimate_natural_frequency(robot, STEP_PER_LEG * leg)
+        step = speed_mps * math.pi / nat.omega_h_rad_s
+        return Targets(step, speed_mps, nat.omega_h_rad_s, nat.natural_step_period_s,
+                       "speed given; natural frequency; step = speed pi / omega_h")
+    step = step_length_m if step_length_m is not None else STEP_PER_LEG * leg
+    nat = estimate_natural_frequency(robot, step)
+    if speed_mps is not None:  # both given: they set the frequency
+        return Targets(step, speed_mps, math.pi * speed_mps / step, nat.natural_step_period_s,
+                       "step and speed given; omega_h = pi speed / step")
+    speed = step * nat.omega_h_rad_s / math.pi
+    src = "step given" if step_length_m is not None else f"step = {STEP_PER_LEG:.3f} x leg length (x_sym)"
+    return Targets(step, speed, nat.omega_h_rad_s, nat.natural_step_period_s,
+                   f"{src}; natural frequency; speed = step omega_h / pi")
+
+
+# --- worker jobs (module level: they run in a fork pool) ----------------------------------------
+
+def _optimise_job(job: dict[str, Any]) -> dict[str, Any]:
+    robot = load_robot(job["robot"])
+    problem = PatternProblem(**job["problem"])
+    run = optimise_pattern(robot, problem, job["optimizer"], job["pop_size"], job["generations"], job["seed"])
+    record = pattern_record(run, problem, "pattern", robot.name, job["terrain"],
+                            f"tfs fit (GAOFSF {problem.objective}, {job['optimizer']}, seed {job['seed']})",
+                            job["command"])
+    return record
+
+
+def _episode_job(job: dict[str, Any]) -> dict[str, Any]:
+    """One `tfs walk`-equivalent in-process episode, unrecorded; its verdict."""
+    robot = load_robot(job["robot"])
+    pf = pattern_from_dict(job["record"], "fit candidate")
+    gains = WalkingGains.from_mapping(job["gains"])
+    sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name)
+    res = run_episode(robot, parse_terrain(job["terrain"]), pf.pattern, job["v0"], job["duration"], gains=gains,
+                      slope_rad=pf.slope_rad, supervisor=sup)
+    period = None if res.fell else limit_cycle_period(res.touchdown_speeds_mps)
+    mean = res.distance_m / res.sim_time_s if res.sim_time_s > 0 else 0.0
+    return {"v0_mps": job["v0"], "fell": res.fell, "fall_time_s": res.fall_time_s, "steps": res.touchdowns,
+            "limit_cycle_period_steps": period, "mean_speed_mps": mean,
+            "score": episode_score(res, pf.pattern, job["duration"])}
+
+
+def _pool_map(fn: Callable[[dict[str, Any]], dict[str, Any]], jobs: Sequence[dict[str, Any]], workers: int,
+              tick: Callable[[], None]) -> list[dict[str, Any]]:
+    """Jobs in order, on ``workers`` forked processes (in this process for 1)."""
+    out: list[dict[str, Any]] = []
+    if workers <= 1:
+        for j in jobs:
+            out.append(fn(j))
+            tick()
+        return out
+    with multiprocessing.get_context("fork").Pool(min(workers, len(jobs))) as pool:
+        for r in pool.imap(fn, jobs):
+            out.append(r)
+            tick()
+    return out
+
+
+def planned_speed(record: dict[str, Any], robot: RobotSpec) -> float:
+    """The plan's own step length times omega_h / pi (m/s)."""
+    pf = pattern_from_dict(record, "fit candidate")
+    plan = plan_step(pf.pattern.chromosome, pf.pattern.omega_h_rad_s, robot, pf.slope_rad)
+    length = float(plan.step_length_m[0]) if np.isfinite(plan.step_length_m[0]) else float(
+        record["target_step_length_m"])
+    return length * pf.pattern.omega_h_rad_s / math.pi
+
+
+def good_walk(row: dict[str, Any], planned_mps: float) -> bool:
+    """No fall, a one-step limit cycle, mean speed within SPEED_TOLERANCE of the plan."""
+    return (not row["fell"] and row["limit_cycle_period_steps"] == 1
+            and abs(row["mean_speed_mps"] / planned_mps - 1.0) <= SPEED_TOLERANCE)
+
+
+def _runs(rows: list[dict[str, Any]], ok: Callable[[dict[str, Any]], bool]) -> list[list[float]]:
+    """Contiguous runs of grid v0 for which ``ok`` holds, in v0 order."""
+    runs: list[list[float]] = []
+    current: list[float] = []
+    for r in sorted(rows, key=lambda r: r["v0_mps"]):
+        if ok(r):
+            current.append(r["v0_mps"])
+        elif current:
+            runs.append(current)
+            current = []
+    if current:
+        runs.append(current)
+    return runs
+
+
+def choose_v0(rows: list[dict[str, Any]], planned_mps: float) -> tuple[list[float] | None, float | None]:
+    """(converging [lo, hi], v0 in the middle of the widest good run) from basin rows."""
+    converging = max(_runs(rows, lambda r: not r["fell"] and r["limit_cycle_period_steps"] == 1),
+                     key=len, default=[])
+    good = max(_runs(rows, lambda r: good_walk(r, planned_mps)), key=len, default=[])
+    rng = [converging[0], converging[-1]] if converging else None
+    if not good or good[-1] - good[0] < 2 * V0_MARGIN_MPS - 1e-9:
+        return rng, None
+    mid = 0.5 * (good[0] + good[-1])
+    return rng, round(round(mid / V0_STEP_MPS) * V0_STEP_MPS, 6)
+
+
+def v0_grid(planned_mps: float) -> list[float]:
+    lo = max(V0_STEP_MPS, round(V0_GRID_FACTORS[0] * planned_mps / V0_STEP_MPS) * V0_STEP_MPS)
+    hi = round(V0_GRID_FACTORS[1] * planned_mps / V0_STEP_MPS) * V0_STEP_MPS
+    n = round((hi - lo) / V0_STEP_MPS) + 1
+    return [round(lo + i * V0_STEP_MPS, 6) for i in range(n)]
+
+
+def _no_progress(stage: str, total: int) -> Callable[[], None]:
+    return lambda: None
+
+
+class Fitter:
+    """The four stages of the module docstring on one robot file."""
+
+    def __init__(self, robot_path: str, cfg: FitConfig, progress: Progress = _no_progress,
+                 log: Callable[[str], None] = lambda _: None) -> None:
+        self.robot_path = robot_path
+        self.robot = load_robot(robot_path)
+        self.cfg = cfg
+        self.progress = progress
+        self.log = log
+        self.slope = parse_terrain(cfg.terrain).slope_at(0.0)
+
+    def candidates(self, targets: Targets) -> list[Candidate]:
+        cfg = self.cfg
+        problem = {"objective": cfg.objective, "step_length_m": targets.step_length_m,
+                   "speed_m_s": targets.speed_mps, "omega_h_rad_s": targets.omega_h_rad_s,
+                   "slope_rad": self.slope}
+        seeds = [cfg.seed * 100 + k for k in range(cfg.candidates)]
+        jobs = [{"robot": self.robot_path, "problem": problem, "optimizer": cfg.optimizer, "seed": s,
+                 "pop_size": cfg.pop_size, "generations": cfg.generations, "terrain": cfg.terrain,
+                 "command": self.command()} for s in seeds]
+        records = _pool_map(_optimise_job, jobs, cfg.workers, self.progress("pattern", len(jobs)))
+        return [Candidate(s, r, planned_speed(r, self.robot)) for s, r in zip(seeds, records, strict=True)]
+
+    def command(self) -> str:
+        c = self.cfg
+        parts = [f"tfs fit {self.robot_path} --terrain {c.terrain} --seed {c.seed} --optimizer {c.optimizer}"]
+        if c.step_length_m is not None:
+            parts.append(f"--step-length {c.step_length_m}")
+        if c.speed_mps is not None:
+            parts.append(f"--speed {c.speed_mps}")
+        return " ".join(parts)
+
+    def screen(self, cands: list[Candidate], gains: WalkingGains) -> None:
+        jobs = [{"robot": self.robot_path, "record": c.record, "gains": gains.to_dict(), "terrain": self.cfg.terrain,
+                 "v0": round(f * c.planned_speed_mps, 3), "duration": self.cfg.screen_duration_s}
+                for c in cands for f in SCREEN_V0_FACTORS]
+        rows = _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("screen", len(jobs)))
+        n = len(SCREEN_V0_FACTORS)
+        for i, c in enumerate(cands):
+            c.screen = rows[i * n:(i + 1) * n]
+            c.screen_score = float(sum(r["score"] for r in c.screen))
+
+    def basin(self, cand: Candidate, gains: WalkingGains) -> list[dict[str, Any]]:
+        jobs = [{"robot": self.robot_path, "record": cand.record, "gains": gains.to_dict(),
+                 "terrain": self.cfg.terrain, "v0": v, "duration": self.cfg.walk_duration_s}
+                for v in v0_grid(cand.planned_speed_mps)]
+        return _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("basin", len(jobs)))
+
+    def search_gains(self, cand: Candidate, out_dir: Path) -> WalkingGains:
+        from tfs_controller.gain_search import search
+
+        path = out_dir / "candidate_pattern.yaml"
+        path.write_text(yaml.safe_dump(cand.record, sort_keys=False), encoding="utf-8")
+        v0s = tuple(round(f * cand.planned_speed_mps, 3) for f in SCREEN_V0_FACTORS)
+        coefficients, score, _ = search(self.robot_path, ((str(path), self.cfg.terrain, v0s),),
+                                        self.cfg.screen_duration_s, self.cfg.seed, 40, 4, self.cfg.gain_budget_s,
+                                        self.cfg.workers)
+        self.log(f"gain search: score {score:.2f} of {3 * len(v0s)}")
+        return derive_gains(self.robot, coefficients)
+
+    def run(self, out_dir: Path) -> FitReport:
+        start = time.perf_counter()
+        targets = targets_for(self.robot, self.cfg.step_length_m, self.cfg.speed_mps)
+        self.log(f"targets: step {targets.step_length_m:.3f} m, {targets.speed_mps:.3f} m/s, omega_h "
+                 f"{targets.omega_h_rad_s:.3f} rad/s ({targets.source})")
+        cands = self.candidates(targets)
+        gains, source = gains_for_robot(self.robot), "rule"
+        self.screen(cands, gains)
+        best = max(cands, key=lambda c: (c.screen_score, c.record["fitness"]))
+        walks = [r for r in best.screen if not r["fell"]]
+        if len(walks) < len(SCREEN_V0_FACTORS):
+            out_dir.mkdir(parents=True, exist_ok=True)
+            self.log(f"rule gains: the best candidate (seed {best.seed}) walks from {len(walks)} of "
+                     f"{len(SCREEN_V0_FACTORS)} speeds; searching gains")
+            gains, source = self.search_gains(best, out_dir), "search"
+            self.screen(cands, gains)
+            best = max(cands, key=lambda c: (c.screen_score, c.record["fitness"]))
+        report = FitReport(self.robot.name, False, targets, cands, best, source, gains)
+        report.basin = self.basin(best, gains)
+        report.converging_v0_mps, report.v0_mps = choose_v0(report.basin, best.planned_speed_mps)
+        report.ok = report.v0_mps is not None
+        if not report.ok:
+            good = [r["v0_mps"] for r in report.basin if good_walk(r, best.planned_speed_mps)]
+            report.reason = (f"no run of v0 {2 * V0_MARGIN_MPS:.2f} m/s wide walks to a one-step cycle within "
+                             f"{SPEED_TOLERANCE:.0%} of the planned {best.planned_speed_mps:.3f} m/s "
+                             f"(good v0: {good or 'none'})")
+        report.wall_time_s = time.perf_counter() - start
+        return report
+
+
+def robot_file_with_gains(robot_path: str, gains: WalkingGains, source: str) -> dict[str, Any]:
+    """The input robot file's mapping with the fitted ``gains:`` and ``gains_source``."""
+    from mujoco_bridge.core.data_file import read_named_yaml
+    from mujoco_bridge.core.robot import ROBOTS_DIR
+
+    data, _ = read_named_yaml(robot_path, ROBOTS_DIR, "robot")
+    out = dict(data)
+    out["gains"] = {k: round(v, 6) for k, v in gains.to_dict().items()}
+    out["gains_source"] = source
+    return out
