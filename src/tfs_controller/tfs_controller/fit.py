@@ -10,7 +10,9 @@ Stages, each deterministic for ``FitConfig.seed``:
 2. **Pattern.** ``FitConfig.candidates`` GAOFSF runs (CMA-ES by default, the GA selectable;
    objective ``op1_walkable``), one seed each, in worker processes; every candidate is then
    walked from ``SCREEN_V0_FACTORS`` x its planned speed with the gain rule's gains
-   (``screen_duration_s``), scored as ``gain_search.episode_score``; the best-scoring one is kept.
+   (``screen_duration_s``), scored as ``gain_search.episode_score`` plus 1 for a mean speed
+   within ``SPEED_TOLERANCE`` of the plan's (patterns that meet every planned target can still
+   walk at half their speed); the best-scoring one is kept.
 3. **Gains.** The rule (core.gains). Only when no candidate walks with them: a search in
    simulation (``gain_search.search``) on the best candidate, "so that the step ends at the
    planned CG magnitude" (thesis 4.1), within ``gain_budget_s``; then the candidates are
@@ -69,7 +71,7 @@ class FitConfig:
     seed: int = 0
     optimizer: str = "cmaes"
     objective: str = "op1_walkable"
-    candidates: int = 4
+    candidates: int = 6
     pop_size: int | None = None  # None: config/gaofsf.yaml's (150)
     generations: int | None = None  # None: 250
     screen_duration_s: float = 15.0
@@ -159,9 +161,10 @@ def _episode_job(job: dict[str, Any]) -> dict[str, Any]:
                       slope_rad=pf.slope_rad, supervisor=sup)
     period = None if res.fell else limit_cycle_period(res.touchdown_speeds_mps)
     mean = res.distance_m / res.sim_time_s if res.sim_time_s > 0 else 0.0
-    return {"v0_mps": job["v0"], "fell": res.fell, "fall_time_s": res.fall_time_s, "steps": res.touchdowns,
-            "limit_cycle_period_steps": period, "mean_speed_mps": mean,
-            "score": episode_score(res, pf.pattern, job["duration"])}
+    row = {"v0_mps": job["v0"], "fell": res.fell, "fall_time_s": res.fall_time_s, "steps": res.touchdowns,
+           "limit_cycle_period_steps": period, "mean_speed_mps": mean}
+    on_speed = not res.fell and abs(mean / job["planned_mps"] - 1.0) <= SPEED_TOLERANCE
+    return {**row, "score": episode_score(res, pf.pattern, job["duration"]) + float(on_speed)}
 
 
 def _pool_map(fn: Callable[[dict[str, Any]], dict[str, Any]], jobs: Sequence[dict[str, Any]], workers: int,
@@ -268,7 +271,8 @@ class Fitter:
 
     def screen(self, cands: list[Candidate], gains: WalkingGains) -> None:
         jobs = [{"robot": self.robot_path, "record": c.record, "gains": gains.to_dict(), "terrain": self.cfg.terrain,
-                 "v0": round(f * c.planned_speed_mps, 3), "duration": self.cfg.screen_duration_s}
+                 "v0": round(f * c.planned_speed_mps, 3), "duration": self.cfg.screen_duration_s,
+                 "planned_mps": c.planned_speed_mps}
                 for c in cands for f in SCREEN_V0_FACTORS]
         rows = _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("screen", len(jobs)))
         n = len(SCREEN_V0_FACTORS)
@@ -278,7 +282,8 @@ class Fitter:
 
     def basin(self, cand: Candidate, gains: WalkingGains) -> list[dict[str, Any]]:
         jobs = [{"robot": self.robot_path, "record": cand.record, "gains": gains.to_dict(),
-                 "terrain": self.cfg.terrain, "v0": v, "duration": self.cfg.walk_duration_s}
+                 "terrain": self.cfg.terrain, "v0": v, "duration": self.cfg.walk_duration_s,
+                 "planned_mps": cand.planned_speed_mps}
                 for v in v0_grid(cand.planned_speed_mps)]
         return _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("basin", len(jobs)))
 

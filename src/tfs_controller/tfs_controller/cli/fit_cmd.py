@@ -114,7 +114,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="target step length (default: 0.55 x leg length, as x_sym's on NUSBIP-I)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="cmaes", help="cmaes (default) or ga (the thesis's)")
-    p.add_argument("--candidates", type=int, default=4, help="pattern optimisations screened by walking (default 4)")
+    p.add_argument("--candidates", type=int, default=6, help="pattern optimisations screened by walking (default 6)")
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     p.add_argument("--out", type=Path, required=True, metavar="DIR", help="writes DIR/robot.yaml, DIR/pattern.yaml")
     p.add_argument("--json", type=Path, default=None, metavar="F")
