@@ -10,13 +10,14 @@ Stages, each deterministic for ``FitConfig.seed``:
 2. **Pattern.** ``FitConfig.candidates`` GAOFSF runs (CMA-ES by default, the GA selectable;
    objective ``op1_walkable``), one seed each, in worker processes; every candidate is then
    walked from ``SCREEN_V0_FACTORS`` x its planned speed with the gain rule's gains
-   (``screen_duration_s``), scored as ``gain_search.episode_score`` plus 1 for a mean speed
-   within ``SPEED_TOLERANCE`` of the plan's (patterns that meet every planned target can still
-   walk at half their speed); the best-scoring one is kept.
-3. **Gains.** The rule (core.gains). Only when no candidate walks with them: a search in
-   simulation (``gain_search.search``) on the best candidate, "so that the step ends at the
-   planned CG magnitude" (thesis 4.1), within ``gain_budget_s``; then the candidates are
-   screened again with the searched gains.
+   (``screen_duration_s``), each walk scored by its surviving fraction of the time, +1 for
+   walking on with steps of about the period, +1 for a one-step limit cycle, +1 for a mean
+   speed within ``SPEED_TOLERANCE`` of the plan's (patterns that meet every planned target
+   can still walk at half their speed); the best-scoring one is kept.
+3. **Gains.** The rule (core.gains). Only when stage 4 finds no v0 with them: a search in
+   simulation (``gain_search.search``) on the chosen candidate, "so that the step ends at the
+   planned CG magnitude" (thesis 4.1), within ``gain_budget_s``; then stages 2 (screening) and
+   4 again with the searched gains.
 4. **Basin.** 30 s walks from a grid of v0 (``V0_STEP_MPS`` apart, ``V0_GRID_FACTORS`` x the
    planned speed): the converging range (no fall, one-step limit cycle), and ``v0_mps``, the
    middle of the widest run of v0 that also walk within ``SPEED_TOLERANCE`` of the planned
@@ -24,13 +25,15 @@ Stages, each deterministic for ``FitConfig.seed``:
 
 Every episode is the one ``tfs walk`` runs (the supervisor included), so the fit's verdict is
 what a user sees. Outputs: ``DIR/robot.yaml`` (the input and a ``gains:`` block with
-``gains_source``) and ``DIR/pattern.yaml``.
+``gains_source``) and ``DIR/pattern.yaml``; ``DIR/fit_work/`` keeps every candidate pattern and
+robot file tried.
 """
 
 from __future__ import annotations
 
 import math
 import multiprocessing
+import tempfile
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -43,12 +46,9 @@ import yaml
 from mujoco_bridge.core.robot import RobotSpec, load_robot
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.gains import WalkingGains, derive_gains, gains_for_robot
-from tfs_controller.episode import make_supervisor, run_episode
-from tfs_controller.gain_search import episode_score
-from tfs_controller.gait_summary import limit_cycle_period
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
 from tfs_pattern_gen.core.optimise import PatternProblem, optimise_pattern, pattern_record
-from tfs_pattern_gen.core.pattern_file import pattern_from_dict
+from tfs_pattern_gen.core.pattern_file import pattern_from_dict, save_pattern
 from tfs_pattern_gen.core.planned_motion import plan_step
 from tfs_pattern_gen.core.tfs import TfsPattern
 
@@ -59,6 +59,7 @@ V0_STEP_MPS = 0.05
 V0_MARGIN_MPS = 0.15  # v0 +- this must walk too
 SPEED_TOLERANCE = 0.3  # mean speed within 30 % of the planned speed
 WORKERS = 2  # the machine has 2 cores
+BASIN_KEYS = ("fell", "fall_time_s", "steps", "mean_speed_mps", "limit_cycle_period_steps", "step_length_m")
 
 Progress = Callable[[str, int], Callable[[], None]]  # (stage, total) -> tick
 
@@ -152,19 +153,22 @@ def _optimise_job(job: dict[str, Any]) -> dict[str, Any]:
 
 
 def _episode_job(job: dict[str, Any]) -> dict[str, Any]:
-    """One `tfs walk`-equivalent in-process episode, unrecorded; its verdict."""
-    robot = load_robot(job["robot"])
-    pf = pattern_from_dict(job["record"], "fit candidate")
-    gains = WalkingGains.from_mapping(job["gains"])
-    sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name)
-    res = run_episode(robot, parse_terrain(job["terrain"]), pf.pattern, job["v0"], job["duration"], gains=gains,
-                      slope_rad=pf.slope_rad, supervisor=sup)
-    period = None if res.fell else limit_cycle_period(res.touchdown_speeds_mps)
-    mean = res.distance_m / res.sim_time_s if res.sim_time_s > 0 else 0.0
-    row = {"v0_mps": job["v0"], "fell": res.fell, "fall_time_s": res.fall_time_s, "steps": res.touchdowns,
-           "limit_cycle_period_steps": period, "mean_speed_mps": mean}
-    on_speed = not res.fell and abs(mean / job["planned_mps"] - 1.0) <= SPEED_TOLERANCE
-    return {**row, "score": episode_score(res, pf.pattern, job["duration"]) + float(on_speed)}
+    """One ``tfs walk`` (in-process, supervisor on, recorded to a scratch bag, summarised from it:
+    the verdict a user gets from the same command), and its screening score."""
+    from tfs_controller.cli.walk_cmd import walk_once
+
+    with tempfile.TemporaryDirectory(prefix="tfs_fit_") as tmp:
+        summary = walk_once(job["robot_file"], job["terrain"], job["pattern_file"], job["v0"], job["duration"], [],
+                            0, Path(tmp) / "bag")
+    duration = job["duration"]
+    row = {"v0_mps": job["v0"], **{k: summary[k] for k in BASIN_KEYS}}
+    alive = min((summary["fall_time_s"] if summary["fell"] else summary["sim_time_s"]) / duration, 1.0)
+    expected = duration / job["step_period_s"]
+    walked = not summary["fell"] and summary["steps"] >= 0.7 * expected and summary["distance_m"] > 0.0
+    cycle = walked and summary["limit_cycle_period_steps"] == 1
+    on_speed = walked and abs(summary["mean_speed_mps"] / job["planned_mps"] - 1.0) <= SPEED_TOLERANCE
+    row["score"] = alive + float(walked) + float(cycle) + float(on_speed)
+    return row
 
 
 def _pool_map(fn: Callable[[dict[str, Any]], dict[str, Any]], jobs: Sequence[dict[str, Any]], workers: int,
@@ -247,6 +251,7 @@ class Fitter:
         self.progress = progress
         self.log = log
         self.slope = parse_terrain(cfg.terrain).slope_at(0.0)
+        self.work = Path(".")  # set by run()
 
     def candidates(self, targets: Targets) -> list[Candidate]:
         cfg = self.cfg
@@ -269,62 +274,75 @@ class Fitter:
             parts.append(f"--speed {c.speed_mps}")
         return " ".join(parts)
 
-    def screen(self, cands: list[Candidate], gains: WalkingGains) -> None:
-        jobs = [{"robot": self.robot_path, "record": c.record, "gains": gains.to_dict(), "terrain": self.cfg.terrain,
-                 "v0": round(f * c.planned_speed_mps, 3), "duration": self.cfg.screen_duration_s,
-                 "planned_mps": c.planned_speed_mps}
-                for c in cands for f in SCREEN_V0_FACTORS]
-        rows = _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("screen", len(jobs)))
+    def _robot_file(self, gains: WalkingGains, source: str) -> str:
+        path = self.work / f"robot_{source}.yaml"
+        path.write_text(yaml.safe_dump(robot_file_with_gains(self.robot_path, gains, source), sort_keys=False),
+                        encoding="utf-8")
+        return str(path)
+
+    def _pattern_file(self, cand: Candidate) -> str:
+        path = self.work / f"candidate_{cand.seed}.yaml"
+        if not path.exists():
+            save_pattern(path, cand.record)
+        return str(path)
+
+    def _walk_jobs(self, cand: Candidate, robot_file: str, v0s: Sequence[float], duration: float) -> list[dict]:
+        return [{"robot_file": robot_file, "pattern_file": self._pattern_file(cand), "terrain": self.cfg.terrain,
+                 "v0": v, "duration": duration, "planned_mps": cand.planned_speed_mps,
+                 "step_period_s": cand.pattern.step_period_s} for v in v0s]
+
+    def screen(self, cands: list[Candidate], robot_file: str) -> None:
         n = len(SCREEN_V0_FACTORS)
+        jobs = [j for c in cands for j in self._walk_jobs(c, robot_file, [round(f * c.planned_speed_mps, 3)
+                                                                          for f in SCREEN_V0_FACTORS],
+                                                          self.cfg.screen_duration_s)]
+        rows = _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("screen", len(jobs)))
         for i, c in enumerate(cands):
             c.screen = rows[i * n:(i + 1) * n]
             c.screen_score = float(sum(r["score"] for r in c.screen))
 
-    def basin(self, cand: Candidate, gains: WalkingGains) -> list[dict[str, Any]]:
-        jobs = [{"robot": self.robot_path, "record": cand.record, "gains": gains.to_dict(),
-                 "terrain": self.cfg.terrain, "v0": v, "duration": self.cfg.walk_duration_s,
-                 "planned_mps": cand.planned_speed_mps}
-                for v in v0_grid(cand.planned_speed_mps)]
+    def basin(self, cand: Candidate, robot_file: str) -> list[dict[str, Any]]:
+        jobs = self._walk_jobs(cand, robot_file, v0_grid(cand.planned_speed_mps), self.cfg.walk_duration_s)
         return _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("basin", len(jobs)))
 
-    def search_gains(self, cand: Candidate, out_dir: Path) -> WalkingGains:
+    def search_gains(self, cand: Candidate) -> WalkingGains:
         from tfs_controller.gain_search import search
 
-        path = out_dir / "candidate_pattern.yaml"
-        path.write_text(yaml.safe_dump(cand.record, sort_keys=False), encoding="utf-8")
         v0s = tuple(round(f * cand.planned_speed_mps, 3) for f in SCREEN_V0_FACTORS)
-        coefficients, score, _ = search(self.robot_path, ((str(path), self.cfg.terrain, v0s),),
+        coefficients, score, _ = search(self.robot_path, ((self._pattern_file(cand), self.cfg.terrain, v0s),),
                                         self.cfg.screen_duration_s, self.cfg.seed, 40, 4, self.cfg.gain_budget_s,
                                         self.cfg.workers)
         self.log(f"gain search: score {score:.2f} of {3 * len(v0s)}")
         return derive_gains(self.robot, coefficients)
 
+    def _settle(self, report: FitReport, cands: list[Candidate], gains: WalkingGains, source: str) -> None:
+        """Screen the candidates with these gains, keep the best, walk its v0 basin."""
+        robot_file = self._robot_file(gains, source)
+        self.screen(cands, robot_file)
+        best = max(cands, key=lambda c: (c.screen_score, c.record["fitness"]))
+        report.chosen, report.gains, report.gain_source = best, gains, source
+        report.basin = self.basin(best, robot_file)
+        report.converging_v0_mps, report.v0_mps = choose_v0(report.basin, best.planned_speed_mps)
+        report.ok = report.v0_mps is not None
+        good = [r["v0_mps"] for r in report.basin if good_walk(r, best.planned_speed_mps)]
+        report.reason = "" if report.ok else (
+            f"no run of v0 {2 * V0_MARGIN_MPS:.2f} m/s wide walks to a one-step cycle within "
+            f"{SPEED_TOLERANCE:.0%} of the planned {best.planned_speed_mps:.3f} m/s (good v0: {good or 'none'})")
+
     def run(self, out_dir: Path) -> FitReport:
         start = time.perf_counter()
+        self.work = out_dir / "fit_work"
+        self.work.mkdir(parents=True, exist_ok=True)
         targets = targets_for(self.robot, self.cfg.step_length_m, self.cfg.speed_mps)
         self.log(f"targets: step {targets.step_length_m:.3f} m, {targets.speed_mps:.3f} m/s, omega_h "
                  f"{targets.omega_h_rad_s:.3f} rad/s ({targets.source})")
         cands = self.candidates(targets)
-        gains, source = gains_for_robot(self.robot), "rule"
-        self.screen(cands, gains)
-        best = max(cands, key=lambda c: (c.screen_score, c.record["fitness"]))
-        walks = [r for r in best.screen if not r["fell"]]
-        if len(walks) < len(SCREEN_V0_FACTORS):
-            out_dir.mkdir(parents=True, exist_ok=True)
-            self.log(f"rule gains: the best candidate (seed {best.seed}) walks from {len(walks)} of "
-                     f"{len(SCREEN_V0_FACTORS)} speeds; searching gains")
-            gains, source = self.search_gains(best, out_dir), "search"
-            self.screen(cands, gains)
-            best = max(cands, key=lambda c: (c.screen_score, c.record["fitness"]))
-        report = FitReport(self.robot.name, False, targets, cands, best, source, gains)
-        report.basin = self.basin(best, gains)
-        report.converging_v0_mps, report.v0_mps = choose_v0(report.basin, best.planned_speed_mps)
-        report.ok = report.v0_mps is not None
+        report = FitReport(self.robot.name, False, targets, cands, None, "rule", gains_for_robot(self.robot))
+        self._settle(report, cands, report.gains, "rule")
         if not report.ok:
-            good = [r["v0_mps"] for r in report.basin if good_walk(r, best.planned_speed_mps)]
-            report.reason = (f"no run of v0 {2 * V0_MARGIN_MPS:.2f} m/s wide walks to a one-step cycle within "
-                             f"{SPEED_TOLERANCE:.0%} of the planned {best.planned_speed_mps:.3f} m/s "
-                             f"(good v0: {good or 'none'})")
+            assert report.chosen is not None
+            self.log(f"rule gains: {report.reason}; searching gains on candidate seed {report.chosen.seed}")
+            self._settle(report, cands, self.search_gains(report.chosen), "search")
         report.wall_time_s = time.perf_counter() - start
         return report
 

@@ -62,8 +62,15 @@ def _fit(args: argparse.Namespace) -> int:
         value = getattr(args, name)
         if value is not None and not value > 0:
             raise ConfigError(f"--{name.replace('_', '-')}", "value", f"must be > 0, got {value}")
+    for name in ("candidates", "workers", "pop", "gens"):
+        value = getattr(args, name)
+        if value is not None and value < 1:
+            raise ConfigError(f"--{name}", "value", f"must be >= 1, got {value}")
+    if not args.gain_budget_s >= 0:
+        raise ConfigError("--gain-budget-s", "value", f"must be >= 0, got {args.gain_budget_s}")
     cfg = FitConfig(terrain=args.terrain, step_length_m=args.step_length, speed_mps=args.speed, seed=args.seed,
-                    optimizer=args.optimizer, candidates=args.candidates, workers=args.workers)
+                    optimizer=args.optimizer, candidates=args.candidates, workers=args.workers,
+                    pop_size=args.pop, generations=args.gens, gain_budget_s=args.gain_budget_s)
     fitter = Fitter(args.robot, cfg, _progress_bars(), _log)  # a malformed robot file: ConfigError, exit 2
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
@@ -116,6 +123,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="cmaes", help="cmaes (default) or ga (the thesis's)")
     p.add_argument("--candidates", type=int, default=6, help="pattern optimisations screened by walking (default 6)")
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--pop", type=int, default=None, help="optimiser population (default 150, table 4.2)")
+    p.add_argument("--gens", type=int, default=None, help="optimiser generations (default 250)")
+    p.add_argument("--gain-budget-s", type=float, default=300.0, metavar="S",
+                   help="wall time for the gain search when the rule's gains do not walk (default 300)")
     p.add_argument("--out", type=Path, required=True, metavar="DIR", help="writes DIR/robot.yaml, DIR/pattern.yaml")
     p.add_argument("--json", type=Path, default=None, metavar="F")
     p.set_defaults(func=_fit)

@@ -17,7 +17,6 @@ from tfs_pattern_gen.core.fitness import (
     FitnessConfig,
     FitnessResult,
     evaluate,
-    load_config,
 )
 from tfs_pattern_gen.core.ga import OptimResult
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
@@ -131,9 +130,10 @@ def _evaluate(args: argparse.Namespace) -> int:
     if objective not in OBJECTIVES:
         raise ConfigError(args.evaluate, "objective", f"must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
     omega = float(args.omega_h if args.omega_h is not None else pf.pattern.omega_h_rad_s)
-    cfg = load_config(objective, section=args.weights or meta.get("weights"),
-                      step_length_m=float(pick(args.step_length, "target_step_length_m")),
-                      speed_m_s=float(pick(args.speed, "target_speed_m_s")))
+    problem = PatternProblem(objective, float(pick(args.step_length, "target_step_length_m")),
+                             float(pick(args.speed, "target_speed_m_s")), omega, slope,
+                             args.weights or meta.get("weights"))
+    cfg = problem.config(robot)
     print(f"pattern {pf.name} on {robot.name}, {terrain}, objective {objective}, omega_h {omega:g} rad/s, "
           f"target {cfg.step_length_m:g} m at {cfg.speed_m_s:g} m/s")
     out = _print_terms(evaluate(pf.pattern.chromosome, omega, robot, slope, cfg), cfg)

@@ -112,6 +112,11 @@ bounds:
     t2: [0.4, 0.9]
   op1:
     c_k: [0.0, 0.0]        # section 4.2: "c_k = 0" for the symmetric pattern
+  op1_walkable:            # on top of op1's
+    # t2 >= Ts / 2 on flat ground (x_sym 0.61): with f_land_rate on, the plans touching down at
+    # 0.44-0.47 Ts were the ones left that walked poorly (README "Bring your own robot"). The
+    # thesis's down-slope pattern lands at 0.44 Ts (eq 4.24), so op2 keeps 0.4.
+    t2: [0.5, 0.9]
 
 # GA set-up (table 4.2): M = 150, T = 250, fitness-proportional selection (section 3.3.1 and
 # after eq 3.27: "based on probabilities, not ranking"), the operator set of the objective's

@@ -77,7 +77,7 @@ backwards. So:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -158,6 +158,19 @@ class FitnessResult:
 OBJECTIVES = ("op1", "op2", "op1_walkable", "op2_walkable")
 FEASIBILITY_NAMES = ("f_land", "f_rise", "f_zmp", "f_knee", "f_land_rate")
 WALKABLE = "_walkable"
+
+
+# Length limits of the config, chosen for NUSBIP-I's 0.6 m leg; `scaled_to_leg` rescales them.
+REFERENCE_LEG_M = 0.6
+LENGTH_LIMITS = ("h_min_m", "cg_rise_max_m", "step_tol_m", "zmp_margin_m")
+
+
+def scaled_to_leg(cfg: FitnessConfig, leg_length_m: float) -> FitnessConfig:
+    """``cfg`` with its length limits (swing clearance, CG rise, step tolerance, ZMP margin) scaled
+    by ``leg_length_m / REFERENCE_LEG_M``: a 20 mm clearance is x_sym's on a 0.6 m leg, but a
+    third of the whole swing height of a 0.2 m (HOAP-I size) leg."""
+    k = leg_length_m / REFERENCE_LEG_M
+    return replace(cfg, **{name: getattr(cfg, name) * k for name in LENGTH_LIMITS})
 
 
 def objective_code(objective: str) -> str:
@@ -335,10 +348,12 @@ GENE_NAMES = tuple([f"A{i}" for i in range(1, 6)] + [f"B{i}" for i in range(1, 6
 
 
 def load_bounds(objective: str, omega_h: float, path: Path | None = None) -> GeneBounds:
-    """Gene bounds for an objective code; t1/t2 converted to seconds at omega_h."""
+    """Gene bounds for an objective (its code's, then its own section's); t1/t2 in seconds at omega_h."""
     data = yaml.safe_load((path or CONFIG_PATH).read_text(encoding="utf-8"))
     b = dict(data["bounds"]["common"])
     b.update(data["bounds"].get(objective_code(objective), {}) or {})
+    if objective != objective_code(objective):
+        b.update(data["bounds"].get(objective, {}) or {})
     lo, hi = np.empty(19), np.empty(19)
     for i, name in enumerate(GENE_NAMES):
         lo[i], hi[i] = (float(v) for v in b[name])

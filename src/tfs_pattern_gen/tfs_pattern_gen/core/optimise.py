@@ -20,6 +20,7 @@ from tfs_pattern_gen.core.fitness import (
     load_bounds,
     load_config,
     objective_code,
+    scaled_to_leg,
 )
 from tfs_pattern_gen.core.ga import OptimResult, ProgressFn, ga_config_from_yaml, run_cmaes, run_ga
 from tfs_pattern_gen.core.planned_motion import RobotLike
@@ -38,9 +39,11 @@ class PatternProblem:
     slope_rad: float = 0.0
     weights: str | None = None  # weight section of config/gaofsf.yaml (e.g. op2_down)
 
-    def config(self) -> FitnessConfig:
-        return load_config(self.objective, section=self.weights, step_length_m=self.step_length_m,
-                           speed_m_s=self.speed_m_s)
+    def config(self, robot: RobotLike) -> FitnessConfig:
+        """The objective's config, its length limits scaled to the robot's leg (core.fitness.scaled_to_leg)."""
+        cfg = load_config(self.objective, section=self.weights, step_length_m=self.step_length_m,
+                          speed_m_s=self.speed_m_s)
+        return scaled_to_leg(cfg, robot.thigh.length_m + robot.shank.length_m)
 
 
 @dataclass(frozen=True)
@@ -66,7 +69,7 @@ def optimise_pattern(robot: RobotLike, problem: PatternProblem, optimizer: str =
         raise ValueError(f"optimizer must be one of {OPTIMIZERS}, got {optimizer!r}")
     ga_cfg = ga_config_from_yaml(objective_code=objective_code(problem.objective), pop_size=pop_size,
                                  generations=generations)
-    cfg = problem.config()
+    cfg = problem.config(robot)
     bounds = load_bounds(problem.objective, problem.omega_h_rad_s)
     omega, slope = problem.omega_h_rad_s, problem.slope_rad
 
