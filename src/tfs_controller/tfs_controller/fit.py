@@ -53,11 +53,12 @@ from tfs_pattern_gen.core.planned_motion import plan_step
 from tfs_pattern_gen.core.tfs import TfsPattern
 
 STEP_PER_LEG = 0.33 / 0.6  # x_sym's step length over NUSBIP-I's leg length (section 4.2)
-SCREEN_V0_FACTORS = (1.2, 1.7, 2.3)  # screening v0 / planned speed (x_sym: touch-down ~1.7 x mean)
+SCREEN_V0_FACTORS = (0.6, 1.2, 1.8, 2.6)  # screening v0 / planned speed (x_sym: touch-down ~1.7 x mean)
 V0_GRID_FACTORS = (0.5, 3.5)  # the basin grid, x the planned speed
 V0_STEP_MPS = 0.05
 V0_MARGIN_MPS = 0.15  # v0 +- this must walk too
 SPEED_TOLERANCE = 0.3  # mean speed within 30 % of the planned speed
+GAIN_SEARCH_DURATION_S = 20.0  # long enough for the ten-step limit-cycle test
 WORKERS = 2  # the machine has 2 cores
 BASIN_KEYS = ("fell", "fall_time_s", "steps", "mean_speed_mps", "limit_cycle_period_steps", "step_length_m")
 
@@ -310,8 +311,8 @@ class Fitter:
 
         v0s = tuple(round(f * cand.planned_speed_mps, 3) for f in SCREEN_V0_FACTORS)
         coefficients, score, _ = search(self.robot_path, ((self._pattern_file(cand), self.cfg.terrain, v0s),),
-                                        self.cfg.screen_duration_s, self.cfg.seed, 40, 4, self.cfg.gain_budget_s,
-                                        self.cfg.workers)
+                                        GAIN_SEARCH_DURATION_S, self.cfg.seed, 40, 4, self.cfg.gain_budget_s,
+                                        self.cfg.workers, strict=True)
         self.log(f"gain search: score {score:.2f} of {3 * len(v0s)}")
         return derive_gains(self.robot, coefficients)
 

@@ -38,6 +38,7 @@ from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.gains import COEFFICIENT_NAMES, DEFAULT_COEFFICIENTS, RULE_FILE, derive_gains
 from tfs_controller.episode import run_episode
+from tfs_controller.gait_summary import limit_cycle_period
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 BOUND = 10.0  # each coefficient searched within [default / BOUND, default * BOUND]
@@ -57,22 +58,26 @@ def parse_case(text: str) -> Case:
         raise argparse.ArgumentTypeError(f"case {text!r}: expected PATTERN@TERRAIN@V0[,V0...]") from err
 
 
-def _init(robot: str, cases: tuple[Case, ...], duration: float) -> None:
+def _init(robot: str, cases: tuple[Case, ...], duration: float, strict: bool = False) -> None:
     loaded = []
     for pattern, terrain, v0s in cases:
         pf = load_pattern(pattern)
         loaded.append((pf.pattern, parse_terrain(terrain), pf.slope_rad, v0s))
-    _CTX.update(robot=load_robot(robot), cases=loaded, duration=duration)
+    _CTX.update(robot=load_robot(robot), cases=loaded, duration=duration, strict=strict)
 
 
-def episode_score(res, pattern, duration: float) -> float:  # type: ignore[no-untyped-def]
-    """Surviving fraction, +1 walked forward with steps of about the period, +1 converged."""
+def episode_score(res, pattern, duration: float, strict: bool = False) -> float:  # type: ignore[no-untyped-def]
+    """Surviving fraction, +1 walked forward with steps of about the period, +1 converged: the last
+    four touch-down speeds within 5 %, or with ``strict`` the walk summary's one-step limit cycle
+    (the last ten within 3 %, gait_summary.limit_cycle_period)."""
     total = min(res.sim_time_s / duration, 1.0)
     expected = duration / pattern.step_period_s
     if not res.fell and res.touchdowns >= 0.7 * expected and res.distance_m > 0.0:
         total += 1.0
         last = np.asarray(res.touchdown_speeds_mps[-4:])
-        if last.size == 4 and np.all(last > 0) and np.ptp(last) < 0.05 * last.mean():
+        if strict:
+            total += float(limit_cycle_period(res.touchdown_speeds_mps) == 1)
+        elif last.size == 4 and np.all(last > 0) and np.ptp(last) < 0.05 * last.mean():
             total += 1.0
     return total
 
@@ -87,13 +92,13 @@ def score(coefficients: dict[str, float]) -> float:
         for v0 in v0s:
             res = run_episode(robot, terrain, pattern, v0, duration, gains=gains,  # type: ignore[arg-type]
                               slope_rad=slope)
-            total += episode_score(res, pattern, duration)
+            total += episode_score(res, pattern, duration, bool(_CTX.get("strict", False)))
     return total
 
 
 def search(
     robot: str, cases: tuple[Case, ...], duration: float,
-    seed: int, generations: int, population: int, budget_s: float, workers: int = 2,
+    seed: int, generations: int, population: int, budget_s: float, workers: int = 2, strict: bool = False,
 ) -> tuple[dict[str, float], float, list[float]]:
     n_episodes = sum(len(c[2]) for c in cases)
     rng = np.random.default_rng(seed)
@@ -107,7 +112,7 @@ def search(
     sigma = 0.5
     start = time.monotonic()
     with multiprocessing.get_context("fork").Pool(
-        min(workers, 2), initializer=_init, initargs=(robot, cases, duration)
+        min(workers, 2), initializer=_init, initargs=(robot, cases, duration, strict)
     ) as pool:
         for gen in range(generations):
             if gen == 0:

@@ -23,7 +23,7 @@ from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
 from tfs_pattern_gen.core.optimise import OPTIMIZERS, PatternProblem, pattern_record, timed_optimise
 from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
 
-DEFAULT_OPTIMIZER = "cmaes"  # median best fitness 1361 vs GA 1282, seeds 1-3 (README-numbers.md)
+DEFAULT_OPTIMIZER = "cmaes"  # higher median best fitness than the GA at the same budget (README, Patterns)
 
 THESIS_OMEGA_H = 4.36  # NUSBIP-I natural-frequency estimate (section 4.2)
 
