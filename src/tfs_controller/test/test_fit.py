@@ -70,3 +70,18 @@ def test_chosen_v0_has_its_margin_inside_the_widest_good_run() -> None:
 def test_no_v0_when_the_good_run_is_narrower_than_the_margin() -> None:
     rows = [_row(0.5), _row(0.55), _row(0.6, fell=True), _row(0.65)]
     assert choose_v0(rows, 0.45)[1] is None
+
+
+def test_strict_gain_score_asks_for_the_walk_summarys_one_step_cycle() -> None:
+    from types import SimpleNamespace
+
+    from tfs_controller.gain_search import episode_score
+
+    pattern = SimpleNamespace(step_period_s=0.7)
+    # The last four within 5 % (the search's lenient test) but alternating: a two-step cycle.
+    speeds = [1.0] * 7 + [1.045, 1.0, 1.045]
+    res = SimpleNamespace(sim_time_s=20.0, fell=False, touchdowns=30, distance_m=6.0, touchdown_speeds_mps=speeds)
+    assert episode_score(res, pattern, 20.0) == pytest.approx(3.0)
+    assert episode_score(res, pattern, 20.0, strict=True) == pytest.approx(2.0)
+    res.touchdown_speeds_mps = [1.0] * 10
+    assert episode_score(res, pattern, 20.0, strict=True) == pytest.approx(3.0)

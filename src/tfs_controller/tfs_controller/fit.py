@@ -15,7 +15,8 @@ Stages, each deterministic for ``FitConfig.seed``:
    speed within ``SPEED_TOLERANCE`` of the plan's (patterns that meet every planned target
    can still walk at half their speed); the best-scoring one is kept.
 3. **Gains.** The rule (core.gains). Only when stage 4 finds no v0 with them: a search in
-   simulation (``gain_search.search``) on the chosen candidate, "so that the step ends at the
+   simulation (``gain_search.search``, strict: 30 s walks from the screening speeds must end in
+   the walk summary's one-step cycle) on the chosen candidate, "so that the step ends at the
    planned CG magnitude" (thesis 4.1), within ``gain_budget_s``; then stages 2 (screening) and
    4 again with the searched gains.
 4. **Basin.** 30 s walks from a grid of v0 (``V0_STEP_MPS`` apart, ``V0_GRID_FACTORS`` x the
@@ -58,7 +59,6 @@ V0_GRID_FACTORS = (0.5, 3.5)  # the basin grid, x the planned speed
 V0_STEP_MPS = 0.05
 V0_MARGIN_MPS = 0.15  # v0 +- this must walk too
 SPEED_TOLERANCE = 0.3  # mean speed within 30 % of the planned speed
-GAIN_SEARCH_DURATION_S = 20.0  # long enough for the ten-step limit-cycle test
 WORKERS = 2  # the machine has 2 cores
 BASIN_KEYS = ("fell", "fall_time_s", "steps", "mean_speed_mps", "limit_cycle_period_steps", "step_length_m")
 
@@ -311,7 +311,7 @@ class Fitter:
 
         v0s = tuple(round(f * cand.planned_speed_mps, 3) for f in SCREEN_V0_FACTORS)
         coefficients, score, _ = search(self.robot_path, ((self._pattern_file(cand), self.cfg.terrain, v0s),),
-                                        GAIN_SEARCH_DURATION_S, self.cfg.seed, 40, 4, self.cfg.gain_budget_s,
+                                        self.cfg.walk_duration_s, self.cfg.seed, 40, 4, self.cfg.gain_budget_s,
                                         self.cfg.workers, strict=True)
         self.log(f"gain search: score {score:.2f} of {3 * len(v0s)}")
         return derive_gains(self.robot, coefficients)
