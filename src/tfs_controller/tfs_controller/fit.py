@@ -13,7 +13,8 @@ Stages, each deterministic for ``FitConfig.seed``:
    (``screen_duration_s``), each walk scored by its surviving fraction of the time, +1 for
    walking on with steps of about the period, +1 for a one-step limit cycle, +1 for a mean
    speed within ``SPEED_TOLERANCE`` of the plan's (patterns that meet every planned target
-   can still walk at half their speed); the best-scoring one is kept.
+   can still walk at half their speed); kept: the candidate that falls from the fewest of
+   these speeds, then the best-scoring one.
 3. **Gains.** The rule (core.gains). Only when stage 4 finds no v0 with them: a search in
    simulation (``gain_search.search``, strict: 30 s walks from the screening speeds must end in
    the walk summary's one-step cycle) on the chosen candidate, "so that the step ends at the
@@ -320,7 +321,7 @@ class Fitter:
         """Screen the candidates with these gains, keep the best, walk its v0 basin."""
         robot_file = self._robot_file(gains, source)
         self.screen(cands, robot_file)
-        best = max(cands, key=lambda c: (c.screen_score, c.record["fitness"]))
+        best = max(cands, key=lambda c: (sum(not r["fell"] for r in c.screen), c.screen_score, c.record["fitness"]))
         report.chosen, report.gains, report.gain_source = best, gains, source
         report.basin = self.basin(best, robot_file)
         report.converging_v0_mps, report.v0_mps = choose_v0(report.basin, best.planned_speed_mps)
