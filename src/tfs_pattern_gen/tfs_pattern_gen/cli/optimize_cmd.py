@@ -20,7 +20,7 @@ from tfs_pattern_gen.core.fitness import (
 )
 from tfs_pattern_gen.core.ga import OptimResult
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
-from tfs_pattern_gen.core.optimise import OPTIMIZERS, PatternProblem, pattern_record, timed_optimise
+from tfs_pattern_gen.core.optimise import OPTIMIZERS, PatternProblem, optimise_pattern, pattern_record
 from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
 
 DEFAULT_OPTIMIZER = "cmaes"  # higher median best fitness than the GA at the same budget (README, Patterns)
@@ -178,9 +178,10 @@ def run(args: argparse.Namespace) -> int:
     def progress(g: int, best: float, mean: float, penalty: float) -> None:
         print(f"gen {g:4d}  best {best:9.2f}  mean {mean:9.2f}  penalty {penalty:8.3f}", file=sys.stderr)
 
-    run, wall = timed_optimise(robot, problem, optimizer=args.optimizer, pop_size=args.pop,
-                               generations=args.gens, seed=args.seed, progress=progress)
+    run = optimise_pattern(robot, problem, optimizer=args.optimizer, pop_size=args.pop,
+                           generations=args.gens, seed=args.seed, progress=progress)
     result, best = run.result, run.best
+    wall = result.wall_time_s
     td_err = float(best.touchdown_error_s[0])
     length = float(best.step_length_m[0])
     data = pattern_record(run, problem, args.out.stem, robot.name, args.terrain,

@@ -6,7 +6,6 @@ Shared by ``tfs optimize`` (one run, written to a pattern file) and ``tfs fit``
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -116,9 +115,3 @@ def pattern_record(run: PatternRun, problem: PatternProblem, name: str, robot_na
         "touchdown_error_s": float(best.touchdown_error_s[0]),
     }
 
-
-def timed_optimise(robot: RobotLike, problem: PatternProblem, **kwargs: Any) -> tuple[PatternRun, float]:
-    """`optimise_pattern` and its wall time (s)."""
-    start = time.perf_counter()
-    run = optimise_pattern(robot, problem, **kwargs)
-    return run, time.perf_counter() - start
