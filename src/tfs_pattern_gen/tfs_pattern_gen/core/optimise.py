@@ -114,4 +114,3 @@ def pattern_record(run: PatternRun, problem: PatternProblem, name: str, robot_na
         "step_length_m": float(best.step_length_m[0]),
         "touchdown_error_s": float(best.touchdown_error_s[0]),
     }
-
