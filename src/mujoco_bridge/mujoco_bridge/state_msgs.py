@@ -45,6 +45,9 @@ CLOCK = Topic("/clock", Clock, "rosgraph_msgs/msg/Clock", True, CLOCK_QOS)
 JOINT_STATES = Topic("/joint_states", JointState, "sensor_msgs/msg/JointState", True, SENSOR_QOS)
 IMU = Topic("/imu", Imu, "sensor_msgs/msg/Imu", True, SENSOR_QOS)
 FOOT_CONTACTS = Topic("/foot_contacts", JointState, "sensor_msgs/msg/JointState", True, SENSOR_QOS)
+# Sensed: the ankle 6-axis force/torque sensors (BipedSim.sense), in each sensor's own frame.
+ANKLE_FT = {f: Topic(f"/{f}_ankle_ft", WrenchStamped, "geometry_msgs/msg/WrenchStamped", True, SENSOR_QOS)
+            for f in FEET}
 FOOT_WRENCH = {f: Topic(f"/{f}_foot/wrench", WrenchStamped, "geometry_msgs/msg/WrenchStamped", False, SENSOR_QOS)
                for f in FEET}
 ODOM = Topic("/ground_truth/odom", Odometry, "nav_msgs/msg/Odometry", False, SENSOR_QOS)
@@ -57,7 +60,7 @@ JOINT_COMMANDS = Topic("/joint_commands", JointState, "sensor_msgs/msg/JointStat
 REFERENCE = Topic("/tfs_controller/reference", JointState, "sensor_msgs/msg/JointState", True, SENSOR_QOS)
 
 # Publication order within a tick: /joint_states last, the controller's trigger.
-STATE_TOPICS: tuple[Topic, ...] = (CLOCK, IMU, FOOT_CONTACTS, JOINT_STATES)
+STATE_TOPICS: tuple[Topic, ...] = (CLOCK, IMU, FOOT_CONTACTS, *ANKLE_FT.values(), JOINT_STATES)
 GROUND_TRUTH_TOPICS: tuple[Topic, ...] = (*FOOT_WRENCH.values(), ODOM, COM, PUSH)
 
 
@@ -86,6 +89,9 @@ class StateMessages:
         self.imu = Imu()
         self.imu.header.frame_id = "imu"
         self.contacts = JointState(name=list(CONTACT_POINTS))  # position: switch 0/1, effort: normal force N
+        self.ankle_ft = {f: WrenchStamped() for f in FEET}
+        for f in FEET:
+            self.ankle_ft[f].header.frame_id = f"{f}_ankle_ft"
         self.wrench = {f: WrenchStamped() for f in FEET}
         for f in FEET:
             self.wrench[f].header.frame_id = "world"  # force on the foot, torque about the ankle
@@ -117,6 +123,12 @@ class StateMessages:
         c.position = doubles(s.contact_normal_force_n > CONTACT_THRESHOLD_N)
         c.effort = doubles(s.contact_normal_force_n)
         yield FOOT_CONTACTS, c
+        for i, f in enumerate(FEET):
+            m = self.ankle_ft[f]
+            m.header.stamp = stamp
+            m.wrench.force.x, m.wrench.force.y, m.wrench.force.z = (float(v) for v in s.ankle_force_n[i])
+            m.wrench.torque.x, m.wrench.torque.y, m.wrench.torque.z = (float(v) for v in s.ankle_torque_nm[i])
+            yield ANKLE_FT[f], m
         j = self.joints
         j.header.stamp = stamp
         j.position = doubles(s.joint_position_rad)

@@ -284,6 +284,8 @@ def _add_leg(trunk: ET.Element, robot: RobotSpec, side: str) -> None:
         foot.inertia_kg_m2,
     )
     _joint(foot_b, robot, f"{side}_ankle")
+    # A 6-axis force/torque sensor between shank and foot, on the ankle axis (foot frame).
+    ET.SubElement(foot_b, "site", name=f"{side}_ankle_ft", type="sphere", size="0.01", rgba="0 0 0 0")
     sole_thickness = min(0.02, foot.height_m)
     ET.SubElement(
         foot_b,
@@ -377,6 +379,9 @@ def build_mjcf(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -
         ET.SubElement(sensor, "jointvel", name=f"{name}_vel", joint=name)
     for point in CONTACT_POINTS:
         ET.SubElement(sensor, "touch", name=f"{point}_touch", site=point)
+    for side in FEET:
+        ET.SubElement(sensor, "force", name=f"{side}_ankle_force", site=f"{side}_ankle_ft")
+        ET.SubElement(sensor, "torque", name=f"{side}_ankle_torque", site=f"{side}_ankle_ft")
 
     keyframe = ET.SubElement(root, "keyframe")
     ET.SubElement(

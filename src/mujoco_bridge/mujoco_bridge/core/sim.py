@@ -10,7 +10,7 @@ recording and analysis only.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
@@ -63,6 +63,11 @@ class SensorReading:
     imu_angular_velocity_rad_s: NDArray[np.float64]
     imu_linear_acceleration_m_s2: NDArray[np.float64]
     contact_normal_force_n: NDArray[np.float64]  # one per CONTACT_POINTS entry
+    # Ankle 6-axis force/torque sensors, (2, 3) in FEET order, in the foot frame (x toe-ward,
+    # z up the shank when the sole is flat): the force and torque the shank exerts on the foot
+    # (standing: force z = minus the weight above the ankle on that foot).
+    ankle_force_n: NDArray[np.float64] = field(default_factory=lambda: np.zeros((2, 3)))
+    ankle_torque_nm: NDArray[np.float64] = field(default_factory=lambda: np.zeros((2, 3)))
 
 
 @dataclass
@@ -140,6 +145,8 @@ class BipedSim:
         self._accel_adr = sensor_adr("imu_accel")
         self._com_adr = sensor_adr("whole_body_com")
         self._touch_adr = np.array([sensor_adr(f"{p}_touch") for p in CONTACT_POINTS])
+        self._ft_force_adr = [sensor_adr(f"{f}_ankle_force") for f in FEET]
+        self._ft_torque_adr = [sensor_adr(f"{f}_ankle_torque") for f in FEET]
         self._geom_foot = np.full(m.ngeom, -1)  # index into FEET of each contact-point geom
         for p in CONTACT_POINTS:
             self._geom_foot[sid(mujoco.mjtObj.mjOBJ_GEOM, p)] = FEET.index(p.split("_", 1)[0])
@@ -208,6 +215,9 @@ class BipedSim:
         r.imu_angular_velocity_rad_s[:] = d.sensordata[self._gyro_adr : self._gyro_adr + 3]
         r.imu_linear_acceleration_m_s2[:] = d.sensordata[self._accel_adr : self._accel_adr + 3]
         r.contact_normal_force_n[:] = d.sensordata[self._touch_adr]
+        for i, (fa, ta) in enumerate(zip(self._ft_force_adr, self._ft_torque_adr, strict=True)):
+            r.ankle_force_n[i] = d.sensordata[fa : fa + 3]
+            r.ankle_torque_nm[i] = d.sensordata[ta : ta + 3]
         return r
 
     def ground_truth(self) -> GroundTruth:
