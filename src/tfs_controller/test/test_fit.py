@@ -82,6 +82,34 @@ def test_strict_gain_score_asks_for_the_walk_summarys_one_step_cycle() -> None:
     speeds = [1.0] * 7 + [1.045, 1.0, 1.045]
     res = SimpleNamespace(sim_time_s=20.0, fell=False, touchdowns=30, distance_m=6.0, touchdown_speeds_mps=speeds)
     assert episode_score(res, pattern, 20.0) == pytest.approx(3.0)
-    assert episode_score(res, pattern, 20.0, strict=True) == pytest.approx(2.0)
+    assert 2.0 < episode_score(res, pattern, 20.0, strict=True) < 2.5  # just beyond the summary's 3 %
     res.touchdown_speeds_mps = [1.0] * 10
     assert episode_score(res, pattern, 20.0, strict=True) == pytest.approx(3.0)
+    res.touchdown_speeds_mps = [1.0, 1.05] * 5  # within the summary's 3 % (2.4 %), with little margin
+    assert episode_score(res, pattern, 20.0, strict=True) == pytest.approx(2.0 + (0.045 - 0.025 / 1.025) / 0.03)
+
+
+def test_gain_score_with_a_planned_speed_rewards_walking_at_it() -> None:
+    from types import SimpleNamespace
+
+    from tfs_controller.gain_search import SPEED_TOLERANCE, episode_score
+
+    pattern = SimpleNamespace(step_period_s=0.7)
+    res = SimpleNamespace(sim_time_s=20.0, fell=False, touchdowns=30, distance_m=6.0,
+                          touchdown_speeds_mps=[1.0] * 10)  # 0.3 m/s mean
+    assert episode_score(res, pattern, 20.0, strict=True, planned_mps=0.3) == pytest.approx(4.0)
+    too_fast_plan = 0.3 / (1.0 - SPEED_TOLERANCE) * 1.01  # walks 1 % beyond the tolerance below it
+    assert episode_score(res, pattern, 20.0, strict=True, planned_mps=too_fast_plan) == pytest.approx(3.0)
+    res.fell, res.sim_time_s = True, 10.0
+    assert episode_score(res, pattern, 20.0, strict=True, planned_mps=0.3) == pytest.approx(0.5)
+
+
+def test_the_rule_basin_is_skipped_when_too_few_screening_walks_are_good() -> None:
+    from tfs_controller.fit import MIN_GOOD_SCREEN, Candidate, screen_promises_v0
+
+    cand = Candidate(0, {}, 0.45)
+    cand.screen = [_row(0.3), _row(0.6, speed=0.1), _row(0.9, fell=True), _row(1.2, speed=0.1)]
+    assert sum(good_walk(r, 0.45) for r in cand.screen) == 1 < MIN_GOOD_SCREEN
+    assert not screen_promises_v0(cand)
+    cand.screen[1] = _row(0.6)
+    assert screen_promises_v0(cand)

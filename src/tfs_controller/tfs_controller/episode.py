@@ -29,6 +29,7 @@ command stamped with that tick, then ``sim.step``.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -39,7 +40,7 @@ from numpy.typing import NDArray
 from mujoco_bridge.core.pushes import Push, PushSchedule
 from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.core.scenario import ParameterChange
-from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SimConfig
+from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SensorReading, SimConfig
 from mujoco_bridge.core.terrain import Terrain
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
 from tfs_controller.core.slope_adaptation import load_slope_model
@@ -190,8 +191,13 @@ def run_episode(
     stop_on_fall: bool = True,
     parameter_changes: list[ParameterChange] | tuple[ParameterChange, ...] = (),
     supervisor: Supervisor | None = None,
+    tick_hook: Callable[[BipedSim, SensorReading, WalkingController], None] | None = None,
 ) -> EpisodeResult:
     """One walking episode. ``bag_dir`` None: nothing recorded (for searches).
+
+    ``tick_hook(sim, sensed, controller)`` runs every control tick after the controller (for
+    learners and estimators: they read ``sensed`` and the controller; ``sim`` only to compare
+    against its ground truth, never to decide).
 
     The simulation and controller have no randomness; ``seed`` is kept for the
     interface (and recorded) so that a noisy variant stays reproducible.
@@ -255,6 +261,8 @@ def run_episode(
                 s.contact_normal_force_n > CONTACT_THRESHOLD_N,
                 dt,
             )
+            if tick_hook is not None:
+                tick_hook(sim, s, ctrl)
             if ctrl.support.touchdowns != before:
                 result.touchdown_times_s.append(sim.episode_time_s)
                 result.touchdown_speeds_mps.append(float(sim.data.qvel[0]))

@@ -15,11 +15,14 @@ Stages, each deterministic for ``FitConfig.seed``:
    speed within ``SPEED_TOLERANCE`` of the plan's (patterns that meet every planned target
    can still walk at half their speed); kept: the candidate that falls from the fewest of
    these speeds, then the best-scoring one.
-3. **Gains.** The rule (core.gains). Only when stage 4 finds no v0 with them: a search in
-   simulation (``gain_search.search``, strict: 30 s walks from the screening speeds must end in
-   the walk summary's one-step cycle) on the chosen candidate, "so that the step ends at the
-   planned CG magnitude" (thesis 4.1), within ``gain_budget_s``; then stages 2 (screening) and
-   4 again with the searched gains.
+3. **Gains.** The rule (core.gains). Only when stage 4 finds no v0 with them (or when fewer
+   than ``MIN_GOOD_SCREEN`` of the chosen candidate's screening walks are good, so that its
+   basin is not walked at all): a search in simulation (``gain_search.search``, strict: 30 s
+   walks from the screening speeds must end in the walk summary's one-step cycle with a margin,
+   ``gain_search.cycle_margin``, at a mean speed within ``SPEED_TOLERANCE`` of the plan's) on
+   the chosen candidate, "so that the step
+   ends at the planned CG magnitude" (thesis 4.1), within ``gain_budget_s``; then stages 2
+   (screening) and 4 again with the searched gains.
 4. **Basin.** 30 s walks from a grid of v0 (``V0_STEP_MPS`` apart, ``V0_GRID_FACTORS`` x the
    planned speed): the converging range (no fall, one-step limit cycle), and ``v0_mps``, the
    middle of the widest run of v0 that also walk within ``SPEED_TOLERANCE`` of the planned
@@ -48,6 +51,7 @@ import yaml
 from mujoco_bridge.core.robot import RobotSpec, load_robot
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.gains import WalkingGains, derive_gains, gains_for_robot
+from tfs_controller.gain_search import SPEED_TOLERANCE
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
 from tfs_pattern_gen.core.optimise import PatternProblem, optimise_pattern, pattern_record
 from tfs_pattern_gen.core.pattern_file import pattern_from_dict, save_pattern
@@ -59,7 +63,7 @@ SCREEN_V0_FACTORS = (0.6, 1.2, 1.8, 2.6)  # screening v0 / planned speed (x_sym:
 V0_GRID_FACTORS = (0.5, 3.5)  # the basin grid, x the planned speed
 V0_STEP_MPS = 0.05
 V0_MARGIN_MPS = 0.15  # v0 +- this must walk too
-SPEED_TOLERANCE = 0.3  # mean speed within 30 % of the planned speed
+MIN_GOOD_SCREEN = 2  # good screening walks (of SCREEN_V0_FACTORS) before the rule's basin is walked
 WORKERS = 2  # the machine has 2 cores
 BASIN_KEYS = ("fell", "fall_time_s", "steps", "mean_speed_mps", "limit_cycle_period_steps", "step_length_m")
 
@@ -219,6 +223,13 @@ def _runs(rows: list[dict[str, Any]], ok: Callable[[dict[str, Any]], bool]) -> l
     return runs
 
 
+def screen_promises_v0(cand: Candidate) -> bool:
+    """At least ``MIN_GOOD_SCREEN`` of the candidate's screening walks are good (``good_walk``):
+    else its 30 s basin cannot hold a good run ``2 V0_MARGIN_MPS`` wide, and the fit goes
+    straight to the gain search."""
+    return sum(good_walk(r, cand.planned_speed_mps) for r in cand.screen) >= MIN_GOOD_SCREEN
+
+
 def choose_v0(rows: list[dict[str, Any]], planned_mps: float) -> tuple[list[float] | None, float | None]:
     """(converging [lo, hi], v0 in the middle of the widest good run) from basin rows."""
     converging = max(_runs(rows, lambda r: not r["fell"] and r["limit_cycle_period_steps"] == 1),
@@ -313,16 +324,24 @@ class Fitter:
         v0s = tuple(round(f * cand.planned_speed_mps, 3) for f in SCREEN_V0_FACTORS)
         coefficients, score, _ = search(self.robot_path, ((self._pattern_file(cand), self.cfg.terrain, v0s),),
                                         self.cfg.walk_duration_s, self.cfg.seed, 40, 4, self.cfg.gain_budget_s,
-                                        self.cfg.workers, strict=True)
-        self.log(f"gain search: score {score:.2f} of {3 * len(v0s)}")
+                                        self.cfg.workers, strict=True, planned_mps=(cand.planned_speed_mps,))
+        self.log(f"gain search: score {score:.2f} of {4 * len(v0s)}")
         return derive_gains(self.robot, coefficients)
 
-    def _settle(self, report: FitReport, cands: list[Candidate], gains: WalkingGains, source: str) -> None:
-        """Screen the candidates with these gains, keep the best, walk its v0 basin."""
+    def _settle(self, report: FitReport, cands: list[Candidate], gains: WalkingGains, source: str,
+                basin_if: Callable[[Candidate], bool] = lambda _: True) -> None:
+        """Screen the candidates with these gains, keep the best, walk its v0 basin (when
+        ``basin_if`` says the screening leaves it a chance)."""
         robot_file = self._robot_file(gains, source)
         self.screen(cands, robot_file)
         best = max(cands, key=lambda c: (sum(not r["fell"] for r in c.screen), c.screen_score, c.record["fitness"]))
         report.chosen, report.gains, report.gain_source = best, gains, source
+        if not basin_if(best):
+            report.ok, report.basin, report.converging_v0_mps, report.v0_mps = False, [], None, None
+            report.reason = (f"{sum(good_walk(r, best.planned_speed_mps) for r in best.screen)} of "
+                             f"{len(best.screen)} screening walks reach a one-step cycle within "
+                             f"{SPEED_TOLERANCE:.0%} of the planned speed (needs {MIN_GOOD_SCREEN})")
+            return
         report.basin = self.basin(best, robot_file)
         report.converging_v0_mps, report.v0_mps = choose_v0(report.basin, best.planned_speed_mps)
         report.ok = report.v0_mps is not None
@@ -340,7 +359,7 @@ class Fitter:
                  f"{targets.omega_h_rad_s:.3f} rad/s ({targets.source})")
         cands = self.candidates(targets)
         report = FitReport(self.robot.name, False, targets, cands, None, "rule", gains_for_robot(self.robot))
-        self._settle(report, cands, report.gains, "rule")
+        self._settle(report, cands, report.gains, "rule", screen_promises_v0)
         if not report.ok:
             assert report.chosen is not None
             self.log(f"rule gains: {report.reason}; searching gains on candidate seed {report.chosen.seed}")

@@ -10,8 +10,11 @@ robots it never saw. Score of a coefficient set: over initial speeds
 ``--v0`` (the thesis's basin 0.5-1.35 m/s), each episode of ``--duration``
 seconds earns its surviving fraction of the time, plus 1 if it walked to the
 end with steps of about the pattern's period, plus 1 if its last four
-touch-down speeds agree within 5 % (converged). The sum is the score;
-widening the range of converging initial speeds is what raises it.
+touch-down speeds agree within 5 % (converged), and, when the case names its planned speed
+(``tfs fit``), plus 1 if the mean speed is within ``SPEED_TOLERANCE`` of it: the thesis tunes
+the gains "so that the step ends at the planned CG magnitude" (4.1), and a gait that converges
+at half its planned speed has not. The sum is the score; widening the range of converging
+initial speeds is what raises it.
 
 Method: a (1 + lambda) evolution strategy in log-coefficient space (each
 coefficient bounded to a factor ``BOUND`` around the rule's default), the
@@ -38,10 +41,11 @@ from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.gains import COEFFICIENT_NAMES, DEFAULT_COEFFICIENTS, RULE_FILE, derive_gains
 from tfs_controller.episode import run_episode
-from tfs_controller.gait_summary import limit_cycle_period
+from tfs_controller.gait_summary import CYCLE_TOLERANCE, LAST_STEPS
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 BOUND = 10.0  # each coefficient searched within [default / BOUND, default * BOUND]
+SPEED_TOLERANCE = 0.3  # mean speed within 30 % of the case's planned speed
 
 _CTX: dict[str, object] = {}
 
@@ -58,25 +62,44 @@ def parse_case(text: str) -> Case:
         raise argparse.ArgumentTypeError(f"case {text!r}: expected PATTERN@TERRAIN@V0[,V0...]") from err
 
 
-def _init(robot: str, cases: tuple[Case, ...], duration: float, strict: bool = False) -> None:
+def _init(robot: str, cases: tuple[Case, ...], duration: float, strict: bool = False,
+          planned_mps: tuple[float | None, ...] | None = None) -> None:
     loaded = []
-    for pattern, terrain, v0s in cases:
+    for i, (pattern, terrain, v0s) in enumerate(cases):
         pf = load_pattern(pattern)
-        loaded.append((pf.pattern, parse_terrain(terrain), pf.slope_rad, v0s))
+        planned = planned_mps[i] if planned_mps is not None else None
+        loaded.append((pf.pattern, parse_terrain(terrain), pf.slope_rad, v0s, planned))
     _CTX.update(robot=load_robot(robot), cases=loaded, duration=duration, strict=strict)
 
 
-def episode_score(res, pattern, duration: float, strict: bool = False) -> float:  # type: ignore[no-untyped-def]
+def cycle_margin(speeds: list[float]) -> float:
+    """1 when the last ``LAST_STEPS`` touch-down speeds lie within half the walk summary's cycle
+    tolerance of their mean, falling linearly to 0 at 1.5 times it (0.5: just the summary's
+    one-step cycle). A gait that only just meets the tolerance at the searched speeds misses it
+    at speeds in between: step-to-step scatter of 3 % is noise around a cycle, not convergence."""
+    v = np.asarray(speeds[-LAST_STEPS:], dtype=float)
+    if v.size < LAST_STEPS or v.mean() <= 0.0:
+        return 0.0
+    spread = float(np.max(np.abs(v - v.mean())) / v.mean())
+    return float(np.clip((1.5 * CYCLE_TOLERANCE - spread) / CYCLE_TOLERANCE, 0.0, 1.0))
+
+
+def episode_score(res, pattern, duration: float, strict: bool = False,  # type: ignore[no-untyped-def]
+                  planned_mps: float | None = None) -> float:
     """Surviving fraction, +1 walked forward with steps of about the period, +1 converged: the last
-    four touch-down speeds within 5 %, or with ``strict`` the walk summary's one-step limit cycle
-    (the last ten within 3 %, gait_summary.limit_cycle_period)."""
+    four touch-down speeds within 5 %, or with ``strict`` up to 1 for the walk summary's one-step
+    limit cycle with a margin (``cycle_margin``); with ``planned_mps``, +1 for a mean speed within
+    ``SPEED_TOLERANCE`` of it."""
     total = min(res.sim_time_s / duration, 1.0)
     expected = duration / pattern.step_period_s
     if not res.fell and res.touchdowns >= 0.7 * expected and res.distance_m > 0.0:
         total += 1.0
+        mean_mps = res.distance_m / max(res.sim_time_s, 1e-9)
+        if planned_mps is not None and abs(mean_mps / planned_mps - 1.0) <= SPEED_TOLERANCE:
+            total += 1.0
         last = np.asarray(res.touchdown_speeds_mps[-4:])
         if strict:
-            total += float(limit_cycle_period(res.touchdown_speeds_mps) == 1)
+            total += cycle_margin(res.touchdown_speeds_mps)
         elif last.size == 4 and np.all(last > 0) and np.ptp(last) < 0.05 * last.mean():
             total += 1.0
     return total
@@ -88,19 +111,23 @@ def score(coefficients: dict[str, float]) -> float:
     gains = derive_gains(robot, coefficients)  # type: ignore[arg-type]
     duration = float(_CTX["duration"])  # type: ignore[arg-type]
     total = 0.0
-    for pattern, terrain, slope, v0s in _CTX["cases"]:  # type: ignore[attr-defined]
+    for pattern, terrain, slope, v0s, planned in _CTX["cases"]:  # type: ignore[attr-defined]
         for v0 in v0s:
             res = run_episode(robot, terrain, pattern, v0, duration, gains=gains,  # type: ignore[arg-type]
                               slope_rad=slope)
-            total += episode_score(res, pattern, duration, bool(_CTX.get("strict", False)))
+            total += episode_score(res, pattern, duration, bool(_CTX.get("strict", False)), planned)
     return total
 
 
 def search(
     robot: str, cases: tuple[Case, ...], duration: float,
     seed: int, generations: int, population: int, budget_s: float, workers: int = 2, strict: bool = False,
+    planned_mps: tuple[float | None, ...] | None = None,
 ) -> tuple[dict[str, float], float, list[float]]:
-    n_episodes = sum(len(c[2]) for c in cases)
+    """The best coefficients, their score and the best score per generation (module docstring).
+    ``planned_mps``: each case's planned speed (None: no speed term)."""
+    per_episode = [3 + (planned_mps is not None and planned_mps[i] is not None) for i in range(len(cases))]
+    max_score = sum(n * len(c[2]) for n, c in zip(per_episode, cases, strict=True))
     rng = np.random.default_rng(seed)
     base = np.log(np.array([DEFAULT_COEFFICIENTS[k] for k in COEFFICIENT_NAMES]))
     lo, hi = base - math.log(BOUND), base + math.log(BOUND)
@@ -112,7 +139,7 @@ def search(
     sigma = 0.5
     start = time.monotonic()
     with multiprocessing.get_context("fork").Pool(
-        min(workers, 2), initializer=_init, initargs=(robot, cases, duration, strict)
+        min(workers, 2), initializer=_init, initargs=(robot, cases, duration, strict, planned_mps)
     ) as pool:
         for gen in range(generations):
             if gen == 0:
@@ -129,7 +156,7 @@ def search(
                 sigma = max(sigma * 0.8, 0.05)
             history.append(best_s)
             print(f"gen {gen}: best {best_s:.3f} (this gen {max(scores):.3f}), sigma {sigma:.2f}", flush=True)
-            if best_s >= 3 * n_episodes - 1e-6:
+            if best_s >= max_score - 1e-6:
                 print("every initial speed converged: stopping", flush=True)
                 break
             if time.monotonic() - start > budget_s:
