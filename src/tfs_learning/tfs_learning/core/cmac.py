@@ -61,6 +61,11 @@ class Cmac:
         self.collisions = 0
 
     @property
+    def owner(self) -> NDArray[np.uint64]:
+        """The 64-bit hash of the field that claimed each slot (0: none)."""
+        return self._owner
+
+    @property
     def dims(self) -> int:
         return len(self.config.widths)
 
