@@ -1,0 +1,112 @@
+"""Training of the stride-frequency agent on the six learning tasks of thesis 5.1.2.
+
+Task k pushes the walking robot with a force drawn from its class (5.1.1: f_s [10, 30) N,
+f_m [30, 50), f_l [50, 70); tasks 1-3 forward, 4-6 backward) for T_k seconds (4.0, 3.0, 1.2,
+1.5, 1.0, 0.7 s: longer than the robot takes without adjustment). A trial walks from v0 for
+``SETTLE_S``, plus a random fraction of a step (so pushes start at every phase), is pushed,
+and walks ``AFTER_S`` more; its objective is met when the robot does not fall. A task is met
+when its objective is met in ``MET_IN_A_ROW`` trials in a row. Trials go round the tasks not yet
+met (one agent learns them all) until every task is met or ``trials`` run out.
+
+Our readings: every task starts at the basic pattern's omega_h (the thesis starts tasks 1-3 at
+a "small" and 4-6 at a "big" frequency class, 3.5 and 6.3 rad/s, outside the range this
+robot walks at: table 5.1's 3-5.1 rad/s), and the objective asks for survival, the agent
+being free to choose the frequency.
+
+Deterministic for a seed: the forces and phases come from ``numpy.random.default_rng(seed)``
+and each trial is an in-process episode with no randomness.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from mujoco_bridge.core.pushes import Push
+from mujoco_bridge.core.robot import RobotSpec
+from tfs_learning.core.stride_agent import StrideAgent
+from tfs_learning.stride_runner import run_with_agent
+from tfs_pattern_gen.core.tfs import TfsPattern
+
+FORCE_RANGES_N = ((10.0, 30.0), (30.0, 50.0), (50.0, 70.0))
+TASK_DURATIONS_S = (4.0, 3.0, 1.2, 1.5, 1.0, 0.7)
+SETTLE_S = 2.0
+AFTER_S = 3.0
+MET_IN_A_ROW = 3
+V0_MPS = 0.8
+
+
+@dataclass(frozen=True)
+class Task:
+    number: int  # 1..6
+    sign: float  # +1 forward, -1 backward
+    force_range_n: tuple[float, float]
+    duration_s: float
+
+
+TASKS = tuple(Task(k + 1, 1.0 if k < 3 else -1.0, FORCE_RANGES_N[k % 3], TASK_DURATIONS_S[k]) for k in range(6))
+
+
+@dataclass
+class TrialRecord:
+    trial: int
+    task: int
+    force_n: float
+    start_s: float
+    success: bool
+    fall_time_s: float | None
+    steps: int
+    wall_s: float
+
+
+@dataclass
+class TrainingRun:
+    trials: list[TrialRecord] = field(default_factory=list)
+    tasks_met: list[int] = field(default_factory=list)
+    wall_time_s: float = 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"trials": len(self.trials), "tasks_met": self.tasks_met, "wall_time_s": round(self.wall_time_s, 1),
+                "history": [vars(t) for t in self.trials]}
+
+
+def trial_pushes(task: Task, rng: np.random.Generator, step_period_s: float) -> tuple[list[Push], float]:
+    force = task.sign * float(rng.uniform(*task.force_range_n))
+    start = SETTLE_S + float(rng.uniform(0.0, step_period_s))
+    return [Push(start, start + task.duration_s, force)], start
+
+
+def train(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent, trials: int, seed: int,
+          tasks: tuple[Task, ...] = TASKS, progress: Callable[[TrialRecord, int], None] = lambda r, n: None,
+          ) -> TrainingRun:
+    """The loop of the module docstring; ``progress(record, tasks_met)`` after every trial."""
+    rng = np.random.default_rng(seed)
+    run = TrainingRun()
+    streak = {t.number: 0 for t in tasks}
+    start = time.perf_counter()
+    pending = list(tasks)
+    k = 0
+    for i in range(trials):
+        if not pending:
+            break
+        task = pending[k % len(pending)]
+        pushes, t0 = trial_pushes(task, rng, pattern.step_period_s)
+        t_wall = time.perf_counter()
+        res, _ = run_with_agent(robot, pattern, agent, V0_MPS, t0 + task.duration_s + AFTER_S, pushes)
+        rec = TrialRecord(i + 1, task.number, pushes[0].force_n, t0, not res.fell, res.fall_time_s,
+                          res.touchdowns, time.perf_counter() - t_wall)
+        run.trials.append(rec)
+        streak[task.number] = streak[task.number] + 1 if rec.success else 0
+        if streak[task.number] >= MET_IN_A_ROW:
+            run.tasks_met.append(task.number)
+            pending.remove(task)
+        else:
+            k += 1
+        progress(rec, len(run.tasks_met))
+    run.tasks_met.sort()
+    run.wall_time_s = time.perf_counter() - start
+    return run
