@@ -202,112 +202,173 @@ def run_episode(
     The simulation and controller have no randomness; ``seed`` is kept for the
     interface (and recorded) so that a noisy variant stays reproducible.
     """
-    np.random.default_rng(seed)  # no stochastic element yet: a fixed seed documents that
-    sim = BipedSim(robot, terrain, SimConfig(control_rate_hz=1000.0, physics_timestep_s=0.0005),
-                   PushSchedule(pushes))
-    qpos, qvel = initial_state(robot, terrain, pattern, v0, slope_rad)
-    sim.reset(qpos, qvel)
-    ctrl = make_controller(robot, pattern, gains, slope_rad)
-    dt = 1.0 / sim.config.control_rate_hz
-    n_ticks = round(duration_s / dt)
-    stand_z = robot.foot.height_m + robot.thigh.length_m + robot.shank.length_m
-    recorder: Any = None
-    if bag_dir is not None:
-        from sensor_msgs.msg import JointState
-
-        from mujoco_bridge.core.robot import JOINT_NAMES
-        from mujoco_bridge.inproc_recorder import InprocRecorder  # rclpy only when recording
-        from mujoco_bridge.state_msgs import JOINT_COMMANDS, REFERENCE, StateMessages, doubles, to_time
-
-        recorder = InprocRecorder(Path(bag_dir))
-        msgs = StateMessages(sim)
-        cmd = JointState(name=list(JOINT_NAMES))
-        ref = JointState(name=list(JOINT_NAMES))
-    result = EpisodeResult(False, None, None, 0.0, 0, bag=None if bag_dir is None else str(bag_dir))
-    x_start = float(sim.data.qpos[0])
-    schedule = sorted(parameter_changes, key=lambda c: c.t_s)
-    geo = LegGeometry(robot.thigh.length_m, robot.shank.length_m)
-    detector = GaitEventDetector(geo, robot.trunk.com_offset_m)
-    ankles = [sim.model.joint(f"{f}_ankle").id for f in ("left", "right")]
-
-    def apply(changes: dict[str, float], source: str) -> None:
-        if changes:
-            ctrl.set_pattern(apply_params(ctrl.pattern, changes))
-            result.applied_changes.extend((sim.episode_time_s, source, k, float(v)) for k, v in changes.items())
-
+    episode = Episode(robot, terrain, pattern, v0, duration_s, pushes, seed, bag_dir, gains=gains,
+                      slope_rad=slope_rad, stop_on_fall=stop_on_fall, parameter_changes=parameter_changes,
+                      supervisor=supervisor, tick_hook=tick_hook)
     try:
-        for tick in range(n_ticks):
-            stamp = sim.clock_ns
-            if recorder is not None:
-                for topic, msg in msgs.state():
-                    recorder.record(topic, msg, stamp)
-                for topic, msg in msgs.ground_truth():
-                    recorder.record(topic, msg, stamp)
-            while schedule and schedule[0].t_s <= sim.episode_time_s + 1e-9:
-                change = schedule.pop(0)
-                if change.node == PATTERN_NODE:
-                    apply({change.name: float(change.value)}, "scenario")
-                    if supervisor is not None:
-                        supervisor.observe({change.name: float(change.value)})
-                elif supervisor is not None:
-                    supervisor.set(change.name, change.value)
-            s = sim.sense()
-            before = ctrl.support.touchdowns
-            tau = ctrl.torques(
-                s.joint_position_rad,
-                s.joint_velocity_rad_s,
-                s.imu_orientation_xyzw,
-                s.imu_angular_velocity_rad_s,
-                s.contact_normal_force_n > CONTACT_THRESHOLD_N,
-                dt,
-            )
-            if tick_hook is not None:
-                tick_hook(sim, s, ctrl)
-            if ctrl.support.touchdowns != before:
-                result.touchdown_times_s.append(sim.episode_time_s)
-                result.touchdown_speeds_mps.append(float(sim.data.qvel[0]))
-                ax = [float(sim.data.xanchor[j][0]) for j in ankles]
-                result.touchdown_step_lengths_m.append(ax[ctrl.stance] - ax[1 - ctrl.stance])
-            if supervisor is not None:
-                pitch = ctrl.pitch_rad
-                event = detector.update(sim.episode_time_s, ctrl.stance, s.joint_position_rad, pitch,
-                                        ctrl.landing_sole_rad)
-                if event is not None:
-                    slope_before = supervisor.slope_rad
-                    handler = supervisor.on_touchdown if event.kind == "touchdown" else supervisor.on_midstance
-                    apply(handler(event), f"supervisor@{event.kind}")
-                    if supervisor.slope_rad != slope_before:
-                        ctrl.set_pattern(ctrl.pattern, supervisor.slope_rad)
-                    if supervisor.phase_shift_s is not None:
-                        ctrl.shift_stance_phase(supervisor.phase_shift_s)
-                    if event.kind == "touchdown":
-                        result.touchdown_slopes_rad.append(supervisor.state.slopes_rad[-1])
-            if recorder is not None:
-                cmd.header.stamp = to_time(stamp)
-                cmd.effort = doubles(tau)
-                recorder.record(JOINT_COMMANDS, cmd, stamp)
-                if ctrl.mode == "walk":
-                    ref.header.stamp = cmd.header.stamp
-                    ref.position, ref.velocity = doubles(ctrl.q_ref), doubles(ctrl.qd_ref)
-                    recorder.record(REFERENCE, ref, stamp)
-            if tick % TRACE_TICKS == 0:
-                result.trace_t_s.append(sim.episode_time_s)
-                result.trace_vx_mps.append(float(sim.data.qvel[0]))
-            if tick % FALL_CHECK_TICKS == 0:
-                reason = _fall_reason(sim, stand_z)
-                if reason is not None and not result.fell:
-                    result.fell, result.fall_time_s, result.fall_reason = True, sim.episode_time_s, reason
-                    if stop_on_fall:
-                        break
-            sim.step(tau)
+        while episode.tick():
+            pass
     finally:
-        if recorder is not None:
-            recorder.close()
-    result.sim_time_s = sim.episode_time_s
-    result.touchdowns = ctrl.support.touchdowns
-    result.distance_m = float(sim.data.qpos[0]) - x_start
-    result.warnings = sim.warnings()
-    return result
+        episode.close()
+    return episode.result
+
+
+class Episode:
+    """``run_episode`` one control tick at a time (``tick``), for callers that must act between
+    ticks (a Gymnasium environment steps it to the next gait decision). ``close`` ends it."""
+
+    def __init__(
+        self,
+        robot: RobotSpec,
+        terrain: Terrain,
+        pattern: TfsPattern,
+        v0: float,
+        duration_s: float,
+        pushes: list[Push] | tuple[Push, ...] = (),
+        seed: int = 0,
+        bag_dir: Path | str | None = None,
+        *,
+        gains: WalkingGains | None = None,
+        slope_rad: float = 0.0,
+        stop_on_fall: bool = True,
+        parameter_changes: list[ParameterChange] | tuple[ParameterChange, ...] = (),
+        supervisor: Supervisor | None = None,
+        tick_hook: Callable[[BipedSim, SensorReading, WalkingController], None] | None = None,
+    ) -> None:
+        np.random.default_rng(seed)  # no stochastic element yet: a fixed seed documents that
+        self.sim = sim = BipedSim(robot, terrain, SimConfig(control_rate_hz=1000.0, physics_timestep_s=0.0005),
+                                  PushSchedule(pushes))
+        qpos, qvel = initial_state(robot, terrain, pattern, v0, slope_rad)
+        sim.reset(qpos, qvel)
+        self.ctrl = make_controller(robot, pattern, gains, slope_rad)
+        self.dt = 1.0 / sim.config.control_rate_hz
+        self.n_ticks = round(duration_s / self.dt)
+        self.stand_z = robot.foot.height_m + robot.thigh.length_m + robot.shank.length_m
+        self.stop_on_fall = stop_on_fall
+        self.supervisor = supervisor
+        self.tick_hook = tick_hook
+        self.recorder: Any = None
+        if bag_dir is not None:
+            from sensor_msgs.msg import JointState
+
+            from mujoco_bridge.core.robot import JOINT_NAMES
+            from mujoco_bridge.inproc_recorder import InprocRecorder  # rclpy only when recording
+            from mujoco_bridge.state_msgs import JOINT_COMMANDS, REFERENCE, StateMessages, doubles, to_time
+
+            self._cmd_topics, self._doubles, self._to_time = (JOINT_COMMANDS, REFERENCE), doubles, to_time
+            self.recorder = InprocRecorder(Path(bag_dir))
+            self.msgs = StateMessages(sim)
+            self.cmd = JointState(name=list(JOINT_NAMES))
+            self.ref = JointState(name=list(JOINT_NAMES))
+        self.result = EpisodeResult(False, None, None, 0.0, 0, bag=None if bag_dir is None else str(bag_dir))
+        self.x_start = float(sim.data.qpos[0])
+        self.schedule = sorted(parameter_changes, key=lambda c: c.t_s)
+        geo = LegGeometry(robot.thigh.length_m, robot.shank.length_m)
+        self.detector = GaitEventDetector(geo, robot.trunk.com_offset_m)
+        self.ankles = [sim.model.joint(f"{f}_ankle").id for f in ("left", "right")]
+        self.ticks_done = 0
+        self.closed = False
+
+    def apply(self, changes: dict[str, float], source: str) -> None:
+        """Pattern parameter changes, as ``/tfs_pattern_gen`` applies them."""
+        if changes:
+            self.ctrl.set_pattern(apply_params(self.ctrl.pattern, changes))
+            self.result.applied_changes.extend((self.sim.episode_time_s, source, k, float(v))
+                                               for k, v in changes.items())
+
+    @property
+    def done(self) -> bool:
+        return self.ticks_done >= self.n_ticks or (self.result.fell and self.stop_on_fall)
+
+    def tick(self) -> bool:
+        """One control tick; False once the episode is over (its duration, or a fall)."""
+        if self.done:
+            return False
+        sim, ctrl, result, supervisor = self.sim, self.ctrl, self.result, self.supervisor
+        dt = self.dt
+        stamp = sim.clock_ns
+        if self.recorder is not None:
+            for topic, msg in self.msgs.state():
+                self.recorder.record(topic, msg, stamp)
+            for topic, msg in self.msgs.ground_truth():
+                self.recorder.record(topic, msg, stamp)
+        while self.schedule and self.schedule[0].t_s <= sim.episode_time_s + 1e-9:
+            change = self.schedule.pop(0)
+            if change.node == PATTERN_NODE:
+                self.apply({change.name: float(change.value)}, "scenario")
+                if supervisor is not None:
+                    supervisor.observe({change.name: float(change.value)})
+            elif supervisor is not None:
+                supervisor.set(change.name, change.value)
+        s = sim.sense()
+        before = ctrl.support.touchdowns
+        tau = ctrl.torques(
+            s.joint_position_rad,
+            s.joint_velocity_rad_s,
+            s.imu_orientation_xyzw,
+            s.imu_angular_velocity_rad_s,
+            s.contact_normal_force_n > CONTACT_THRESHOLD_N,
+            dt,
+        )
+        if self.tick_hook is not None:
+            self.tick_hook(sim, s, ctrl)
+        if ctrl.support.touchdowns != before:
+            result.touchdown_times_s.append(sim.episode_time_s)
+            result.touchdown_speeds_mps.append(float(sim.data.qvel[0]))
+            ax = [float(sim.data.xanchor[j][0]) for j in self.ankles]
+            result.touchdown_step_lengths_m.append(ax[ctrl.stance] - ax[1 - ctrl.stance])
+        if supervisor is not None:
+            pitch = ctrl.pitch_rad
+            event = self.detector.update(sim.episode_time_s, ctrl.stance, s.joint_position_rad, pitch,
+                                         ctrl.landing_sole_rad)
+            if event is not None:
+                slope_before = supervisor.slope_rad
+                handler = supervisor.on_touchdown if event.kind == "touchdown" else supervisor.on_midstance
+                self.apply(handler(event), f"supervisor@{event.kind}")
+                if supervisor.slope_rad != slope_before:
+                    ctrl.set_pattern(ctrl.pattern, supervisor.slope_rad)
+                if supervisor.phase_shift_s is not None:
+                    ctrl.shift_stance_phase(supervisor.phase_shift_s)
+                if event.kind == "touchdown":
+                    result.touchdown_slopes_rad.append(supervisor.state.slopes_rad[-1])
+        if self.recorder is not None:
+            doubles = self._doubles
+            self.cmd.header.stamp = self._to_time(stamp)
+            self.cmd.effort = doubles(tau)
+            self.recorder.record(self._cmd_topics[0], self.cmd, stamp)
+            if ctrl.mode == "walk":
+                self.ref.header.stamp = self.cmd.header.stamp
+                self.ref.position, self.ref.velocity = doubles(ctrl.q_ref), doubles(ctrl.qd_ref)
+                self.recorder.record(self._cmd_topics[1], self.ref, stamp)
+        tick = self.ticks_done
+        if tick % TRACE_TICKS == 0:
+            result.trace_t_s.append(sim.episode_time_s)
+            result.trace_vx_mps.append(float(sim.data.qvel[0]))
+        if tick % FALL_CHECK_TICKS == 0:
+            reason = _fall_reason(sim, self.stand_z)
+            if reason is not None and not result.fell:
+                result.fell, result.fall_time_s, result.fall_reason = True, sim.episode_time_s, reason
+                if self.stop_on_fall:
+                    return False
+        sim.step(tau)
+        self.ticks_done += 1
+        return not self.done
+
+    def _finish_counts(self) -> None:
+        result, sim = self.result, self.sim
+        result.sim_time_s = sim.episode_time_s
+        result.touchdowns = self.ctrl.support.touchdowns
+        result.distance_m = float(sim.data.qpos[0]) - self.x_start
+
+    def close(self) -> EpisodeResult:
+        """Close the bag (if any) and return the result; safe to call twice."""
+        if not self.closed:
+            self.closed = True
+            if self.recorder is not None:
+                self.recorder.close()
+            self._finish_counts()
+            self.result.warnings = self.sim.warnings()
+        return self.result
 
 
 def _fall_reason(sim: BipedSim, stand_z: float) -> str | None:

@@ -111,6 +111,20 @@ class StepRecord:
         return float(np.median(self.foot_pitch_abs)) if self.foot_pitch_abs else 0.0
 
 
+def step_failed(c: StrideAgentConfig, rec: StepRecord) -> bool:
+    """The step broke a constraint of 5.1.1 (module docstring)."""
+    return (rec.e_rms_m >= c.e_max_m or rec.torque_sum_max_nm >= c.torque_sum_max_nm
+            or rec.foot_rotation_rad >= c.foot_rotation_max_rad)
+
+
+def step_reward(c: StrideAgentConfig, rec: StepRecord, omega_rad_s: float, omega_nominal_rad_s: float) -> float:
+    """Eq 5.1 for a step walked at ``omega_rad_s``."""
+    if not step_failed(c, rec):
+        return c.reward_k * (c.reward_c - abs(omega_rad_s - omega_nominal_rad_s))
+    excess = max(rec.torque_sum_max_nm - c.torque_sum_max_nm, 0.0)
+    return -c.reward_k_e_per_m * rec.e_rms_m - c.reward_k_tau_per_nm * excess
+
+
 def effective_mass(robot: RobotSpec) -> float:
     """Eqs 5.2-5.4: the mass whose velocity change the push's momentum makes, link by link from
     the stance foot (dv_1 = 0), the stance shank (l2 / L) and thigh (l1 / L), the rest (1)."""
@@ -148,17 +162,10 @@ class StrideAgent:
     # --- reward and constraints -------------------------------------------------------------
 
     def step_failed(self, rec: StepRecord) -> bool:
-        c = self.config
-        return (rec.e_rms_m >= c.e_max_m or rec.torque_sum_max_nm >= c.torque_sum_max_nm
-                or rec.foot_rotation_rad >= c.foot_rotation_max_rad)
+        return step_failed(self.config, rec)
 
     def reward(self, rec: StepRecord, omega_rad_s: float) -> float:
-        """Eq 5.1."""
-        c = self.config
-        if not self.step_failed(rec):
-            return c.reward_k * (c.reward_c - abs(omega_rad_s - self.omega_nominal))
-        excess = max(rec.torque_sum_max_nm - c.torque_sum_max_nm, 0.0)
-        return -c.reward_k_e_per_m * rec.e_rms_m - c.reward_k_tau_per_nm * excess
+        return step_reward(self.config, rec, omega_rad_s, self.omega_nominal)
 
     # --- decisions --------------------------------------------------------------------------
 
