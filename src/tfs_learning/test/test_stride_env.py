@@ -28,7 +28,7 @@ def test_one_step_per_gait_decision_and_deterministic_for_a_seed() -> None:
         obs, info = env.reset(seed=3)
         out = []
         for _ in range(4):
-            obs, reward, terminated, truncated, info = env.step(nominal)
+            obs, reward, terminated, _truncated, info = env.step(nominal)
             out.append((float(obs[0]), reward))
             assert info["time_s"] > 0 and not terminated
         return out

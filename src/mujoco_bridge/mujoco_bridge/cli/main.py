@@ -27,6 +27,7 @@ COMMAND_MODULES = (
     "tfs_controller.cli.posture_cmd",
     "tfs_controller.cli.bench_cmd",
     "tfs_controller.cli.fit_cmd",
+    "tfs_learning.cli.train_cmd",
 )
 
 

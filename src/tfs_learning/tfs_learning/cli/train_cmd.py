@@ -1,0 +1,112 @@
+"""``tfs train stride``: train the stride-frequency agent on the learning tasks of 5.1.2, in process.
+
+Writes the policy (``--out``), the run's JSON (``--json``: ``trials``, ``tasks_met``,
+``wall_time_s``, ``policy`` and every trial) and, next to the JSON, the learning curves (each
+task's success over its trials, like figs 5.4-5.5). A progress bar on stderr shows trial, task,
+steps and success rate; deterministic for ``--seed``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import sys
+from pathlib import Path
+
+from mujoco_bridge.core.errors import ConfigError
+from mujoco_bridge.core.robot import load_robot
+from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
+from tfs_learning.train_stride import TASKS, TrainingRun, TrialRecord, train
+from tfs_pattern_gen.core.pattern_file import load_pattern
+
+
+def parse_tasks(text: str) -> tuple[int, ...]:
+    """``1-6``, ``1,3,5`` or ``2``: task numbers of 5.1.2."""
+    out: list[int] = []
+    try:
+        for part in text.split(","):
+            lo, _, hi = part.partition("-")
+            out.extend(range(int(lo), int(hi or lo) + 1))
+    except ValueError as err:
+        raise ConfigError("--tasks", "value", f"{text!r}: expected e.g. 1-6 or 1,3") from err
+    if not out or any(not 1 <= n <= len(TASKS) for n in out):
+        raise ConfigError("--tasks", "value", f"{text!r}: task numbers are 1-{len(TASKS)}")
+    return tuple(sorted(set(out)))
+
+
+def plot_curves(run: TrainingRun, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tasks = sorted({t.task for t in run.trials})
+    fig, axes = plt.subplots(len(tasks), 1, figsize=(7, 1.8 * len(tasks) + 0.5), sharex=True, squeeze=False)
+    for ax, number in zip(axes[:, 0], tasks, strict=True):
+        rows = [t for t in run.trials if t.task == number]
+        ax.step([t.trial for t in rows], [float(t.success) for t in rows], where="mid")
+        ax.set_ylim(-0.1, 1.1)
+        ax.set_yticks([0, 1], ["fell", "walked"])
+        ax.set_ylabel(f"task {number}")
+    axes[-1, 0].set_xlabel("trial")
+    fig.suptitle("stride agent: success per trial (figs 5.4-5.5)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def _train(args: argparse.Namespace) -> int:
+    if args.trials < 1:
+        raise ConfigError("--trials", "value", f"must be >= 1, got {args.trials}")
+    numbers = parse_tasks(args.tasks)
+    robot = load_robot(args.robot)
+    pattern = load_pattern(args.pattern).pattern
+    agent = StrideAgent(StrideAgentConfig.from_yaml(args.config) if args.config else StrideAgentConfig.from_yaml(),
+                        robot, pattern.omega_h_rad_s, args.step_length, seed=args.seed)
+    from tqdm import tqdm
+
+    bar = tqdm(total=args.trials, desc="train stride", unit="trial", file=sys.stderr, dynamic_ncols=True,
+               disable=None)
+    done: list[TrialRecord] = []
+
+    def progress(rec: TrialRecord, met: int) -> None:
+        done.append(rec)
+        rate = sum(t.success for t in done) / len(done)
+        bar.set_postfix(task=rec.task, steps=rec.steps, success=f"{rate:.0%}", met=f"{met}/{len(numbers)}")
+        bar.update(1)
+        if not bar.disable:
+            return
+        print(f"trial {rec.trial}: task {rec.task}, {rec.force_n:+.1f} N, {'walked' if rec.success else 'fell'}, "
+              f"{rec.steps} steps; tasks met {met}/{len(numbers)}", file=sys.stderr, flush=True)
+
+    run = train(robot, pattern, agent, args.trials, args.seed, tuple(TASKS[n - 1] for n in numbers), progress)
+    bar.close()
+    command = (f"tfs train stride --tasks {args.tasks} --trials {args.trials} --seed {args.seed} --robot "
+               f"{shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} --step-length {args.step_length}")
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
+                          "tasks_met": run.tasks_met, "pattern": args.pattern})
+    doc = run.to_dict() | {"policy": str(args.out), "tasks": list(numbers), "seed": args.seed}
+    print(f"tasks met: {run.tasks_met or 'none'} of {list(numbers)} after {len(run.trials)} trials, "
+          f"{run.wall_time_s:.0f} s; policy {args.out}")
+    if args.json is not None:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(doc, indent=2), encoding="utf-8")
+        plot_curves(run, args.json.with_suffix(".png"))
+    return 0 if set(run.tasks_met) == set(numbers) else 1
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("train", help="train a learning agent in process (stride: thesis 5.1.2)")
+    p.add_argument("agent", choices=("stride",))
+    p.add_argument("--tasks", default="1-6", help="learning tasks of 5.1.2 (default 1-6)")
+    p.add_argument("--trials", type=int, default=120, help="at most this many trials (default 120)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--robot", default="nusbip")
+    p.add_argument("--pattern", default="x_sym")
+    p.add_argument("--step-length", type=float, default=0.3, help="S of eq 5.5 (m, default 0.3)")
+    p.add_argument("--config", type=Path, default=None, help="stride agent YAML (default the package's)")
+    p.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
+    p.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")
+    p.set_defaults(func=_train)
