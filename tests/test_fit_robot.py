@@ -29,10 +29,11 @@ def _unseen(data: dict) -> None:
         data[link].update(length_m=0.35, com_offset_m=0.175, inertia_kg_m2=round(m * 0.35**2 / 12, 5))
 
 
+@pytest.mark.timeout(1500)  # a whole fit (about 5-9 min here alone) and a 30 s walk; the global limit is 600 s
 def test_unseen_robot_fits_and_walks_30_s_from_the_reported_v0(tmp_path: Path) -> None:
     robot = _variant(tmp_path, "unseen", _unseen)
     out, report = tmp_path / "fit", tmp_path / "fit.json"
-    fit = tfs("fit", str(robot), "--out", str(out), "--json", str(report), timeout_s=900)
+    fit = tfs("fit", str(robot), "--out", str(out), "--json", str(report), timeout_s=1300)
     assert fit.returncode == 0, fit.stdout[-3000:] + fit.stderr[-2000:]
     rep = json.loads(report.read_text())
     assert set(rep) >= {"robot_file", "pattern_file", "omega_h_rad_s", "v0_mps", "converging_v0_mps", "walk",
