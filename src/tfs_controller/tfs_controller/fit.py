@@ -20,9 +20,8 @@ Stages, each deterministic for ``FitConfig.seed``:
    basin is not walked at all): a search in simulation (``gain_search.search``, strict: 30 s
    walks from the screening speeds must end in the walk summary's one-step cycle with a margin,
    ``gain_search.cycle_margin``, at a mean speed within ``SPEED_TOLERANCE`` of the plan's) on
-   the chosen candidate, "so that the step
-   ends at the planned CG magnitude" (thesis 4.1), within ``gain_budget_s``; then stages 2
-   (screening) and 4 again with the searched gains.
+   the chosen candidate, "so that the step ends at the planned CG magnitude" (thesis 4.1),
+   within ``gain_budget_s``; then stages 2 (screening) and 4 again with the searched gains.
 4. **Basin.** 30 s walks from a grid of v0 (``V0_STEP_MPS`` apart, ``V0_GRID_FACTORS`` x the
    planned speed): the converging range (no fall, one-step limit cycle), and ``v0_mps``, the
    middle of the widest run of v0 that also walk within ``SPEED_TOLERANCE`` of the planned
