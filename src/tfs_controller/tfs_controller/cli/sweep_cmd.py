@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import ParameterChange
@@ -174,6 +175,46 @@ def _sweep_adjustment(args: argparse.Namespace) -> int:
     return 0
 
 
+def largest_survived(rows: list[dict[str, Any]]) -> float | None:
+    """The largest push force (by magnitude) walked through with every smaller one of the sweep."""
+    best = None
+    for r in sorted(rows, key=lambda r: abs(r["value"])):
+        if r["fell"]:
+            break
+        best = r["value"]
+    return best
+
+
+def _sweep_push(args: argparse.Namespace) -> int:
+    """push: one push of each force (N, the sign its direction) for ``--push-duration-s`` from
+    ``--change-at``; each episode walks on ``--duration`` s after the push ends. Baseline only (no
+    stride agent yet: thesis 5.1.3's agent is issue 13)."""
+    if not args.push_duration_s > 0:
+        raise ConfigError("--push-duration-s", "value", f"must be > 0, got {args.push_duration_s}")
+    t0, t1 = args.change_at, args.change_at + args.push_duration_s
+    forces = _values(args)
+    jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=args.v0, duration=t1 + args.duration,
+                 push=[*args.push, f"{t0}:{t1}:{f}"], seed=args.seed, value=f) for f in forces]
+    with multiprocessing.get_context("fork").Pool(WORKERS) as pool:
+        rows = pool.map(_one, jobs)
+    for r in rows:
+        when = "" if r["fall_time_s"] is None else f"at {r['fall_time_s']:.2f} s"
+        impulse_n_s = r["value"] * args.push_duration_s
+        print(f"push {r['value']:+8.1f} N for {args.push_duration_s:g} s ({impulse_n_s:+7.2f} N s)  "
+              f"fell {r['fell']!s:5}  {when}")
+    best = largest_survived(rows)
+    impulse = None if best is None else round(best * args.push_duration_s, 6)
+    print(f"largest push walked through: {best} N ({impulse} N s)")
+    out = {"sweep": "push", "robot": args.robot, "pattern": args.pattern, "v0_mps": args.v0, "agent": "none",
+           "push_start_s": t0, "push_duration_s": args.push_duration_s, "walk_after_s": args.duration,
+           "largest_force_n": best, "largest_impulse_n_s": impulse,
+           "results": [{k: v for k, v in r.items() if not k.startswith("trace")} for r in rows]}
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps(out, indent=2))
+    print(f"json: {args.json}")
+    return 0
+
+
 def _sweep_slope(args: argparse.Namespace) -> int:
     """c_h, c_k per slope by walking episodes (posture_search), cubic fits (eqs 5.16-5.17)."""
     import sys
@@ -237,6 +278,8 @@ def _sweep(args: argparse.Namespace) -> int:
         return 2
     if args.what == "slope":
         return _sweep_slope(args)
+    if args.what == "push":
+        return _sweep_push(args)
     if args.what != "v0":
         return _sweep_adjustment(args)
     n = round((args.to - args.from_) / args.step) + 1
@@ -263,13 +306,16 @@ def _sweep(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("sweep", help="sweep over walking episodes: v0 basin, omega / scale ranges, speed range")
-    p.add_argument("what", choices=("v0", "omega", "scale", "speed", "slope"),
-                   help="the swept quantity (speed: omega x scales; slope: c_h, c_k optimised per slope DEG)")
+    p.add_argument("what", choices=("v0", "omega", "scale", "speed", "slope", "push"),
+                   help="the swept quantity (speed: omega x scales; slope: c_h, c_k optimised per slope DEG; "
+                        "push: force N, signed)")
     p.add_argument("--from", dest="from_", type=float, required=True, help="first value (m/s, rad/s or R)")
     p.add_argument("--to", type=float, required=True, help="last value")
     p.add_argument("--step", type=float, required=True, help="increment")
     p.add_argument("--v0", type=float, default=0.8, help="omega/scale/speed: initial speed (default 0.8 m/s)")
-    p.add_argument("--change-at", type=float, default=4.0, help="omega/scale/speed: time of the change (s)")
+    p.add_argument("--change-at", type=float, default=4.0,
+                   help="omega/scale/speed: time of the change; push: the push's start (s)")
+    p.add_argument("--push-duration-s", type=float, default=0.25, help="push: how long each push lasts (s)")
     p.add_argument("--scales", default="0.7,0.8,1.0,1.2,1.3", help="speed: R values crossed with the omegas")
     p.add_argument("--c-h", type=_triple, default=(-0.3, 0.15, 0.05), help="slope: c_h grid FIRST:LAST:STEP (rad)")
     p.add_argument("--c-k", type=_triple, default=(0.0, 0.4, 0.1), help="slope: c_k grid FIRST:LAST:STEP (rad)")

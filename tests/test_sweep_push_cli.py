@@ -1,0 +1,32 @@
+"""``tfs sweep push`` through the entry point: the largest push walked through (baseline)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from graph_harness import tfs
+
+from tfs_controller.cli.sweep_cmd import largest_survived
+
+
+def test_largest_survived_stops_at_the_first_fall() -> None:
+    rows = [{"value": v, "fell": f} for v, f in ((-10, False), (-30, True), (-20, False), (-40, False))]
+    assert largest_survived(rows) == -20
+    assert largest_survived([{"value": 10, "fell": True}]) is None
+
+
+def test_sweep_push_finds_a_light_push_walked_and_a_hard_one_not(tmp_path: Path) -> None:
+    out = tmp_path / "push.json"
+    run = tfs("sweep", "push", "--from", "10", "--to", "400", "--step", "390", "--push-duration-s", "0.25",
+              "--change-at", "1.0", "--duration", "3", "--json", str(out), timeout_s=300)
+    assert run.returncode == 0, run.stderr[-2000:]
+    doc = json.loads(out.read_text())
+    assert [r["fell"] for r in doc["results"]] == [False, True]
+    assert doc["largest_force_n"] == 10 and doc["largest_impulse_n_s"] == 2.5
+
+
+def test_sweep_push_refuses_a_non_positive_duration(tmp_path: Path) -> None:
+    run = tfs("sweep", "push", "--from", "10", "--to", "20", "--step", "10", "--push-duration-s", "0",
+              "--json", str(tmp_path / "p.json"))
+    assert run.returncode == 2 and "Traceback" not in run.stderr and "--push-duration-s" in run.stderr
