@@ -49,7 +49,6 @@ class AgentLog:
     tick_t_s: list[float] = field(default_factory=list)  # every DECIMATION ticks
     force_estimate_n: list[float] = field(default_factory=list)
     force_true_n: list[float] = field(default_factory=list)  # ground truth, for the report only
-    stance_energy_j: float = 0.0  # sum |tau qdot| dt over the stance legs' joints
 
     def force_rms_error_n(self) -> float:
         e = np.asarray(self.force_estimate_n) - np.asarray(self.force_true_n)
@@ -64,7 +63,6 @@ class StrideAgentHook:
 
     def __init__(self, agent: StrideAgent | None, robot: RobotSpec, dt_s: float = 0.001) -> None:
         self.agent = agent
-        self.robot = robot
         self.dt = dt_s
         self.observer = PushForceObserver(robot)
         self.geo = LegGeometry(robot.thigh.length_m, robot.shank.length_m)
@@ -91,10 +89,7 @@ class StrideAgentHook:
         f = self.observer.update(q, s.joint_velocity_rad_s, ctrl.pitch_rad, float(s.imu_angular_velocity_rad_s[1]),
                                  s.ankle_force_n, loaded, st, self.dt)
         e = self.detector.com_x(q, st, ctrl.pitch_rad) - self.detector.com_x(ctrl.q_ref, st, 0.0)
-        tau = s.joint_effort_nm
-        self.record.add(e, float(np.abs(tau).sum()), ctrl.pitch_rad + float(q[3 * st:3 * st + 3].sum()))
-        legs = slice(3 * st, 3 * st + 3)
-        self.log.stance_energy_j += float(np.abs(tau[legs] * s.joint_velocity_rad_s[legs]).sum()) * self.dt
+        self.record.add(e, float(np.abs(s.joint_effort_nm).sum()), self.observer.body.foot_pitch(q, ctrl.pitch_rad, st))
         if self._tick % DECIMATION == 0:
             self.log.tick_t_s.append(sim.episode_time_s)
             self.log.force_estimate_n.append(f)

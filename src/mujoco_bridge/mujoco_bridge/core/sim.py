@@ -145,8 +145,9 @@ class BipedSim:
         self._accel_adr = sensor_adr("imu_accel")
         self._com_adr = sensor_adr("whole_body_com")
         self._touch_adr = np.array([sensor_adr(f"{p}_touch") for p in CONTACT_POINTS])
-        self._ft_force_adr = [sensor_adr(f"{f}_ankle_force") for f in FEET]
-        self._ft_torque_adr = [sensor_adr(f"{f}_ankle_torque") for f in FEET]
+        # (2, 3) sensordata indices of each foot's force and torque triples
+        self._ft_force_idx = np.array([[sensor_adr(f"{f}_ankle_force") + k for k in range(3)] for f in FEET])
+        self._ft_torque_idx = np.array([[sensor_adr(f"{f}_ankle_torque") + k for k in range(3)] for f in FEET])
         self._geom_foot = np.full(m.ngeom, -1)  # index into FEET of each contact-point geom
         for p in CONTACT_POINTS:
             self._geom_foot[sid(mujoco.mjtObj.mjOBJ_GEOM, p)] = FEET.index(p.split("_", 1)[0])
@@ -215,9 +216,8 @@ class BipedSim:
         r.imu_angular_velocity_rad_s[:] = d.sensordata[self._gyro_adr : self._gyro_adr + 3]
         r.imu_linear_acceleration_m_s2[:] = d.sensordata[self._accel_adr : self._accel_adr + 3]
         r.contact_normal_force_n[:] = d.sensordata[self._touch_adr]
-        for i, (fa, ta) in enumerate(zip(self._ft_force_adr, self._ft_torque_adr, strict=True)):
-            r.ankle_force_n[i] = d.sensordata[fa : fa + 3]
-            r.ankle_torque_nm[i] = d.sensordata[ta : ta + 3]
+        r.ankle_force_n[:] = d.sensordata[self._ft_force_idx]
+        r.ankle_torque_nm[:] = d.sensordata[self._ft_torque_idx]
         return r
 
     def ground_truth(self) -> GroundTruth:

@@ -127,10 +127,6 @@ class Cmac:
         self._owner[slots[free]] = hashes[free]
         self.collisions += int(np.count_nonzero(~free & (owner != hashes)))
 
-    def state_dict(self) -> dict[str, object]:
-        """Weights and slot owners (for a policy file)."""
-        return {"weights": self.weights.copy(), "owner": self._owner.copy(), "collisions": self.collisions}
-
     def load_state_dict(self, state: dict[str, object]) -> None:
         weights = np.asarray(state["weights"], dtype=np.float64)
         owner = np.asarray(state["owner"], dtype=np.uint64)
