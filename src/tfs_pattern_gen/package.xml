@@ -7,6 +7,7 @@
   <maintainer email="maintainers@tfs-walking.invalid">TFS walking maintainers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>mujoco_bridge</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>

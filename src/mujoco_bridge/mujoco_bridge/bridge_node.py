@@ -26,6 +26,8 @@ from std_srvs.srv import Trigger
 
 from mujoco_bridge.bridge_params import BRIDGE_PARAMS
 from mujoco_bridge.core.commands import CommandValidator
+from mujoco_bridge.core.episode_end import FALL_CHECK_TICKS, SimulationDivergedError, fall_reason
+from mujoco_bridge.core.mjcf import standing_hip_height
 from mujoco_bridge.core.pushes import Push, PushSchedule, parse_push
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.core.sim import BipedSim, SimConfig
@@ -53,6 +55,7 @@ class BridgeNode(Node):
         self.deadline_s: float = p["lockstep_deadline_s"]
         self.gt_decimation: int = p["ground_truth_decimation"]
         self.mode: str = p["mode"]
+        self.stop_on_fall: bool = p["stop_on_fall"]
         pushes = [parse_push(t.strip(), "pushes") for t in p["pushes"].split(",") if t.strip()]
         self.sim = BipedSim(
             load_robot(p["robot"]),
@@ -69,6 +72,9 @@ class BridgeNode(Node):
         self.late_commands = 0
         self.stale_commands = 0
         self.rejected_pushes = 0
+        self.end_reason = ""  # why the run ended before its duration: a fall, or a diverged simulation
+        self.exit_status = 0  # 3: the simulation diverged (the launcher names the node and fails the run)
+        self._stand_z = standing_hip_height(self.sim.robot)
         self._late_reported_tick = -1
         self._published_at = time.monotonic()
         self._started = False
@@ -125,6 +131,7 @@ class BridgeNode(Node):
 
     def _on_params(self, changes: dict[str, Any]) -> None:
         self.duration_s = changes.get("duration_s", self.duration_s)
+        self.stop_on_fall = changes.get("stop_on_fall", self.stop_on_fall)
         self.deadline_s = changes.get("lockstep_deadline_s", self.deadline_s)
         self.gt_decimation = changes.get("ground_truth_decimation", self.gt_decimation)
 
@@ -200,13 +207,29 @@ class BridgeNode(Node):
         self._advance(self.efforts)
 
     def _advance(self, efforts: np.ndarray) -> None:
-        self.sim.step(efforts)
-        if self.duration_s > 0.0 and self.sim.clock_ns - self._clock_start_ns >= round(self.duration_s * 1e9):
-            self.publish_state()
-            self.finished = True
-            self._publish_diagnostics()
+        try:
+            self.sim.step(efforts)
+        except SimulationDivergedError as err:
+            # MuJoCo has reset the state: nothing after this tick is the run's.
+            self._end(str(err), exit_status=3, publish=False)
+            self.get_logger().error(f"{err}; stopping")
             return
+        if self.duration_s > 0.0 and self.sim.clock_ns - self._clock_start_ns >= round(self.duration_s * 1e9):
+            self._end("")
+            return
+        if self.stop_on_fall and self.sim.tick % FALL_CHECK_TICKS == 0:
+            reason = fall_reason(self.sim, self._stand_z)
+            if reason is not None:
+                self._end(f"fell at {self.sim.episode_time_s:.3f} s: {reason}")
+                self.get_logger().info(f"{self.end_reason}; the run ends, as an in-process episode does")
+                return
         self.publish_state()
+
+    def _end(self, reason: str, exit_status: int = 0, publish: bool = True) -> None:
+        if publish:
+            self.publish_state()
+        self.finished, self.end_reason, self.exit_status = True, reason, exit_status
+        self._publish_diagnostics()
 
     # --- messages -------------------------------------------------------------
 
@@ -265,7 +288,9 @@ class BridgeNode(Node):
         rejected = self.validator.rejected
         level = DiagnosticStatus.OK
         message = "finished" if self.finished else ("paused" if self.paused else "running")
-        if self.late_commands or self.validator.rejected_total or warnings:
+        if self.exit_status:
+            level, message = DiagnosticStatus.ERROR, self.end_reason
+        elif self.late_commands or self.validator.rejected_total or warnings:
             level = DiagnosticStatus.WARN
             message += "; late or rejected commands or simulation warnings"
         values = {
@@ -281,6 +306,7 @@ class BridgeNode(Node):
             "rejected_pushes": self.rejected_pushes,
             "mujoco_warnings": sum(warnings.values()),
             "finished": self.finished,
+            "end_reason": self.end_reason,
         }
         status = DiagnosticStatus(
             level=level, name="mujoco_bridge: simulation", message=message, hardware_id="mujoco",
@@ -302,7 +328,8 @@ def _report_and_drain(node: BridgeNode, spin: Callable[[float], None]) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     return run_node(
-        "mujoco_bridge", BridgeNode, lambda n: [n.sub_commands], lambda n: n.finished, _report_and_drain, argv
+        "mujoco_bridge", BridgeNode, lambda n: [n.sub_commands], lambda n: n.finished, _report_and_drain, argv,
+        exit_status=lambda n: n.exit_status,
     )
 
 

@@ -12,6 +12,9 @@ BRIDGE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("mode", "lockstep", "lockstep: step on each tick's command; realtime: free-running",
               choices=("lockstep", "realtime"), read_only=True),
     ParamSpec("duration_s", 0.0, "stop stepping and exit after this sim time (0: run forever)", "s", 0.0, 1e6),
+    ParamSpec("stop_on_fall", True,
+              "end the run at a fall, as an in-process episode does (mujoco_bridge.core.episode_end; ground "
+              "truth, checked every 5 ticks)"),
     ParamSpec("lockstep_deadline_s", 0.1,
               "wall time to wait for a tick's command before reporting it late and re-sending the state",
               "s", 0.001, 60.0),

@@ -35,12 +35,14 @@ def run_node(
     argv: list[str] | None = None,
     on_exit: Callable[[N], None] | None = None,
     startup_errors: tuple[type[BaseException], ...] = (ValueError,),
+    exit_status: Callable[[N], int] | None = None,
 ) -> int:
     """Run ``make_node()`` until a signal or ``finished(node)``; then ``on_finished(node, spin)``.
 
     ``on_exit(node)`` runs however the loop ended, before the node is destroyed (a
     recorder closes its bag there). ``startup_errors`` raised by ``make_node`` are one
-    line on stderr and exit 2.
+    line on stderr and exit 2. ``exit_status(node)``: the exit code once the loop has ended
+    (default 0), e.g. a bridge whose simulation diverged.
     """
     ensure_local_dds()
     rclpy.init(args=sys.argv if argv is None else argv, signal_handler_options=SignalHandlerOptions.NO)
@@ -70,9 +72,10 @@ def run_node(
         if on_exit is not None:
             on_exit(node)
         executor.shutdown()
+        status = 0 if exit_status is None else exit_status(node)
         node.destroy_node()
         rclpy.try_shutdown()
-    return 0
+    return status
 
 
 def _spin_for(spinner: HotPathSpinner, seconds: float) -> None:

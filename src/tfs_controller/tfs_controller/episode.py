@@ -37,6 +37,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from mujoco_bridge.core.episode_end import (
+    FALL_CHECK_TICKS,
+    SimulationDivergedError,
+    fall_reason,
+)
+from mujoco_bridge.core.mjcf import standing_hip_height
 from mujoco_bridge.core.pushes import Push, PushSchedule
 from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.core.scenario import ParameterChange
@@ -51,10 +57,6 @@ from tfs_controller.core.support import RIGHT
 from tfs_controller.core.walking import WalkingController, leg_slice, touchdown_phase
 from tfs_pattern_gen.core.tfs import TfsPattern
 
-# Fall criteria (ground truth, analysis side only).
-FALL_HIP_HEIGHT_FRACTION = 0.6  # hip below this fraction of its standing height above the ground
-FALL_PITCH_RAD = 0.8
-FALL_CHECK_TICKS = 5
 TRACE_TICKS = 10
 
 
@@ -72,6 +74,7 @@ class EpisodeResult:
     trace_t_s: list[float] = field(default_factory=list)  # every TRACE_TICKS ticks, for plots
     trace_vx_mps: list[float] = field(default_factory=list)  # trunk forward speed
     warnings: dict[str, int] = field(default_factory=dict)
+    diverged: str | None = None  # why the physics blew up (SimulationDivergedError), ending the run
     touchdown_step_lengths_m: list[float] = field(default_factory=list)  # ground truth, ankle to ankle
     touchdown_slopes_rad: list[float] = field(default_factory=list)  # sensed by the supervisor (eq 5.18)
     applied_changes: list[tuple[float, str, str, float]] = field(default_factory=list)  # (t, source, name, value)
@@ -243,7 +246,7 @@ class Episode:
         self.ctrl = make_controller(robot, pattern, gains, slope_rad)
         self.dt = 1.0 / sim.config.control_rate_hz
         self.n_ticks = round(duration_s / self.dt)
-        self.stand_z = robot.foot.height_m + robot.thigh.length_m + robot.shank.length_m
+        self.stand_z = standing_hip_height(robot)
         self.stop_on_fall = stop_on_fall
         self.supervisor = supervisor
         self.tick_hook = tick_hook
@@ -278,7 +281,8 @@ class Episode:
 
     @property
     def done(self) -> bool:
-        return self.ticks_done >= self.n_ticks or (self.result.fell and self.stop_on_fall)
+        return (self.ticks_done >= self.n_ticks or (self.result.fell and self.stop_on_fall)
+                or self.result.diverged is not None)
 
     def tick(self) -> bool:
         """One control tick; False once the episode is over (its duration, or a fall)."""
@@ -345,12 +349,16 @@ class Episode:
             result.trace_t_s.append(sim.episode_time_s)
             result.trace_vx_mps.append(float(sim.data.qvel[0]))
         if tick % FALL_CHECK_TICKS == 0:
-            reason = _fall_reason(sim, self.stand_z)
+            reason = fall_reason(sim, self.stand_z)
             if reason is not None and not result.fell:
                 result.fell, result.fall_time_s, result.fall_reason = True, sim.episode_time_s, reason
                 if self.stop_on_fall:
                     return False
-        sim.step(tau)
+        try:
+            sim.step(tau)
+        except SimulationDivergedError as err:
+            result.diverged = str(err)
+            return False
         self.ticks_done += 1
         return not self.done
 
@@ -370,14 +378,3 @@ class Episode:
             self.result.warnings = self.sim.warnings()
         return self.result
 
-
-def _fall_reason(sim: BipedSim, stand_z: float) -> str | None:
-    gt = sim.ground_truth()
-    x, _, z = gt.trunk_position_m
-    if z - sim.terrain.height_at(float(x)) < FALL_HIP_HEIGHT_FRACTION * stand_z:
-        return "trunk too low"
-    if gt.non_foot_contact:
-        return "non-foot contact"
-    if abs(gt.trunk_pitch_rad) > FALL_PITCH_RAD:
-        return "trunk pitch beyond limit"
-    return None

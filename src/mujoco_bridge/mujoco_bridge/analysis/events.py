@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 from mujoco_bridge.analysis.kinematics import Skeleton, skeleton, trunk_pitch
 from mujoco_bridge.analysis.series import BagSeries, TopicSeries
 from mujoco_bridge.bag.reader import BagError
+from mujoco_bridge.core.episode_end import FALL_HIP_HEIGHT_FRACTION, FALL_PITCH_RAD
 from mujoco_bridge.core.mjcf import standing_hip_height
 from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, RobotSpec
 
@@ -25,8 +26,6 @@ Array = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
 MIN_SWING_S = 0.05  # a foot must be off this long before a new contact counts as a touch-down (chatter)
-FALL_HIP_FRACTION = 0.6  # fallen once the hip drops below this share of its standing height
-FALL_PITCH_RAD = 0.8
 MIN_FZ_N = 5.0  # below this the centre of pressure is undefined
 
 
@@ -196,7 +195,7 @@ def fall_index(run: Run) -> int | None:
     taken at the lowest sole corner.
     """
     ground = np.min([np.minimum(leg.heel[:, 1], leg.toe[:, 1]) for leg in run.skel.legs.values()], axis=0)
-    low = run.hip[:, 1] - ground < FALL_HIP_FRACTION * standing_hip_height(run.robot)
+    low = run.hip[:, 1] - ground < FALL_HIP_HEIGHT_FRACTION * standing_hip_height(run.robot)
     bad = low | (np.abs(run.pitch) > FALL_PITCH_RAD)
     hits = np.flatnonzero(bad)
     return int(hits[0]) if hits.size else None

@@ -7,6 +7,7 @@ import dataclasses
 from datetime import UTC, datetime
 from pathlib import Path
 
+from mujoco_bridge.cli.argtypes import positive_float
 from mujoco_bridge.core.launch_description import NodeLaunch, load_launch
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
@@ -18,12 +19,12 @@ from mujoco_bridge.launcher import Launcher, LaunchResult
 def add_run_options(p: argparse.ArgumentParser, default_scenario: str = "walk") -> None:
     p.add_argument("scenario", nargs="?", default=default_scenario,
                    help=f"scenario name in ros2_ws/scenarios, or a YAML path (default {default_scenario})")
-    p.add_argument("--duration", type=float, help="simulated seconds (overrides the scenario)")
+    p.add_argument("--duration", type=positive_float, help="simulated seconds (overrides the scenario)")
     p.add_argument("--robot", help="robot name or YAML path (overrides the scenario)")
     p.add_argument("--terrain", help="flat | slope:DEG | profile:DEG@X,... (overrides the scenario)")
     p.add_argument("--push", action="append", default=[], metavar="T0:T1:FX", help="extra push, sim time")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_<scenario>)")
-    p.add_argument("--timeout", type=float, help="give up after this much wall time (s)")
+    p.add_argument("--timeout", type=positive_float, help="give up after this much wall time (s)")
     p.add_argument("--no-record", action="store_true", help="leave the recorder out (nothing is recorded)")
     p.add_argument("--no-supervisor", action="store_true", help="leave the high-level supervisor out")
 

@@ -33,6 +33,7 @@ COMMAND_MODULES = (
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="tfs", description="TFS biped walking stack")
+    parser.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     sub = parser.add_subparsers(dest="command", required=True)
     for name in COMMAND_MODULES:
         try:
@@ -46,6 +47,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Exit 2 on bad input (one line naming the option, or the file and field); anything else
+    unexpected is one line too, exit 1, with the traceback under ``--debug``."""
     ensure_local_dds()
     args = build_parser().parse_args(argv)
     try:
@@ -53,6 +56,15 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as err:
         print(f"tfs: error: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("tfs: interrupted", file=sys.stderr)
+        return 130
+    except Exception as err:
+        if args.debug:
+            raise
+        where = f" ({type(err).__name__})" if str(err) else type(err).__name__
+        print(f"tfs {args.command}: error: {err}{where}; rerun with --debug for the traceback", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from mujoco_bridge.bag.reader import BagError
+from mujoco_bridge.cli.argtypes import nonnegative_float, positive_float
 from mujoco_bridge.core.errors import ConfigError
 
 
@@ -41,7 +42,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("--out", required=True, help="video file (.mp4)")
     p.add_argument("--camera", choices=("side", "track"), default="side")
     p.add_argument("--robot", default="nusbip", help="robot name or YAML (the bag does not store it)")
-    p.add_argument("--fps", type=float, default=30.0)
-    p.add_argument("--start", type=float, help="first frame at this sim time [s]")
-    p.add_argument("--duration", type=float, help="render this many seconds")
+    p.add_argument("--fps", type=positive_float, default=30.0)
+    p.add_argument("--start", type=nonnegative_float, help="first frame at this sim time [s]")
+    p.add_argument("--duration", type=positive_float, help="render this many seconds")
     p.set_defaults(func=_run)

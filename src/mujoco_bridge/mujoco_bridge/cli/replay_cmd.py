@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from mujoco_bridge.bag.reader import BagError, open_reader
+from mujoco_bridge.cli.argtypes import nonnegative_float
 from mujoco_bridge.rosenv import ensure_local_dds
 
 REPLAY_DEPTH = 1000  # metadata stores depth 0 (DDS does not report it): deep enough that no burst is cut
@@ -122,7 +123,8 @@ def register(subparsers: Any) -> None:
     """Add ``replay`` to the ``tfs`` parser."""
     p = subparsers.add_parser("replay", help="republish a bag on its topics (with its /clock)")
     p.add_argument("bag", help="bag directory")
-    p.add_argument("--rate", type=float, default=1.0, help="sim time per wall time (0: as fast as possible)")
+    p.add_argument("--rate", type=nonnegative_float, default=1.0,
+                   help="sim time per wall time (0: as fast as possible)")
     p.add_argument("--topics", nargs="+", help="only these topics (default: all but /rosout, /parameter_events)")
     p.add_argument("--wait-for-subscribers", type=int, default=0, metavar="N",
                    help="before publishing, wait (up to 10 s) until every topic has N subscribers")

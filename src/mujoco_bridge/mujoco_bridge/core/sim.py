@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from mujoco_bridge.core.episode_end import check_divergence, warning_counts
 from mujoco_bridge.core.mjcf import build_model, home_qpos
 from mujoco_bridge.core.pushes import PushSchedule
 from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, RobotSpec
@@ -197,11 +198,14 @@ class BipedSim:
         self._applied[:] = self.clamp_torques(np.asarray(torques_nm, dtype=np.float64))
         d = self.data
         d.ctrl[self._actuator] = self._applied
+        before = warning_counts(d)
         for _ in range(self.config.substeps):
             t_clock = (self._clock_offset_ns + d.time * 1e9) * 1e-9
             d.xfrc_applied[self._trunk, 0] = self.pushes.force_at(t_clock)
             mujoco.mj_step(self.model, d)
         self._tick += 1
+        # MuJoCo resets the state (and its clock) on a divergence: the time is the tick count's.
+        check_divergence(d, before, self._tick * self.config.control_period_ns * 1e-9)
 
     # --- read-out -------------------------------------------------------------
 

@@ -11,6 +11,7 @@ from typing import Any
 
 import yaml
 
+from mujoco_bridge.cli.argtypes import positive_float
 from mujoco_bridge.core.errors import ConfigError
 from tfs_controller.fit import FitConfig, FitReport, Fitter, robot_file_with_gains
 from tfs_pattern_gen.core.optimise import OPTIMIZERS
@@ -116,8 +117,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("fit", help="bring up a robot from its file: natural frequency, pattern, gains, v0 basin")
     p.add_argument("robot", help="robot name or YAML path")
     p.add_argument("--terrain", default="flat", help='"flat" or "slope:DEG" (default flat)')
-    p.add_argument("--speed", type=float, default=None, metavar="M_S", help="target speed (default: step x omega / pi)")
-    p.add_argument("--step-length", type=float, default=None, metavar="M",
+    p.add_argument("--speed", type=positive_float, default=None, metavar="M_S",
+                   help="target speed (default: step x omega / pi)")
+    p.add_argument("--step-length", type=positive_float, default=None, metavar="M",
                    help="target step length (default: 0.55 x leg length, as x_sym's on NUSBIP-I)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="cmaes", help="cmaes (default) or ga (the thesis's)")
@@ -125,7 +127,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     p.add_argument("--pop", type=int, default=None, help="optimiser population (default 150, table 4.2)")
     p.add_argument("--gens", type=int, default=None, help="optimiser generations (default 250)")
-    p.add_argument("--gain-budget-s", type=float, default=300.0, metavar="S",
+    p.add_argument("--gain-budget-s", type=positive_float, default=300.0, metavar="S",
                    help="wall time for the gain search when the rule's gains do not walk (default 300)")
     p.add_argument("--out", type=Path, required=True, metavar="DIR", help="writes DIR/robot.yaml, DIR/pattern.yaml")
     p.add_argument("--json", type=Path, default=None, metavar="F")

@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from mujoco_bridge.cli.argtypes import finite_float, positive_float
 from tfs_controller.posture_search import PostureGrid, PostureResult, search_posture
 
 
@@ -97,13 +98,14 @@ def _run(args: argparse.Namespace) -> int:
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("posture", help="search a pattern's c_h, c_k for a slope by walking episodes (thesis 5.3)")
     p.add_argument("pattern", help="pattern name or YAML path")
-    p.add_argument("--slope", type=float, required=True, help="terrain slope, degrees (uphill positive)")
+    p.add_argument("--slope", type=finite_float, required=True, help="terrain slope, degrees (uphill positive)")
     p.add_argument("--robot", default="nusbip", help="robot name or YAML path (default nusbip)")
     p.add_argument("--c-h", type=grid_triple, default=(-0.3, 0.15, 0.025), help="c_h grid FIRST:LAST:STEP (rad)")
     p.add_argument("--c-k", type=grid_triple, default=(0.0, 0.4, 0.1), help="c_k grid FIRST:LAST:STEP (rad)")
     p.add_argument("--v0s", default="0.3,0.5,0.8", help="initial speeds every cell must walk from (m/s)")
-    p.add_argument("--duration", type=float, default=20.0, help="simulated seconds per episode (default 20)")
-    p.add_argument("--target-speed", type=float, help="m/s (default: the pattern's target_speed_m_s, else 0.45)")
+    p.add_argument("--duration", type=positive_float, default=20.0, help="simulated seconds per episode (default 20)")
+    p.add_argument("--target-speed", type=positive_float,
+                   help="m/s (default: the pattern's target_speed_m_s, else 0.45)")
     p.add_argument("--out", type=Path, help="write the pattern with the chosen c_h, c_k here")
     p.add_argument("--name", help="name in the written file (default: its file stem)")
     p.add_argument("--json", type=Path, help="every cell's result as JSON")

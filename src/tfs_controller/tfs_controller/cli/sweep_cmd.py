@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from mujoco_bridge.cli.argtypes import finite_float, nonnegative_float, positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
@@ -309,13 +310,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("what", choices=("v0", "omega", "scale", "speed", "slope", "push"),
                    help="the swept quantity (speed: omega x scales; slope: c_h, c_k optimised per slope DEG; "
                         "push: force N, signed)")
-    p.add_argument("--from", dest="from_", type=float, required=True, help="first value (m/s, rad/s or R)")
-    p.add_argument("--to", type=float, required=True, help="last value")
-    p.add_argument("--step", type=float, required=True, help="increment")
-    p.add_argument("--v0", type=float, default=0.8, help="omega/scale/speed: initial speed (default 0.8 m/s)")
-    p.add_argument("--change-at", type=float, default=4.0,
+    p.add_argument("--from", dest="from_", type=finite_float, required=True, help="first value (m/s, rad/s or R)")
+    p.add_argument("--to", type=finite_float, required=True, help="last value")
+    p.add_argument("--step", type=positive_float, required=True, help="increment")
+    p.add_argument("--v0", type=finite_float, default=0.8, help="omega/scale/speed: initial speed (default 0.8 m/s)")
+    p.add_argument("--change-at", type=nonnegative_float, default=4.0,
                    help="omega/scale/speed: time of the change; push: the push's start (s)")
-    p.add_argument("--push-duration-s", type=float, default=0.25, help="push: how long each push lasts (s)")
+    p.add_argument("--push-duration-s", type=positive_float, default=0.25, help="push: how long each push lasts (s)")
     p.add_argument("--scales", default="0.7,0.8,1.0,1.2,1.3", help="speed: R values crossed with the omegas")
     p.add_argument("--c-h", type=_triple, default=(-0.3, 0.15, 0.05), help="slope: c_h grid FIRST:LAST:STEP (rad)")
     p.add_argument("--c-k", type=_triple, default=(0.0, 0.4, 0.1), help="slope: c_k grid FIRST:LAST:STEP (rad)")

@@ -17,13 +17,16 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
+from mujoco_bridge.cli.argtypes import finite_float, positive_float
+from mujoco_bridge.core.episode_end import FALL_HIP_HEIGHT_FRACTION
 from mujoco_bridge.core.errors import ConfigError
+from mujoco_bridge.core.mjcf import standing_hip_height
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import ParameterChange, Scenario, load_scenario
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.supervisor import SUPERVISOR_PARAMS
-from tfs_controller.episode import FALL_HIP_HEIGHT_FRACTION, PATTERN_NODE, make_supervisor, run_episode
+from tfs_controller.episode import PATTERN_NODE, make_supervisor, run_episode
 from tfs_controller.gait_summary import summarize_bag
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS
@@ -41,7 +44,7 @@ def add_walk_options(p: argparse.ArgumentParser, defaults: bool = True) -> None:
     p.add_argument("--robot", default=d("nusbip"), help="robot name or YAML path (default nusbip)")
     p.add_argument("--terrain", default=d("flat"), help='"flat", "slope:DEG" or "profile:..." (default flat)')
     p.add_argument("--pattern", default=d("x_sym"), help="pattern name or YAML path (default x_sym)")
-    p.add_argument("--duration", type=float, default=d(30.0), help="simulated seconds (default 30)")
+    p.add_argument("--duration", type=positive_float, default=d(30.0), help="simulated seconds (default 30)")
     p.add_argument("--push", action="append", default=[], metavar="T0:T1:FX", help="push on the trunk (N)")
     p.add_argument("--mode", choices=("inproc", "graph"), default="inproc")
     p.add_argument("--seed", type=int, default=0)
@@ -56,8 +59,9 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                supervisor: bool = True, changes: tuple[ParameterChange, ...] = ()) -> str | None:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
-    Returns None, or why the graph failed. A fall does not stop a graph run: the
-    summary, computed from the bag, finds it.
+    Returns None, or why the graph failed (the bridge's own error line when it has one: a
+    diverged simulation). A fall ends the run at the tick an in-process episode would end
+    (the bridge's ``stop_on_fall``); the summary, computed from the bag, finds it.
     """
     from mujoco_bridge.cli.launch_cmd import launch_scenario
     from mujoco_bridge.core.scenario import Scenario, workspace_dir
@@ -67,7 +71,16 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                   pushes=tuple(parse_push(s) for s in push_specs), pattern=pattern_name, v0_mps=v0,
                   parameter_changes=changes)
     result, _ = launch_scenario(sc, bag, timeout_s, supervisor=supervisor)
-    return None if result.exit_code == 0 else f"graph exit code {result.exit_code}"
+    if result.exit_code == 0:
+        return None
+    said = [ln.rsplit("]: ", 1)[-1].removesuffix("; stopping") for ln in result.lines.get("mujoco_bridge", [])
+            if "simulation diverged" in ln]
+    if said:
+        return said[-1]
+    if timeout_s is not None and result.wall_time_s >= timeout_s:
+        return f"graph timed out after {timeout_s:g} s wall time"
+    dead = [f"{n} (exit {c})" for n, c in result.returncodes.items() if c not in (0, -2, None)]
+    return f"graph exit code {result.exit_code}" + (f": {', '.join(dead)}" if dead else "")
 
 
 def check_changes(changes: tuple[ParameterChange, ...], source: str) -> None:
@@ -90,7 +103,7 @@ def check_changes(changes: tuple[ParameterChange, ...], source: str) -> None:
 def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
               push_specs: list[str], seed: int, bag: Path, mode: str = "inproc",
               changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
-              pushes_extra: tuple[Any, ...] = ()) -> dict[str, Any]:
+              pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag."""
     robot = load_robot(robot_name)
     terrain = parse_terrain(terrain_spec)
@@ -100,16 +113,17 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     if mode == "graph":
         failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
-                             supervisor=supervisor, changes=tuple(changes))
+                             timeout_s, supervisor=supervisor, changes=tuple(changes))
         if failure is not None:
             raise RuntimeError(failure)
         fall_reason = None
+        extra = {"failure": None}
     else:
         sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name) if supervisor else None
         result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad,
                              parameter_changes=changes, supervisor=sup)
         fall_reason = result.fall_reason
-        extra = {"touchdown_step_lengths_m": result.touchdown_step_lengths_m,
+        extra = {"failure": result.diverged,"touchdown_step_lengths_m": result.touchdown_step_lengths_m,
                  "touchdown_times_s": result.touchdown_times_s,
                  "touchdown_slopes_deg": [math.degrees(a) for a in result.touchdown_slopes_rad],
                  "applied_changes": result.applied_changes,
@@ -117,7 +131,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
                  "method2_steps": [] if sup is None else [
                      result.touchdown_step_lengths_m[i] for i in sup.state.method2_steps
                      if i < len(result.touchdown_step_lengths_m)]}
-    stand = robot.foot.height_m + robot.thigh.length_m + robot.shank.length_m
+    stand = standing_hip_height(robot)
     flat = terrain.vertices() and len(terrain.vertices()) == 1 and terrain.slope_at(0.0) == 0.0
     summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=duration,
                             fall_height_m=FALL_HIP_HEIGHT_FRACTION * stand if flat else None)
@@ -150,7 +164,8 @@ def _walk(args: argparse.Namespace) -> int:
     supervisor = not args.no_supervisor and (sc is None or sc.supervisor)
     try:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
-                            sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else ())
+                            sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
+                            timeout_s=args.timeout)
     except RuntimeError as err:
         print(f"tfs walk: {err}; bag so far: {bag}", file=sys.stderr)
         return 1
@@ -164,6 +179,9 @@ def _walk(args: argparse.Namespace) -> int:
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(summary, indent=2))
+    if summary.get("failure"):
+        print(f"tfs walk: {summary['failure']}; bag so far: {bag}", file=sys.stderr)
+        return 1
     return 1 if summary["fell"] else 0
 
 
@@ -171,10 +189,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("walk", help="one walking episode (in-process or as a ROS 2 graph), recorded and summarised")
     p.add_argument("scenario", nargs="?", help="scenario name or YAML (ros2_ws/scenarios/); options override it")
     add_walk_options(p, defaults=False)
-    p.add_argument("--v0", type=float, default=None, help="initial forward trunk speed, m/s (default 0.8)")
+    p.add_argument("--v0", type=finite_float, default=None, help="initial forward trunk speed, m/s (default 0.8)")
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
+    p.add_argument("--timeout", type=positive_float, metavar="S",
+                   help="--mode graph: give up after this much wall time (s), exit 1")
     p.set_defaults(func=_walk)
 
 

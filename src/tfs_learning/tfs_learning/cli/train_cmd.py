@@ -14,6 +14,7 @@ import shlex
 import sys
 from pathlib import Path
 
+from mujoco_bridge.cli.argtypes import positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
@@ -105,7 +106,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--robot", default="nusbip")
     p.add_argument("--pattern", default="x_sym")
-    p.add_argument("--step-length", type=float, default=0.3, help="S of eq 5.5 (m, default 0.3)")
+    p.add_argument("--step-length", type=positive_float, default=0.3, help="S of eq 5.5 (m, default 0.3)")
     p.add_argument("--config", type=Path, default=None, help="stride agent YAML (default the package's)")
     p.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
     p.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")

@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from mujoco_bridge.cli.argtypes import positive_float
 from tfs_pattern_gen.core.fitness import (
     FEASIBILITY_NAMES,
     OBJECTIVES,
@@ -38,9 +39,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("--terrain", default=None, help="flat, slope:DEG or profile:... (slope at x = 0 used)")
     p.add_argument("--objective", default=None, choices=OBJECTIVES,
                    help="op1 / op2: the thesis's fitness; *_walkable: the project's variant (README)")
-    p.add_argument("--step-length", type=float, default=None, metavar="M", help="desired step length L0 (m)")
-    p.add_argument("--speed", type=float, default=None, metavar="M_S", help="desired average speed (m/s)")
-    p.add_argument("--omega-h", type=float, default=None, metavar="W",
+    p.add_argument("--step-length", type=positive_float, default=None, metavar="M", help="desired step length L0 (m)")
+    p.add_argument("--speed", type=positive_float, default=None, metavar="M_S", help="desired average speed (m/s)")
+    p.add_argument("--omega-h", type=positive_float, default=None, metavar="W",
                    help="stride frequency (rad/s); default: the robot's natural frequency (thesis 4.2, "
                         f"core/natural_frequency.py; NUSBIP-I thesis value {THESIS_OMEGA_H})")
     p.add_argument("--optimizer", choices=OPTIMIZERS, default=DEFAULT_OPTIMIZER,
@@ -160,6 +161,10 @@ def run(args: argparse.Namespace) -> int:
     slope = terrain.slope_at(0.0)
     if not args.step_length > 0:
         raise ConfigError("--step-length", "value", "must be > 0")
+    reach = 2.0 * (robot.thigh.length_m + robot.shank.length_m)
+    if args.step_length >= reach:
+        raise ConfigError("--step-length", "value", f"{args.step_length:g} m is beyond what {robot.name}'s legs "
+                          f"reach (twice the leg length, {reach:.3f} m)")
     if not args.speed > 0:
         raise ConfigError("--speed", "value", "must be > 0")
     if args.omega_h is not None and not args.omega_h > 0:

@@ -85,6 +85,7 @@ import numpy as np
 import yaml
 from numpy.typing import ArrayLike, NDArray
 
+from mujoco_bridge.core.errors import ConfigError
 from tfs_pattern_gen.core.planned_motion import PlannedStep, RobotLike, plan_step
 from tfs_pattern_gen.core.tfs import I_T2, SL_A, SL_B, SL_C, leg_trajectory
 
@@ -193,7 +194,9 @@ def load_config(
     data = yaml.safe_load((path or CONFIG_PATH).read_text(encoding="utf-8"))
     name = (section or code) + (WALKABLE if walkable else "")
     if name not in data["fitness"]:
-        raise ValueError(f"no weight section {name!r} in {path or CONFIG_PATH}")
+        known = sorted(k for k in data["fitness"] if k not in ("common", "walkable") and not k.endswith(WALKABLE))
+        raise ConfigError(str(path or CONFIG_PATH), f"fitness.{name}",
+                          f"no such weight section (--weights: one of {', '.join(known)})")
     values = dict(data["fitness"]["common"])
     if walkable:
         values.update(data["fitness"]["walkable"])

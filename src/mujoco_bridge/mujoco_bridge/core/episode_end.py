@@ -1,0 +1,58 @@
+"""When an episode is over before its duration: a fall, or a diverged simulation.
+
+Both modes use these (the in-process episode and the graph's bridge), so a fall ends a graph run
+at the tick it ends an in-process one, and both summaries are computed from the same bag length.
+The criteria read ground truth: they end a run, they never feed a controller.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+
+if TYPE_CHECKING:  # sim.py imports this module
+    from mujoco_bridge.core.sim import BipedSim
+
+FALL_HIP_HEIGHT_FRACTION = 0.6  # hip below this fraction of its standing height above the ground
+FALL_PITCH_RAD = 0.8
+FALL_CHECK_TICKS = 5  # the fall test runs every this many control ticks
+# MuJoCo's own instability warnings: it resets the state when it raises them, so the run
+# would go on from the reset posture as if nothing had happened.
+DIVERGENCE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL,
+                       mujoco.mjtWarning.mjWARN_BADQPOS)
+
+
+class SimulationDivergedError(RuntimeError):
+    """The physics blew up (NaN, infinite or huge accelerations); ``str()`` says when and how."""
+
+
+def fall_reason(sim: BipedSim, stand_z_m: float) -> str | None:
+    """Why the robot has fallen (ground truth), or None."""
+    gt = sim.ground_truth()
+    x, _, z = gt.trunk_position_m
+    if z - sim.terrain.height_at(float(x)) < FALL_HIP_HEIGHT_FRACTION * stand_z_m:
+        return "trunk too low"
+    if gt.non_foot_contact:
+        return "non-foot contact"
+    if abs(gt.trunk_pitch_rad) > FALL_PITCH_RAD:
+        return "trunk pitch beyond limit"
+    return None
+
+
+def warning_counts(data: mujoco.MjData) -> tuple[int, ...]:
+    return tuple(int(data.warning[int(w)].number) for w in DIVERGENCE_WARNINGS)
+
+
+def check_divergence(data: mujoco.MjData, before: tuple[int, ...], time_s: float) -> None:
+    """Raise SimulationDivergedError when a divergence warning was raised since ``before``
+    (``warning_counts``) or the state is not finite."""
+    after = warning_counts(data)
+    raised = [w.name for w, a, b in zip(DIVERGENCE_WARNINGS, after, before, strict=True) if a > b]
+    if raised:
+        raise SimulationDivergedError(f"simulation diverged at {time_s:.3f} s (MuJoCo {', '.join(raised)}: "
+                                 "NaN, infinite or huge values; MuJoCo reset the state)")
+    if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
+        raise SimulationDivergedError(f"simulation diverged at {time_s:.3f} s (non-finite state)")
+
