@@ -51,3 +51,26 @@ def wait_until(condition: Callable[[], bool], timeout_s: float, spin: Callable[[
 
 def tfs(*args: str, timeout_s: float = 60.0) -> subprocess.CompletedProcess[str]:
     return subprocess.run([str(BIN / "tfs"), *args], capture_output=True, text=True, timeout=timeout_s, cwd=REPO)
+
+
+def wait_for_text(log: Path, text: str, timeout_s: float = 60.0) -> None:
+    """Until ``text`` appears in ``log`` (AssertionError with the log's tail after ``timeout_s``)."""
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if text in log.read_text(errors="replace"):
+            return
+        time.sleep(0.2)
+    raise AssertionError(f"{text!r} not seen:\n{log.read_text(errors='replace')[-3000:]}")
+
+
+def node_pids(launcher_pid: int) -> dict[str, int]:
+    """The launcher's node processes, by executable name."""
+    out = subprocess.run(["ps", "-ww", "-o", "pid=,args=", "--ppid", str(launcher_pid)],  # -ww: no width cut
+                         capture_output=True, text=True)
+    pids = {}
+    for line in out.stdout.splitlines():
+        pid, args = line.strip().split(maxsplit=1)
+        exe = args.split(" --ros-args")[0].rsplit("/", 1)[-1] if " --ros-args" in args else None
+        if exe:
+            pids[exe] = int(pid)
+    return pids

@@ -15,6 +15,7 @@ launch:
       pkg: mujoco_bridge
       exec: recorder
       name: recorder
+      on_exit: shutdown  # the run ends when it exits
       param:
         - {from: "$(dirname)/../config/recorder.yaml"}
         - {name: bag_dir, value: "$(var bag_dir)"}
@@ -24,6 +25,7 @@ launch:
       pkg: mujoco_bridge
       exec: mujoco_bridge
       name: mujoco_bridge
+      on_exit: shutdown  # the run ends when it exits
       param:
         - {from: "$(dirname)/../config/mujoco_bridge.yaml"}
         - {name: robot, value: "$(var robot)"}
@@ -36,6 +38,7 @@ launch:
       pkg: tfs_controller
       exec: tfs_controller
       name: tfs_controller
+      on_exit: shutdown  # the run ends when it exits
       param:
         - {from: "$(dirname)/../config/tfs_controller.yaml"}
         - {name: robot, value: "$(var robot)"}

@@ -150,6 +150,7 @@ class BridgeNode(Node):
                 if now - self._ready_since < START_SETTLE_S:
                     return
             self._started = True
+            self.get_logger().info("tick 0: the graph is ready; stepping")
             self._wall_start = now
             self._clock_start_ns = self.sim.clock_ns
             self.publish_state()

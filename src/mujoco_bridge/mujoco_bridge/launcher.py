@@ -1,9 +1,11 @@
 """Starts a graph as separate processes and shuts it down cleanly.
 
 Like ``ros2 launch``: one process per node from its entry point, output
-prefixed with the node name, SIGINT/SIGTERM forwarded, and a non-zero exit if
-any node dies. A run ends when the bridge finishes its duration (exit 0):
-the others are then asked to stop with SIGINT, so the recorder closes its bag.
+prefixed with the node name, SIGINT/SIGTERM forwarded. A run ends when the bridge
+finishes its duration (exit 0), or when any node marked ``on_exit: shutdown`` exits
+(a failure if its exit code is not 0): the others are then asked to stop with SIGINT, so
+the recorder closes its bag. A node without it (the pattern generator, the supervisor) may
+die and the run goes on without it, reported at once and in a non-zero exit at the end.
 """
 
 from __future__ import annotations
@@ -76,6 +78,7 @@ class Launcher:
         ensure_local_dds(self.env)
         self.env.setdefault("PYTHONUNBUFFERED", "1")
         self.running: list[RunningNode] = []
+        self.gone: list[RunningNode] = []  # nodes without on_exit: shutdown that ended mid-run
         self._stop_requested = False
         self._echo_lock = threading.Lock()
 
@@ -115,17 +118,26 @@ class Launcher:
                     self._say(f"timed out after {timeout_s:.0f} s")
                     failed = True
                     break
-                done = [n for n in self.running if n.process.poll() is not None]
-                if any(n.process.returncode != 0 for n in done):
-                    for n in done:
+                done = [n for n in self.running if n.process.poll() is not None and n not in self.gone]
+                for n in done:
+                    code = n.process.returncode
+                    if n.spec.on_exit == "shutdown" or n.spec.name == self.end_node:
+                        continue
+                    self.gone.append(n)
+                    what = "exited" if code == 0 else f"died with exit code {code}"
+                    self._say(f"{n.spec.name} {what} after {time.monotonic() - t0:.1f} s; the run goes on "
+                              "without it (not on_exit: shutdown)")
+                critical = [n for n in done if n not in self.gone]
+                if any(n.process.returncode != 0 for n in critical):
+                    for n in critical:
                         if n.process.returncode != 0:
                             self._say(f"{n.spec.name} died with exit code {n.process.returncode}")
                     failed = True
                     break
-                if any(n.spec.name == self.end_node for n in done):
+                if any(n.spec.name == self.end_node for n in critical):
                     break
-                if done:
-                    self._say(f"{done[0].spec.name} exited before the run ended")
+                if critical:
+                    self._say(f"{critical[0].spec.name} exited before the run ended")
                     failed = True
                     break
                 time.sleep(0.05)

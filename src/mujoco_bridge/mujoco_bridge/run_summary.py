@@ -25,12 +25,15 @@ def bridge_report(bag: Path | str) -> dict[str, str]:
     return last
 
 
-def summarize(bag: Path | str, duration_s: float, control_rate_hz: float | None = None,
+def summarize(bag: Path | str, duration_s: float | None, control_rate_hz: float | None = None,
               ground_truth_decimation: int = 1) -> dict[str, Any]:
-    """Counts per topic and their share of the count expected for ``duration_s``."""
+    """Counts per topic and their share of the count expected for ``duration_s`` (None: up to
+    the last recorded tick, for a run that ended early: a fall, a fault)."""
     info = bag_info(bag)
     report = bridge_report(bag)
     rate = control_rate_hz or float(report.get("control_rate_hz", "1000"))
+    if duration_s is None:
+        duration_s = info["duration_ns"] * 1e-9
     ticks = round(duration_s * rate) + 1  # the state of tick 0 and of every tick after
     expected = {t: ticks for t in TICK_TOPICS}
     expected.update({t: ticks for t in COMMAND_TOPICS})  # the last state is answered too, unused

@@ -19,8 +19,10 @@ re-synchronises its stance phase (``WalkingController.shift_stance_phase``).
 from __future__ import annotations
 
 import sys
+import time
 from typing import Any
 
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
@@ -41,6 +43,7 @@ from tfs_pattern_gen.core.pattern_msg import pattern_from_array
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 PATTERN_NODE = "/tfs_pattern_gen"
+REPLY_TIMEOUT_S = 1.0  # wall time; a live pattern generator answers within milliseconds
 
 SUPERVISOR_NODE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("robot", "nusbip", "robot name (shipped) or path to a robot YAML", read_only=True),
@@ -65,6 +68,9 @@ class SupervisorNode(Node):
         self.client = AsyncParameterClient(self, PATTERN_NODE)
         self.decisions = 0
         self.refused = 0
+        self._pattern_node_seen = False
+        self._pending: list[tuple[Any, dict[str, float], float]] = []  # (future, changes, wall time sent)
+        self.create_timer(0.25, self._expire_requests, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.phase_shifts = 0
         self.pub_shift = self.create_publisher(Float64, PHASE_SHIFT_TOPIC, RELIABLE_QOS)
         self.hot_subscriptions = [
@@ -100,6 +106,15 @@ class SupervisorNode(Node):
         changes = dict(handler(event))
         if self.supervisor.slope_rad != slope_before:
             changes["slope_rad"] = self.supervisor.slope_rad
+        ready = self.client.services_are_ready()
+        self._pattern_node_seen |= ready
+        if changes and self._pattern_node_seen and not ready:
+            # It was there and its services have gone (the node died): a request would wait forever.
+            self.decisions += 1
+            self.refused += 1
+            self.get_logger().warning(f"{PATTERN_NODE} refused {changes}: it is not running (no "
+                                      "set_parameters service); the controller walks on with the last pattern")
+            return
         if changes:
             self.decisions += 1
             # Atomically: one accepted change is one /tfs_pattern message (the controller applies
@@ -107,13 +122,31 @@ class SupervisorNode(Node):
             future = self.client.set_parameters_atomically(
                 [Parameter(k, value=float(v)) for k, v in changes.items()])
             future.add_done_callback(lambda f, c=changes: self._on_result(f, c))
+            self._pending.append((future, changes, time.monotonic()))
         if self.supervisor.phase_shift_s is not None:
             # At once: the controller holds it until the pattern change it goes with arrives, and
             # moves it on by the sim time that passed (controller_node._apply_pending_shift).
             self.phase_shifts += 1
             self.pub_shift.publish(Float64(data=float(self.supervisor.phase_shift_s)))
 
+    def _expire_requests(self) -> None:
+        """A request unanswered for REPLY_TIMEOUT_S of wall time is refused: a killed pattern
+        generator is still listed by DDS until its lease ends (20 s), and would never reply."""
+        now = time.monotonic()
+        for future, changes, sent in list(self._pending):
+            if future.done():
+                self._pending.remove((future, changes, sent))
+            elif now - sent > REPLY_TIMEOUT_S:
+                self._pending.remove((future, changes, sent))
+                future.cancel()
+                self.refused += 1
+                self.get_logger().warning(
+                    f"{PATTERN_NODE} refused {changes}: no reply within {REPLY_TIMEOUT_S:g} s, it is not running; "
+                    "the controller walks on with the last pattern")
+
     def _on_result(self, future: Any, changes: dict[str, float]) -> None:
+        if future.cancelled():
+            return
         response = future.result()
         if response is not None and not response.result.successful:
             self.refused += 1

@@ -7,6 +7,7 @@ import dataclasses
 from datetime import UTC, datetime
 from pathlib import Path
 
+from mujoco_bridge.bag.destination import check_bag_destination
 from mujoco_bridge.cli.argtypes import positive_float
 from mujoco_bridge.core.launch_description import NodeLaunch, load_launch
 from mujoco_bridge.core.pushes import parse_push
@@ -57,6 +58,8 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
     """Run the scenario's graph; ``extra_args`` fill launch arguments the scenario cannot
     (a walking start state, computed from the pattern by tfs_controller)."""
     bag_dir = (bag or default_bag_dir(sc.name)).resolve()
+    if record:
+        check_bag_destination(bag_dir, sc.duration_s or None)  # a clear error now, not in the recorder later
     if extra_args is None and sc.v0_mps is not None:
         from tfs_controller.graph_start import start_args  # walking scenarios: the controller package knows
 

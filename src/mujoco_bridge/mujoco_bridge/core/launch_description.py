@@ -1,9 +1,10 @@
 """The subset of the ROS 2 YAML launch format that the project's graphs use.
 
 Supported: ``arg`` (name, default), ``node`` (pkg, exec, name, param list of
-``{from: FILE}`` or ``{name, value}``), and the substitutions ``$(var NAME)``
-and ``$(dirname)``. A full ROS install can run the same files with
-``ros2 launch``; here ``tfs launch`` reads them.
+``{from: FILE}`` or ``{name, value}``, ``on_exit: shutdown``), and the substitutions
+``$(var NAME)`` and ``$(dirname)``. As in ROS 2 launch, a node with ``on_exit: shutdown`` ends
+the run when it exits; the others may exit or die and the run goes on without them. A full
+ROS install can run the same files with ``ros2 launch``; here ``tfs launch`` reads them.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ class NodeLaunch:
     name: str
     param_files: tuple[Path, ...] = ()
     params: dict[str, str] = field(default_factory=dict)
+    on_exit: str = ""  # "shutdown": the run ends when this node exits (ROS 2 launch's on_exit)
 
     def ros_args(self) -> list[str]:
         """``--ros-args`` for this node: name, parameter files, then single values (these win)."""
@@ -121,4 +123,7 @@ def _load_node(body: Any, args: dict[str, str], dirname: Path, where: str) -> No
             params[str(item["name"])] = _substitute(str(item["value"]), args, dirname, where)
         else:
             raise ConfigError(where, f"param[{j}]", "expected {from: FILE} or {name: N, value: V}")
-    return NodeLaunch(str(body["pkg"]), str(body["exec"]), str(body["name"]), tuple(files), params)
+    on_exit = str(body.get("on_exit", "") or "")
+    if on_exit not in ("", "shutdown"):
+        raise ConfigError(where, "on_exit", f"only 'shutdown' is supported, got {on_exit!r}")
+    return NodeLaunch(str(body["pkg"]), str(body["exec"]), str(body["name"]), tuple(files), params, on_exit)

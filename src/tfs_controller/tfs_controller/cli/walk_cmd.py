@@ -17,6 +17,8 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
+from mujoco_bridge.bag.destination import check_bag_destination
+from mujoco_bridge.bag.reader import BagError
 from mujoco_bridge.cli.argtypes import finite_float, positive_float
 from mujoco_bridge.core.episode_end import FALL_HIP_HEIGHT_FRACTION
 from mujoco_bridge.core.errors import ConfigError
@@ -114,11 +116,13 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
         failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
                              timeout_s, supervisor=supervisor, changes=tuple(changes))
-        if failure is not None:
-            raise RuntimeError(failure)
         fall_reason = None
-        extra = {"failure": None}
+        try:  # a failed graph run (a node died) is still summarised up to where its bag ends
+            extra = {"failure": failure, "recording": recording_losses(bag)}
+        except BagError as err:
+            raise RuntimeError(failure or str(err)) from err
     else:
+        check_bag_destination(bag, duration)
         sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name) if supervisor else None
         result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad,
                              parameter_changes=changes, supervisor=sup)
@@ -133,11 +137,26 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
                      if i < len(result.touchdown_step_lengths_m)]}
     stand = standing_hip_height(robot)
     flat = terrain.vertices() and len(terrain.vertices()) == 1 and terrain.slope_at(0.0) == 0.0
-    summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=duration,
-                            fall_height_m=FALL_HIP_HEIGHT_FRACTION * stand if flat else None)
+    try:
+        summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=duration,
+                                fall_height_m=FALL_HIP_HEIGHT_FRACTION * stand if flat else None)
+    except BagError as err:
+        if extra.get("failure"):
+            raise RuntimeError(extra["failure"]) from err
+        raise
     summary.update(v0_mps=v0, robot=robot.name, terrain=terrain.spec, pattern=pf.name,
                    fall_reason=fall_reason, seed=seed, mode=mode, supervisor=supervisor, **extra)
     return summary
+
+
+def recording_losses(bag: Path) -> dict[str, int]:
+    """Per-tick messages missing from a graph run's bag, by topic, up to its last tick (a stalled
+    recorder loses them: reliable, keep-last queues)."""
+    from mujoco_bridge.run_summary import summarize as summarize_recording
+
+    topics = summarize_recording(bag, None)["topics"]
+    return {name: t["expected"] - t["count"] for name, t in sorted(topics.items())
+            if t["expected"] is not None and t["count"] < t["expected"] - 1}  # the last tick's reply may miss
 
 
 def print_gait(summary: dict[str, Any]) -> None:
@@ -175,6 +194,9 @@ def _walk(args: argparse.Namespace) -> int:
               "(ground truth, the constrained steps)")
     if summary.get("applied_changes"):
         print(f"{'parameter_changes':26s} {len(summary['applied_changes'])} applied")
+    if summary.get("recording"):
+        lost = ", ".join(f"{name} {n}" for name, n in summary["recording"].items())
+        print(f"{'recording_losses':26s} {lost} (messages missing from the bag)")
     print(f"bag: {bag}")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
