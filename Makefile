@@ -9,7 +9,7 @@ PKGS := src/mujoco_bridge src/tfs_pattern_gen src/tfs_controller src/tfs_learnin
 export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
 export PYTHONUNBUFFERED := 1
 
-.PHONY: venv run test lint typecheck clean
+.PHONY: venv run test lint typecheck clean soak
 
 venv: $(VENV)/.installed
 
@@ -32,3 +32,8 @@ lint: venv
 
 clean:
 	rm -rf $(VENV)
+
+# 30 simulated minutes of the recorded walking graph, watched (not part of `make test`; about
+# 45-80 min wall here): the report lands in soak/<UTC time>/ (soak.md, soak.json, soak_rss.png).
+soak: venv
+	$(BIN)/tfs soak --minutes 30

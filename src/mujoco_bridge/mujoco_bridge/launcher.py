@@ -18,7 +18,7 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import FrameType
@@ -70,7 +70,10 @@ class LaunchResult:
 
 class Launcher:
     def __init__(self, nodes: Sequence[NodeLaunch], *, end_node: str = "mujoco_bridge",
-                 echo: TextIO | None = sys.stdout, env: dict[str, str] | None = None) -> None:
+                 echo: TextIO | None = sys.stdout, env: dict[str, str] | None = None,
+                 monitor: Callable[[Launcher], None] | None = None) -> None:
+        """``monitor(launcher)`` runs in a thread of its own once every node has started (a soak
+        samples the nodes' memory there); it reads ``running`` and ``done``."""
         self.specs = list(nodes)
         self.end_node = end_node
         self.echo = echo
@@ -81,6 +84,8 @@ class Launcher:
         self.gone: list[RunningNode] = []  # nodes without on_exit: shutdown that ended mid-run
         self._stop_requested = False
         self._echo_lock = threading.Lock()
+        self.monitor = monitor
+        self.done = threading.Event()  # set when the run is over and every node stopped
 
     def _pump(self, node: RunningNode) -> None:
         assert node.process.stdout is not None
@@ -113,6 +118,8 @@ class Launcher:
         failed = False
         try:
             self.start()
+            if self.monitor is not None:
+                threading.Thread(target=self.monitor, args=(self,), daemon=True).start()
             while not self._stop_requested:
                 if timeout_s is not None and time.monotonic() - t0 > timeout_s:
                     self._say(f"timed out after {timeout_s:.0f} s")
@@ -143,6 +150,7 @@ class Launcher:
                 time.sleep(0.05)
             self.stop()
         finally:
+            self.done.set()
             for s, handler in previous.items():
                 signal.signal(s, handler)
         codes = {n.spec.name: n.process.returncode for n in self.running}

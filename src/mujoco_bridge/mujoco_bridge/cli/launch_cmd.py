@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+from collections.abc import Callable
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -54,7 +55,8 @@ def default_bag_dir(scenario: str) -> Path:
 
 def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = None,
                     record: bool = True, extra_args: dict[str, str] | None = None,
-                    supervisor: bool = True) -> tuple[LaunchResult, Path]:
+                    supervisor: bool = True,
+                    monitor: Callable[[Launcher], None] | None = None) -> tuple[LaunchResult, Path]:
     """Run the scenario's graph; ``extra_args`` fill launch arguments the scenario cannot
     (a walking start state, computed from the pattern by tfs_controller)."""
     bag_dir = (bag or default_bag_dir(sc.name)).resolve()
@@ -78,7 +80,7 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
         nodes.insert(-1, NodeLaunch("mujoco_bridge", "scenario_player", "scenario_player",
                                     params={"changes_yaml": changes_yaml(sc.parameter_changes)}))
     print(f"[launch] {sc.name}: {len(nodes)} nodes, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
-    result = Launcher(nodes).run(timeout_s=timeout_s)
+    result = Launcher(nodes, monitor=monitor).run(timeout_s=timeout_s)
     return result, bag_dir
 
 

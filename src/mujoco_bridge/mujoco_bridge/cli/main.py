@@ -21,6 +21,7 @@ COMMAND_MODULES = (
     "mujoco_bridge.cli.analyze_cmd",
     "mujoco_bridge.cli.replay_cmd",
     "mujoco_bridge.cli.render_cmd",
+    "mujoco_bridge.cli.soak_cmd",
     "tfs_pattern_gen.cli.optimize_cmd",
     "tfs_controller.cli.walk_cmd",
     "tfs_controller.cli.sweep_cmd",
