@@ -36,7 +36,6 @@ robot file tried.
 from __future__ import annotations
 
 import math
-import multiprocessing
 import tempfile
 import time
 from collections.abc import Callable, Sequence
@@ -49,6 +48,7 @@ import yaml
 
 from mujoco_bridge.core.robot import RobotSpec, load_robot
 from mujoco_bridge.core.terrain import parse_terrain
+from mujoco_bridge.runner import run_batch
 from tfs_controller.core.gains import WalkingGains, derive_gains, gains_for_robot
 from tfs_controller.gain_search import SPEED_TOLERANCE
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
@@ -84,6 +84,8 @@ class FitConfig:
     walk_duration_s: float = 30.0
     gain_budget_s: float = 300.0
     workers: int = WORKERS
+    backend: str = "local"  # the episode runner's (mujoco_bridge.runner): local or ray
+    address: str | None = None  # ray: the cluster's head (None: a local Ray instance)
 
 
 @dataclass(frozen=True)
@@ -176,20 +178,10 @@ def _episode_job(job: dict[str, Any]) -> dict[str, Any]:
     return row
 
 
-def _pool_map(fn: Callable[[dict[str, Any]], dict[str, Any]], jobs: Sequence[dict[str, Any]], workers: int,
+def _pool_map(fn: Callable[[dict[str, Any]], dict[str, Any]], jobs: Sequence[dict[str, Any]], cfg: FitConfig,
               tick: Callable[[], None]) -> list[dict[str, Any]]:
-    """Jobs in order, on ``workers`` forked processes (in this process for 1)."""
-    out: list[dict[str, Any]] = []
-    if workers <= 1:
-        for j in jobs:
-            out.append(fn(j))
-            tick()
-        return out
-    with multiprocessing.get_context("fork").Pool(min(workers, len(jobs))) as pool:
-        for r in pool.imap(fn, jobs):
-            out.append(r)
-            tick()
-    return out
+    """Jobs in order, on the episode runner (``cfg.backend``, ``cfg.workers``)."""
+    return run_batch(fn, jobs, cfg.backend, cfg.workers, cfg.address, lambda _i, _r: tick())
 
 
 def planned_speed(record: dict[str, Any], robot: RobotSpec) -> float:
@@ -274,7 +266,7 @@ class Fitter:
         jobs = [{"robot": self.robot_path, "problem": problem, "optimizer": cfg.optimizer, "seed": s,
                  "pop_size": cfg.pop_size, "generations": cfg.generations, "terrain": cfg.terrain,
                  "command": self.command()} for s in seeds]
-        records = _pool_map(_optimise_job, jobs, cfg.workers, self.progress("pattern", len(jobs)))
+        records = _pool_map(_optimise_job, jobs, cfg, self.progress("pattern", len(jobs)))
         return [Candidate(s, r, planned_speed(r, self.robot)) for s, r in zip(seeds, records, strict=True)]
 
     def command(self) -> str:
@@ -308,14 +300,14 @@ class Fitter:
         jobs = [j for c in cands for j in self._walk_jobs(c, robot_file, [round(f * c.planned_speed_mps, 3)
                                                                           for f in SCREEN_V0_FACTORS],
                                                           self.cfg.screen_duration_s)]
-        rows = _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("screen", len(jobs)))
+        rows = _pool_map(_episode_job, jobs, self.cfg, self.progress("screen", len(jobs)))
         for i, c in enumerate(cands):
             c.screen = rows[i * n:(i + 1) * n]
             c.screen_score = float(sum(r["score"] for r in c.screen))
 
     def basin(self, cand: Candidate, robot_file: str) -> list[dict[str, Any]]:
         jobs = self._walk_jobs(cand, robot_file, v0_grid(cand.planned_speed_mps), self.cfg.walk_duration_s)
-        return _pool_map(_episode_job, jobs, self.cfg.workers, self.progress("basin", len(jobs)))
+        return _pool_map(_episode_job, jobs, self.cfg, self.progress("basin", len(jobs)))
 
     def search_gains(self, cand: Candidate) -> WalkingGains:
         from tfs_controller.gain_search import search
@@ -323,7 +315,8 @@ class Fitter:
         v0s = tuple(round(f * cand.planned_speed_mps, 3) for f in SCREEN_V0_FACTORS)
         coefficients, score, _ = search(self.robot_path, ((self._pattern_file(cand), self.cfg.terrain, v0s),),
                                         self.cfg.walk_duration_s, self.cfg.seed, 40, 4, self.cfg.gain_budget_s,
-                                        self.cfg.workers, strict=True, planned_mps=(cand.planned_speed_mps,))
+                                        self.cfg.workers, strict=True, planned_mps=(cand.planned_speed_mps,),
+                                        backend=self.cfg.backend, address=self.cfg.address)
         self.log(f"gain search: score {score:.2f} of {4 * len(v0s)}")
         return derive_gains(self.robot, coefficients)
 

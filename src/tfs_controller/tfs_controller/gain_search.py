@@ -20,16 +20,16 @@ Method: a (1 + lambda) evolution strategy in log-coefficient space (each
 coefficient bounded to a factor ``BOUND`` around the rule's default), the
 step size shrinking on failure; the first generation samples the whole box.
 Deterministic for a seed and a number of generations: candidates come from
-``numpy.random.default_rng(seed)`` in the parent process and ``Pool.map``
-keeps their order. ``--budget-s`` only stops it early (at a generation
-boundary), as does a perfect score. At most 2 worker processes (the machine is shared).
+``numpy.random.default_rng(seed)`` in the parent process and the episode
+runner (mujoco_bridge.runner, local or ``--backend ray``) keeps their order.
+``--budget-s`` only stops it early (at a generation boundary), as does a
+perfect score. At most 2 worker processes (the machine is shared).
 """
 
 from __future__ import annotations
 
 import argparse
 import math
-import multiprocessing
 import sys
 import time
 from pathlib import Path
@@ -39,6 +39,8 @@ import yaml
 
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
+from mujoco_bridge.progress import Progress
+from mujoco_bridge.runner import Runner, add_runner_options
 from tfs_controller.core.gains import COEFFICIENT_NAMES, DEFAULT_COEFFICIENTS, RULE_FILE, derive_gains
 from tfs_controller.episode import run_episode
 from tfs_controller.gait_summary import CYCLE_TOLERANCE, LAST_STEPS
@@ -122,7 +124,7 @@ def score(coefficients: dict[str, float]) -> float:
 def search(
     robot: str, cases: tuple[Case, ...], duration: float,
     seed: int, generations: int, population: int, budget_s: float, workers: int = 2, strict: bool = False,
-    planned_mps: tuple[float | None, ...] | None = None,
+    planned_mps: tuple[float | None, ...] | None = None, backend: str = "local", address: str | None = None,
 ) -> tuple[dict[str, float], float, list[float]]:
     """The best coefficients, their score and the best score per generation (module docstring).
     ``planned_mps``: each case's planned speed (None: no speed term)."""
@@ -138,16 +140,16 @@ def search(
     best_x, best_s, history = base.copy(), -1.0, []
     sigma = 0.5
     start = time.monotonic()
-    with multiprocessing.get_context("fork").Pool(
-        min(workers, 2), initializer=_init, initargs=(robot, cases, duration, strict, planned_mps)
-    ) as pool:
+    with Runner(
+        backend, min(workers, 2), address, initializer=_init, initargs=(robot, cases, duration, strict, planned_mps)
+    ) as pool, Progress(generations * population, "gain search", "candidate") as bar:
         for gen in range(generations):
             if gen == 0:
                 cands = [base] + [rng.uniform(lo, hi) for _ in range(population - 1)]
             else:
                 cands = [np.clip(best_x + sigma * rng.standard_normal(base.size), lo, hi)
                          for _ in range(population)]
-            scores = pool.map(score, [as_dict(c) for c in cands])
+            scores = pool.map(score, [as_dict(c) for c in cands], lambda _i, _s: bar.update())
             i = int(np.argmax(scores))
             if scores[i] > best_s:
                 best_x, best_s = cands[i], scores[i]
@@ -155,12 +157,13 @@ def search(
             else:
                 sigma = max(sigma * 0.8, 0.05)
             history.append(best_s)
-            print(f"gen {gen}: best {best_s:.3f} (this gen {max(scores):.3f}), sigma {sigma:.2f}", flush=True)
+            bar.set_best(f"best {best_s:.2f} of {max_score}")
+            bar.write(f"gen {gen}: best {best_s:.3f} (this gen {max(scores):.3f}), sigma {sigma:.2f}")
             if best_s >= max_score - 1e-6:
-                print("every initial speed converged: stopping", flush=True)
+                bar.write("every initial speed converged: stopping")
                 break
             if time.monotonic() - start > budget_s:
-                print(f"budget of {budget_s:.0f} s spent after generation {gen}", flush=True)
+                bar.write(f"budget of {budget_s:.0f} s spent after generation {gen}")
                 break
     return as_dict(best_x), best_s, history
 
@@ -179,12 +182,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--population", type=int, default=4)
     p.add_argument("--budget-s", type=float, default=600.0, help="stop after this wall time (s)")
     p.add_argument("--workers", type=int, default=2)
+    add_runner_options(p)
     p.add_argument("--out", type=Path, help="write the best coefficients here (YAML)")
     p.add_argument("--write-rule", action="store_true", help=f"overwrite the shipped rule file {RULE_FILE.name}")
     a = p.parse_args(argv)
     cases = tuple(a.case) if a.case else ((a.pattern, a.terrain, tuple(a.v0)),)
     best, best_score, history = search(a.robot, cases, a.duration, a.seed,
-                                       a.generations, a.population, a.budget_s, a.workers)
+                                       a.generations, a.population, a.budget_s, a.workers,
+                                       backend=a.backend, address=a.address)
     doc = {
         "coefficients": best,
         "search": {"score": best_score, "max_score": 3 * sum(len(c[2]) for c in cases), "robot": a.robot,

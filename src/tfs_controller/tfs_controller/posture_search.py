@@ -31,7 +31,6 @@ ankle torque acts on the whole body) does not do; the robot rolls back within
 from __future__ import annotations
 
 import math
-import multiprocessing
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -40,12 +39,13 @@ import numpy as np
 
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
+from mujoco_bridge.progress import Progress
+from mujoco_bridge.runner import WORKERS, run_batch
 from tfs_controller.episode import run_episode
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 MIN_STEP_M = 0.05  # a walking cell must still step forward (the sweeps' test)
 SPEED_TOLERANCE_MPS = 0.03  # cells this close to the best speed match count as equally good
-WORKERS = 2  # the machine has 2 cores
 
 
 @dataclass(frozen=True)
@@ -105,18 +105,27 @@ def _episode(job: dict[str, Any]) -> dict[str, Any]:
 
 
 def evaluate_grid(robot: str, pattern: str, terrain: str, slope_rad: float, grid: PostureGrid,
-                  v0s: Sequence[float], duration_s: float, workers: int = WORKERS) -> list[Cell]:
-    """Every cell of the grid walked from every v0 (episodes in ``workers`` processes)."""
+                  v0s: Sequence[float], duration_s: float, workers: int = WORKERS, backend: str = "local",
+                  address: str | None = None) -> list[Cell]:
+    """Every cell of the grid walked from every v0 (episodes on the runner: ``workers`` local
+    processes or Ray), with progress: episodes done, time left, cells that walk so far."""
     cells = [(ch, ck) for ch in grid.c_h for ck in grid.c_k]
     jobs = [dict(robot=robot, pattern=pattern, terrain=terrain, slope_rad=slope_rad, c_h=ch, c_k=ck, v0=v,
                  duration_s=duration_s) for ch, ck in cells for v in v0s]
-    if workers > 1:
-        with multiprocessing.get_context("fork").Pool(workers) as pool:
-            runs = pool.map(_episode, jobs)
-    else:
-        runs = [_episode(j) for j in jobs]
-    out = []
     n = len(v0s)
+    done: dict[int, dict[str, Any]] = {}
+    walking = 0
+    with Progress(len(jobs), f"posture {terrain}") as bar:
+        def tick(i: int, run: dict[str, Any]) -> None:
+            nonlocal walking
+            done[i] = run
+            cell = [done.get(k) for k in range(i - i % n, i - i % n + n)]
+            if all(r is not None and not r["fell"] and r["forward"] for r in cell):
+                walking += 1
+            bar.set_best(f"{walking} cells walk")
+            bar.update()
+        runs = run_batch(_episode, jobs, backend, workers, address, tick)
+    out = []
     for i, (ch, ck) in enumerate(cells):
         mine = runs[i * n:(i + 1) * n]
         lengths = [r["step_length_m"] for r in mine if r["step_length_m"] is not None]
@@ -151,9 +160,10 @@ def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float,
 
 def search_posture(robot: str, pattern: str, slope_deg: float, grid: PostureGrid, v0s: Sequence[float],
                    duration_s: float, target_speed_mps: float, reference: tuple[float, float],
-                   workers: int = WORKERS) -> PostureResult:
+                   workers: int = WORKERS, backend: str = "local", address: str | None = None) -> PostureResult:
     """(c_h, c_k) for ``pattern`` on a constant ``slope_deg`` terrain (module docstring)."""
     terrain = "flat" if slope_deg == 0 else f"slope:{slope_deg:g}"
-    cells = evaluate_grid(robot, pattern, terrain, float(np.radians(slope_deg)), grid, v0s, duration_s, workers)
+    cells = evaluate_grid(robot, pattern, terrain, float(np.radians(slope_deg)), grid, v0s, duration_s, workers,
+                          backend, address)
     chosen, robust = choose(cells, grid, target_speed_mps, reference)
     return PostureResult(slope_deg, chosen, robust, cells)

@@ -12,6 +12,8 @@ from typing import Any
 import yaml
 
 from mujoco_bridge.core.errors import ConfigError
+from mujoco_bridge.progress import Progress
+from mujoco_bridge.runner import add_runner_options, check_runner_args
 from tfs_controller.fit import FitConfig, FitReport, Fitter, robot_file_with_gains
 from tfs_pattern_gen.core.optimise import OPTIMIZERS
 from tfs_pattern_gen.core.pattern_file import save_pattern
@@ -21,15 +23,13 @@ WALK_KEYS = ("fell", "fall_time_s", "steps", "mean_speed_mps", "step_length_m", 
 
 
 def _progress_bars() -> Callable[[str, int], Callable[[], None]]:
-    from tqdm import tqdm
-
+    """One progress bar (plain lines off a terminal) per stage: runs or walks done, time left."""
     def stage(name: str, total: int) -> Callable[[], None]:
-        bar = tqdm(total=total, desc=f"{name:8s}", unit="run" if name == "pattern" else "walk", file=sys.stderr,
-                   leave=True, dynamic_ncols=True, mininterval=0.5)
+        bar = Progress(total, f"fit {name}", "run" if name == "pattern" else "walk")
 
         def tick() -> None:
-            bar.update(1)
-            if bar.n >= total:
+            bar.update()
+            if bar.done >= total:
                 bar.close()
         return tick
     return stage
@@ -68,9 +68,11 @@ def _fit(args: argparse.Namespace) -> int:
             raise ConfigError(f"--{name}", "value", f"must be >= 1, got {value}")
     if not args.gain_budget_s >= 0:
         raise ConfigError("--gain-budget-s", "value", f"must be >= 0, got {args.gain_budget_s}")
+    check_runner_args(args.backend, args.workers, args.address)
     cfg = FitConfig(terrain=args.terrain, step_length_m=args.step_length, speed_mps=args.speed, seed=args.seed,
                     optimizer=args.optimizer, candidates=args.candidates, workers=args.workers,
-                    pop_size=args.pop, generations=args.gens, gain_budget_s=args.gain_budget_s)
+                    pop_size=args.pop, generations=args.gens, gain_budget_s=args.gain_budget_s,
+                    backend=args.backend, address=args.address)
     fitter = Fitter(args.robot, cfg, _progress_bars(), _log)  # a malformed robot file: ConfigError, exit 2
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
@@ -123,6 +125,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="cmaes", help="cmaes (default) or ga (the thesis's)")
     p.add_argument("--candidates", type=int, default=6, help="pattern optimisations screened by walking (default 6)")
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    add_runner_options(p)
     p.add_argument("--pop", type=int, default=None, help="optimiser population (default 150, table 4.2)")
     p.add_argument("--gens", type=int, default=None, help="optimiser generations (default 250)")
     p.add_argument("--gain-budget-s", type=float, default=300.0, metavar="S",

@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from mujoco_bridge.runner import add_runner_options, check_runner_args
 from tfs_controller.posture_search import PostureGrid, PostureResult, search_posture
 
 
@@ -59,12 +60,14 @@ def _command(args: argparse.Namespace) -> str:
 def _run(args: argparse.Namespace) -> int:
     from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
 
+    check_runner_args(args.backend, args.workers, args.address)
     pf = load_pattern(args.pattern)
     target = args.target_speed if args.target_speed is not None else float(pf.meta.get("target_speed_m_s", 0.45))
     grid = PostureGrid.spanning(args.c_h, args.c_k)
     v0s = [float(v) for v in args.v0s.split(",")]
     planned = (float(pf.pattern.chromosome[15]), float(pf.pattern.chromosome[16]))
-    res = search_posture(args.robot, args.pattern, args.slope, grid, v0s, args.duration, target, planned)
+    res = search_posture(args.robot, args.pattern, args.slope, grid, v0s, args.duration, target, planned,
+                         args.workers, args.backend, args.address)
     print_grid(res, grid)
     if res.chosen is None:
         print(f"no (c_h, c_k) in the grid walks {args.duration:g} s from every v0 {v0s}", file=sys.stderr)
@@ -107,4 +110,5 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, help="write the pattern with the chosen c_h, c_k here")
     p.add_argument("--name", help="name in the written file (default: its file stem)")
     p.add_argument("--json", type=Path, help="every cell's result as JSON")
+    add_runner_options(p, workers=True)
     p.set_defaults(func=_run)

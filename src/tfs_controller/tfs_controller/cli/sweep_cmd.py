@@ -12,8 +12,10 @@ A change counts as stable when the robot does not fall, its touch-down speeds
 converge to a limit cycle and it still walks forward (last steps longer than
 ``MIN_STEP_M``).
 
-One in-process episode per initial speed, in parallel (2 worker processes,
-the machine is shared), not recorded: the sweep judges convergence from the
+One in-process episode per initial speed, on the episode runner
+(mujoco_bridge.runner: 2 local worker processes by default, the machine is
+shared; ``--backend ray [--address ADDR]`` for a Ray cluster), with progress on
+stderr, not recorded: the sweep judges convergence from the
 touch-down speeds the episode measured, with the same test as the walk
 summary (gait_summary.limit_cycle_period). Writes the JSON and, next to it,
 a PNG of forward speed against time for every v0 (like fig. 4.7).
@@ -23,7 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -34,12 +36,14 @@ from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import ParameterChange
 from mujoco_bridge.core.terrain import parse_terrain
+from mujoco_bridge.progress import Progress
+from mujoco_bridge.runner import add_runner_options, check_runner_args, run_batch
 from tfs_controller.cli.posture_cmd import format_triple
 from tfs_controller.cli.posture_cmd import grid_triple as _triple
 from tfs_controller.cli.walk_cmd import add_walk_options
 from tfs_controller.episode import PATTERN_NODE, run_episode
 from tfs_controller.gait_summary import CYCLE_TOLERANCE, LAST_STEPS, limit_cycle_period
-from tfs_controller.posture_search import MIN_STEP_M, WORKERS
+from tfs_controller.posture_search import MIN_STEP_M
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
@@ -133,6 +137,24 @@ def stable_range(rows: list[dict[str, Any]]) -> list[float] | None:
     return [best[0], best[-1]] if best else None
 
 
+def _speed_range(rows: list[dict[str, Any]]) -> str:
+    speeds = [r["steady_speed_mps"] for r in rows if r["stable"] and r["steady_speed_mps"] is not None]
+    return f"stable speeds {min(speeds):.3f}-{max(speeds):.3f} m/s" if speeds else "no stable speed yet"
+
+
+def _run(args: argparse.Namespace, jobs: list[dict[str, Any]], desc: str,
+         best: Callable[[list[dict[str, Any]]], str]) -> list[dict[str, Any]]:
+    """The sweep's episodes on the runner (``--backend``), in job order, with progress: episodes
+    done, time left and ``best`` of the rows finished so far."""
+    done: list[dict[str, Any]] = []
+    with Progress(len(jobs), desc) as bar:
+        def tick(_i: int, row: dict[str, Any]) -> None:
+            done.append(row)
+            bar.set_best(best(done))
+            bar.update()
+        return run_batch(_one, jobs, args.backend, args.workers, args.address, tick)
+
+
 def _values(args: argparse.Namespace) -> list[float]:
     n = round((args.to - args.from_) / args.step) + 1
     return [round(args.from_ + i * args.step, 6) for i in range(n)]
@@ -152,8 +174,8 @@ def _sweep_adjustment(args: argparse.Namespace) -> int:
         grid = [{"omega_h_rad_s": w, "R_I": r, "R_II": r} for w in _values(args) for r in scales]
     jobs = [dict(base, changes=g, value=next(iter(g.values())) if args.what != "speed" else i)
             for i, g in enumerate(grid)]
-    with multiprocessing.get_context("fork").Pool(WORKERS) as pool:
-        rows = pool.map(_one, jobs)
+    rows = _run(args, jobs, f"sweep {args.what}", _speed_range if args.what == "speed"
+                else lambda done: f"stable {stable_range(done)}")
     for g, r in zip(grid, rows, strict=True):
         r["changes"] = g
         print(f"{' '.join(f'{k} {v:g}' for k, v in g.items()):32s} stable {r['stable']!s:5}  fell {r['fell']!s:5}  "
@@ -195,8 +217,7 @@ def _sweep_push(args: argparse.Namespace) -> int:
     forces = _values(args)
     jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=args.v0, duration=t1 + args.duration,
                  push=[*args.push, f"{t0}:{t1}:{f}"], seed=args.seed, value=f) for f in forces]
-    with multiprocessing.get_context("fork").Pool(WORKERS) as pool:
-        rows = pool.map(_one, jobs)
+    rows = _run(args, jobs, "sweep push", lambda done: f"largest walked through {largest_survived(done)} N")
     for r in rows:
         when = "" if r["fall_time_s"] is None else f"at {r['fall_time_s']:.2f} s"
         impulse_n_s = r["value"] * args.push_duration_s
@@ -234,7 +255,8 @@ def _sweep_slope(args: argparse.Namespace) -> int:
     base = pf.pattern.effective_chromosome()
     reference = (float(base[15]), float(base[16]))  # the flat pattern's posture, then each slope's choice
     for deg in _values(args):
-        res = search_posture(args.robot, args.pattern, deg, grid, v0s, args.duration, target, reference, WORKERS)
+        res = search_posture(args.robot, args.pattern, deg, grid, v0s, args.duration, target, reference,
+                             args.workers, args.backend, args.address)
         searches.append(res.as_dict())
         print(f"slope {deg:g} deg:", file=sys.stderr)
         print_grid(res, grid)
@@ -273,6 +295,7 @@ def _sweep_slope(args: argparse.Namespace) -> int:
 
 
 def _sweep(args: argparse.Namespace) -> int:
+    check_runner_args(args.backend, args.workers, args.address)
     if args.mode == "graph":
         print("graph mode: not yet")
         return 2
@@ -286,8 +309,7 @@ def _sweep(args: argparse.Namespace) -> int:
     v0s = [round(args.from_ + i * args.step, 6) for i in range(n)]
     jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=v, duration=args.duration,
                  push=args.push, seed=args.seed) for v in v0s]
-    with multiprocessing.get_context("fork").Pool(WORKERS) as pool:
-        rows = pool.map(_one, jobs)
+    rows = _run(args, jobs, "sweep v0", lambda done: f"converging {converging_range(done)}")
     rng = converging_range(rows)
     for r in rows:
         print(f"v0 {r['v0_mps']:5.2f}  converged {r['converged']!s:5}  cycle {r['limit_cycle_period_steps']}  "
@@ -321,5 +343,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--c-k", type=_triple, default=(0.0, 0.4, 0.1), help="slope: c_k grid FIRST:LAST:STEP (rad)")
     p.add_argument("--v0s", default="0.5,0.8", help="slope: initial speeds every posture must walk from (m/s)")
     add_walk_options(p)
+    add_runner_options(p, workers=True)
     p.add_argument("--json", type=Path, required=True, help="results JSON (the PNG goes next to it)")
     p.set_defaults(func=_sweep)

@@ -175,11 +175,21 @@ def run(args: argparse.Namespace) -> int:
     )
     problem = PatternProblem(args.objective, args.step_length, args.speed, omega, slope, args.weights)
 
-    def progress(g: int, best: float, mean: float, penalty: float) -> None:
-        print(f"gen {g:4d}  best {best:9.2f}  mean {mean:9.2f}  penalty {penalty:8.3f}", file=sys.stderr)
+    from mujoco_bridge.progress import Progress
+    from tfs_pattern_gen.core.ga import ga_config_from_yaml
 
-    run = optimise_pattern(robot, problem, optimizer=args.optimizer, pop_size=args.pop,
-                           generations=args.gens, seed=args.seed, progress=progress)
+    bar = Progress(ga_config_from_yaml(generations=args.gens).generations, "optimize", "generation")
+
+    def progress(g: int, best: float, mean: float, penalty: float) -> None:
+        if not bar.terminal:  # the plain per-generation line, as in a log
+            print(f"gen {g:4d}  best {best:9.2f}  mean {mean:9.2f}  penalty {penalty:8.3f}", file=sys.stderr)
+            return
+        bar.set_best(f"best {best:.2f}, penalty {penalty:.3f}")
+        bar.update(max(0, g - bar.done))
+
+    with bar:
+        run = optimise_pattern(robot, problem, optimizer=args.optimizer, pop_size=args.pop,
+                               generations=args.gens, seed=args.seed, progress=progress)
     result, best = run.result, run.best
     wall = result.wall_time_s
     td_err = float(best.touchdown_error_s[0])
