@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import importlib
 import multiprocessing
 import os
 import sys
@@ -78,6 +79,19 @@ def _run_job(fn: Callable[[Any], Any], key: str | None, initializer: Callable[..
         _INITIALISED.add(key)
     i, job = indexed
     return i, fn(job)
+
+
+def _importable(fn: Any) -> Any:
+    """``fn`` as its module's attribute when it was defined in a module run with ``python -m``:
+    Ray pickles ``__main__`` functions by value, each with a copy of the globals it reads, so an
+    initializer's context would never reach the job function (the gain search's ``_CTX``). By
+    module name, the worker imports the module and both share its globals."""
+    if fn is None or getattr(fn, "__module__", None) != "__main__":
+        return fn
+    spec = getattr(sys.modules["__main__"], "__spec__", None)
+    if spec is None or not spec.name or spec.name == "__main__":
+        return fn
+    return getattr(importlib.import_module(spec.name), fn.__qualname__, fn)
 
 
 def _ray() -> Any:
@@ -188,8 +202,9 @@ class Runner:
         if self._ray_task is None:
             self._ray_task = ray.remote(num_cpus=1, max_retries=0)(_run_job)
             self._ray_initargs = ray.put(self.initargs)
-        fn_ref = ray.put(fn)
-        pending = {self._ray_task.remote(fn_ref, self._key, self.initializer, self._ray_initargs, (i, job))
+        fn_ref = ray.put(_importable(fn))
+        init = _importable(self.initializer)
+        pending = {self._ray_task.remote(fn_ref, self._key, init, self._ray_initargs, (i, job))
                    for i, job in enumerate(jobs)}
         out: dict[int, Any] = {}
         while pending:
