@@ -15,10 +15,12 @@ reads no global random state: so a batch gives the same results on either backen
 number of workers. ``initializer(*initargs)`` runs once per worker process before its first job
 (the gain search loads its robot and patterns there), as ``multiprocessing.Pool`` does.
 
-Network: a local Ray instance is kept on loopback (``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0`` makes
-Ray use 127.0.0.1 as the node address, its default on macOS and Windows) and Ray's usage
-statistics are off (``RAY_USAGE_STATS_ENABLED=0``): no packet leaves the machine. Every worker
-runs with ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` unless its environment says otherwise.
+Network and priority: a local Ray instance is kept on loopback
+(``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0`` makes Ray use 127.0.0.1 as the node address, its
+default on macOS and Windows), Ray's usage statistics are off (``RAY_USAGE_STATS_ENABLED=0``):
+no packet leaves the machine; its workers run at nice 0 like the local pool's (Ray's default
+is 15). Every worker runs with ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` unless its
+environment says otherwise.
 """
 
 from __future__ import annotations
@@ -109,6 +111,9 @@ def ray_init(address: str | None, workers: int) -> float:
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
     if address is None:  # read by ray at import: must precede it
         os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
+        # Ray runs its workers at nice 15 by default; on a shared machine they then get half the CPU
+        # the local pool's workers get. The same priority as the local backend's:
+        os.environ.setdefault("RAY_worker_niceness", "0")
     ensure_local_dds()  # workers of a local instance inherit this process's environment
     ray = _ray()
     if ray.is_initialized():

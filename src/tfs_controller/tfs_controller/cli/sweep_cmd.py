@@ -139,7 +139,7 @@ def stable_range(rows: list[dict[str, Any]]) -> list[float] | None:
 
 def _speed_range(rows: list[dict[str, Any]]) -> str:
     speeds = [r["steady_speed_mps"] for r in rows if r["stable"] and r["steady_speed_mps"] is not None]
-    return f"stable speeds {min(speeds):.3f}-{max(speeds):.3f} m/s" if speeds else "no stable speed yet"
+    return f"stable speeds {min(speeds):.3f}-{max(speeds):.3f} m/s" if speeds else "stable none yet"
 
 
 def _run(args: argparse.Namespace, jobs: list[dict[str, Any]], desc: str,
@@ -175,7 +175,7 @@ def _sweep_adjustment(args: argparse.Namespace) -> int:
     jobs = [dict(base, changes=g, value=next(iter(g.values())) if args.what != "speed" else i)
             for i, g in enumerate(grid)]
     rows = _run(args, jobs, f"sweep {args.what}", _speed_range if args.what == "speed"
-                else lambda done: f"stable {stable_range(done)}")
+                else lambda done: f"stable {stable_range(done) or 'none yet'}")
     for g, r in zip(grid, rows, strict=True):
         r["changes"] = g
         print(f"{' '.join(f'{k} {v:g}' for k, v in g.items()):32s} stable {r['stable']!s:5}  fell {r['fell']!s:5}  "
@@ -217,7 +217,8 @@ def _sweep_push(args: argparse.Namespace) -> int:
     forces = _values(args)
     jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=args.v0, duration=t1 + args.duration,
                  push=[*args.push, f"{t0}:{t1}:{f}"], seed=args.seed, value=f) for f in forces]
-    rows = _run(args, jobs, "sweep push", lambda done: f"largest walked through {largest_survived(done)} N")
+    rows = _run(args, jobs, "sweep push", lambda done: f"largest walked through {largest_survived(done)} N"
+               if largest_survived(done) is not None else "none walked through yet")
     for r in rows:
         when = "" if r["fall_time_s"] is None else f"at {r['fall_time_s']:.2f} s"
         impulse_n_s = r["value"] * args.push_duration_s
@@ -309,7 +310,7 @@ def _sweep(args: argparse.Namespace) -> int:
     v0s = [round(args.from_ + i * args.step, 6) for i in range(n)]
     jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=v, duration=args.duration,
                  push=args.push, seed=args.seed) for v in v0s]
-    rows = _run(args, jobs, "sweep v0", lambda done: f"converging {converging_range(done)}")
+    rows = _run(args, jobs, "sweep v0", lambda done: f"converging {converging_range(done) or 'none yet'}")
     rng = converging_range(rows)
     for r in rows:
         print(f"v0 {r['v0_mps']:5.2f}  converged {r['converged']!s:5}  cycle {r['limit_cycle_period_steps']}  "
