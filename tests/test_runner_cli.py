@@ -88,11 +88,14 @@ def test_sweep_prints_plain_progress_lines_off_a_terminal(tmp_path: Path) -> Non
     assert run.stdout.splitlines()[-3].startswith("converging range:")
 
 
-def test_address_without_the_ray_backend_is_a_one_line_error(tmp_path: Path) -> None:
+def test_bad_runner_options_are_one_line_errors(tmp_path: Path) -> None:
     for cmd in (["sweep", "v0", "--from", "0.6", "--to", "0.8", "--step", "0.2", "--json", str(tmp_path / "s.json")],
                 ["posture", "x_sym", "--slope", "2"]):
         run = tfs(*cmd, "--address", "127.0.0.1:6379")
         assert run.returncode == 2 and run.stderr.count("\n") == 1 and "--address" in run.stderr, run.stderr
+    for address, why in (("127.0.0.1:1", "no Ray head answers there"), ("nonsense", "expected HOST:PORT")):
+        run = tfs(*SWEEP, "--backend", "ray", "--address", address, "--json", str(tmp_path / "s.json"))
+        assert run.returncode == 2 and run.stderr.count("\n") == 1 and why in run.stderr, run.stderr
     run = tfs("fit", "nusbip", "--out", str(tmp_path / "fit"), "--workers", "0")
     assert run.returncode == 2 and "--workers" in run.stderr and "Traceback" not in run.stderr
 

@@ -30,6 +30,7 @@ import functools
 import importlib
 import multiprocessing
 import os
+import socket
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -104,6 +105,24 @@ def _ray() -> Any:
     return ray
 
 
+PROBE_TIMEOUT_S = 5.0
+
+
+def probe_address(address: str) -> None:
+    """A one-line error (ConfigError) unless ``HOST:PORT`` accepts a TCP connection: Ray itself
+    retries an unreachable head for minutes, logging every attempt. ``auto`` and ``ray://``
+    addresses are left to Ray."""
+    if address == "auto" or "://" in address:
+        return
+    host, _, port = address.rpartition(":")
+    if not host or not port.isdigit():
+        raise ConfigError("--address", address, "expected HOST:PORT (the head's `ray start --head --port`) or auto")
+    try:
+        socket.create_connection((host, int(port)), timeout=PROBE_TIMEOUT_S).close()
+    except OSError as err:
+        raise ConfigError("--address", address, f"no Ray head answers there ({err.strerror or err})") from err
+
+
 def ray_init(address: str | None, workers: int) -> float:
     """Connect to the cluster at ``address`` or start a local instance of ``workers`` CPUs, once per
     process; the seconds it took (0 when already connected)."""
@@ -118,6 +137,8 @@ def ray_init(address: str | None, workers: int) -> float:
     ray = _ray()
     if ray.is_initialized():
         return 0.0
+    if address is not None:
+        probe_address(address)
     start = time.perf_counter()
     try:
         if address is None:
