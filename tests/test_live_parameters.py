@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 from graph_harness import launch, stop, tfs
 
+from mujoco_bridge.run_summary import bridge_report
 from tfs_controller.gait_summary import load_gait_arrays, touchdowns
 
 
@@ -36,3 +37,5 @@ def test_omega_h_set_while_walking_shortens_the_steps_and_bad_values_are_refused
     # The first two steps are at the pattern's omega_h whatever the machine's speed; the last four at 4.8.
     assert np.median(periods[-4:]) < 0.95 * np.median(periods[:2]), periods  # pi/4.8 vs pi/4.36
     assert a.trunk_z_m[-1] > 0.5, "still walking upright at the end"
+    # Each tfs param call is a new DDS participant the whole graph discovers: none may stall a tick.
+    assert bridge_report(bag)["late_commands"] == "0"

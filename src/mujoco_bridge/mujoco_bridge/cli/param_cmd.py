@@ -11,14 +11,46 @@ from mujoco_bridge.core.param_value import parse_cli_value
 SERVICE_TIMEOUT_S = 10.0
 
 
+class _ParamServices:
+    """The three rcl_interfaces services ``tfs param`` uses (rclpy's AsyncParameterClient opens
+    six). Every endpoint of a new participant is matched by every node of the graph, so a
+    smaller one costs the walking graph less when it joins (a late command, on 2 loaded cores)."""
+
+    def __init__(self, node: Any, target: str) -> None:
+        from rcl_interfaces.srv import GetParameters, ListParameters, SetParameters
+
+        base = target.rstrip("/")
+        self._list = node.create_client(ListParameters, f"{base}/list_parameters")
+        self._get = node.create_client(GetParameters, f"{base}/get_parameters")
+        self._set = node.create_client(SetParameters, f"{base}/set_parameters")
+
+    def wait_for_services(self, timeout_sec: float) -> bool:
+        return all(c.wait_for_service(timeout_sec=timeout_sec) for c in (self._list, self._get, self._set))
+
+    def list_parameters(self) -> Any:
+        from rcl_interfaces.srv import ListParameters
+
+        return self._list.call_async(ListParameters.Request())
+
+    def get_parameters(self, names: list[str]) -> Any:
+        from rcl_interfaces.srv import GetParameters
+
+        return self._get.call_async(GetParameters.Request(names=names))
+
+    def set_parameters(self, parameters: list[Any]) -> Any:
+        from rcl_interfaces.srv import SetParameters
+
+        return self._set.call_async(SetParameters.Request(parameters=[p.to_parameter_msg() for p in parameters]))
+
+
 def _with_client(node_name: str, body: Any) -> int:
     import rclpy
-    from rclpy.parameter_client import AsyncParameterClient
 
     rclpy.init()
-    node = rclpy.create_node("tfs_param_cli")
+    # No parameter services and no /rosout of its own: fewer endpoints for the graph to match.
+    node = rclpy.create_node("tfs_param_cli", start_parameter_services=False, enable_rosout=False)
     try:
-        client = AsyncParameterClient(node, node_name)
+        client = _ParamServices(node, node_name)
         if not client.wait_for_services(timeout_sec=SERVICE_TIMEOUT_S):
             print(f"tfs param: node {node_name} not found (no parameter services)", file=sys.stderr)
             return 2
