@@ -30,3 +30,38 @@ def test_training_is_deterministic_and_an_easy_task_is_met() -> None:
     met_b, w_b = once()
     assert met_a == met_b == [1]
     assert np.array_equal(w_a, w_b)
+
+
+def _agent(robot: object, omega: float) -> StrideAgent:
+    return StrideAgent(StrideAgentConfig(layers=16, table_size=1 << 16), robot, omega, 0.3)  # type: ignore[arg-type]
+
+
+def test_batch_one_is_the_thesis_one_trial_at_a_time_learning() -> None:
+    """Trials on copies, their updates replayed, equal learning in the agent itself."""
+    from tfs_learning.stride_runner import run_with_agent
+    from tfs_learning.train_stride import AFTER_S, V0_MPS, trial_pushes
+
+    robot = load_robot("nusbip")
+    pattern = load_pattern("x_sym").pattern
+    task = Task(4, -1.0, (30.0, 40.0), 0.6)
+    batched = _agent(robot, pattern.omega_h_rad_s)
+    run = train(robot, pattern, batched, 2, seed=3, tasks=(task,))
+    inline = _agent(robot, pattern.omega_h_rad_s)
+    rng = np.random.default_rng(3)
+    for _ in range(2):
+        pushes, t0 = trial_pushes(task, rng, pattern.step_period_s)
+        run_with_agent(robot, pattern, inline, V0_MPS, t0 + task.duration_s + AFTER_S, pushes)
+    assert len(run.trials) == 2 and inline.learner.updates == batched.learner.updates > 0
+    assert np.array_equal(inline.learner.q.weights, batched.learner.q.weights)
+
+
+def test_a_batch_learns_the_same_on_worker_processes_as_in_this_one() -> None:
+    robot = load_robot("nusbip")
+    pattern = load_pattern("x_sym").pattern
+    task = Task(4, -1.0, (30.0, 40.0), 0.6)
+    weights = []
+    for workers in (1, 2):
+        agent = _agent(robot, pattern.omega_h_rad_s)
+        train(robot, pattern, agent, 2, seed=3, tasks=(task,), batch=2, workers=workers)
+        weights.append(agent.learner.q.weights.copy())
+    assert np.array_equal(weights[0], weights[1])

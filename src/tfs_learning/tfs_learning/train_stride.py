@@ -15,10 +15,18 @@ being free to choose the frequency.
 
 Deterministic for a seed: the forces and phases come from ``numpy.random.default_rng(seed)``
 and each trial is an in-process episode with no randomness.
+
+Batches (``batch``): trials run through the one episode runner (mujoco_bridge.runner, local
+processes or Ray), ``batch`` at a time, each on a copy of the agent as it stood when the batch
+began; each copy's Q updates are replayed into the agent in trial order (Q-learning is
+off-policy: transitions gathered by a slightly older policy are still valid ones). ``batch`` 1,
+the default, is the thesis's one-trial-at-a-time learning, exactly: the copy learns what the
+agent would have, and the replay gives the agent the same weights.
 """
 
 from __future__ import annotations
 
+import copy
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -28,6 +36,7 @@ import numpy as np
 
 from mujoco_bridge.core.pushes import Push
 from mujoco_bridge.core.robot import RobotSpec
+from mujoco_bridge.runner import WORKERS, Runner
 from tfs_learning.core.stride_agent import StrideAgent
 from tfs_learning.stride_runner import run_with_agent
 from tfs_pattern_gen.core.tfs import TfsPattern
@@ -80,8 +89,19 @@ def trial_pushes(task: Task, rng: np.random.Generator, step_period_s: float) -> 
     return [Push(start, start + task.duration_s, force)], start
 
 
+def _trial_job(job: dict[str, Any]) -> dict[str, Any]:
+    """One trial on the job's copy of the agent; its result and the copy's Q-update journal."""
+    agent: StrideAgent = job["agent"]
+    agent.learner.journal = []
+    t_wall = time.perf_counter()
+    res, _ = run_with_agent(job["robot"], job["pattern"], agent, V0_MPS, job["duration_s"], job["pushes"])
+    return {"fell": res.fell, "fall_time_s": res.fall_time_s, "touchdowns": res.touchdowns,
+            "wall_s": time.perf_counter() - t_wall, "journal": agent.learner.journal}
+
+
 def train(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent, trials: int, seed: int,
           tasks: tuple[Task, ...] = TASKS, progress: Callable[[TrialRecord, int], None] = lambda r, n: None,
+          batch: int = 1, backend: str = "local", workers: int = WORKERS, address: str | None = None,
           ) -> TrainingRun:
     """The loop of the module docstring; ``progress(record, tasks_met)`` after every trial."""
     rng = np.random.default_rng(seed)
@@ -90,23 +110,28 @@ def train(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent, trials: int
     start = time.perf_counter()
     pending = list(tasks)
     k = 0
-    for i in range(trials):
-        if not pending:
-            break
-        task = pending[k % len(pending)]
-        pushes, t0 = trial_pushes(task, rng, pattern.step_period_s)
-        t_wall = time.perf_counter()
-        res, _ = run_with_agent(robot, pattern, agent, V0_MPS, t0 + task.duration_s + AFTER_S, pushes)
-        rec = TrialRecord(i + 1, task.number, pushes[0].force_n, t0, not res.fell, res.fall_time_s,
-                          res.touchdowns, time.perf_counter() - t_wall)
-        run.trials.append(rec)
-        streak[task.number] = streak[task.number] + 1 if rec.success else 0
-        if streak[task.number] >= MET_IN_A_ROW:
-            run.tasks_met.append(task.number)
-            pending.remove(task)
-        else:
-            k += 1
-        progress(rec, len(run.tasks_met))
+    with Runner(backend, workers if batch > 1 else 1, address) as runner:
+        while pending and len(run.trials) < trials:
+            n = min(batch, trials - len(run.trials))
+            chosen = [pending[(k + j) % len(pending)] for j in range(n)]
+            jobs: list[dict[str, Any]] = []
+            for task in chosen:
+                pushes, t0 = trial_pushes(task, rng, pattern.step_period_s)
+                jobs.append({"robot": robot, "pattern": pattern, "agent": copy.deepcopy(agent), "pushes": pushes,
+                             "duration_s": t0 + task.duration_s + AFTER_S, "t0": t0})
+            for task, job, out in zip(chosen, jobs, runner.map(_trial_job, jobs), strict=True):
+                agent.learner.replay(out["journal"])
+                rec = TrialRecord(len(run.trials) + 1, task.number, job["pushes"][0].force_n, job["t0"],
+                                  not out["fell"], out["fall_time_s"], out["touchdowns"], out["wall_s"])
+                run.trials.append(rec)
+                if task in pending:  # a batch may hold trials of a task met earlier in it
+                    streak[task.number] = streak[task.number] + 1 if rec.success else 0
+                    if streak[task.number] >= MET_IN_A_ROW:
+                        run.tasks_met.append(task.number)
+                        pending.remove(task)
+                    else:
+                        k += 1
+                progress(rec, len(run.tasks_met))
     run.tasks_met.sort()
     run.wall_time_s = time.perf_counter() - start
     return run

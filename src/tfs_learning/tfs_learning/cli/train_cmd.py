@@ -17,6 +17,7 @@ from pathlib import Path
 from mujoco_bridge.cli.argtypes import positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.runner import add_runner_options, check_runner_args
 from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
 from tfs_learning.train_stride import TASKS, TrainingRun, TrialRecord, train
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -60,6 +61,9 @@ def plot_curves(run: TrainingRun, path: Path) -> None:
 def _train(args: argparse.Namespace) -> int:
     if args.trials < 1:
         raise ConfigError("--trials", "value", f"must be >= 1, got {args.trials}")
+    if args.batch < 1:
+        raise ConfigError("--batch", "value", f"must be >= 1, got {args.batch}")
+    check_runner_args(args.backend, args.workers, args.address)
     numbers = parse_tasks(args.tasks)
     robot = load_robot(args.robot)
     pattern = load_pattern(args.pattern).pattern
@@ -81,7 +85,8 @@ def _train(args: argparse.Namespace) -> int:
         print(f"trial {rec.trial}: task {rec.task}, {rec.force_n:+.1f} N, {'walked' if rec.success else 'fell'}, "
               f"{rec.steps} steps; tasks met {met}/{len(numbers)}", file=sys.stderr, flush=True)
 
-    run = train(robot, pattern, agent, args.trials, args.seed, tuple(TASKS[n - 1] for n in numbers), progress)
+    run = train(robot, pattern, agent, args.trials, args.seed, tuple(TASKS[n - 1] for n in numbers), progress,
+                batch=args.batch, backend=args.backend, workers=args.workers, address=args.address)
     bar.close()
     command = (f"tfs train stride --tasks {args.tasks} --trials {args.trials} --seed {args.seed} --robot "
                f"{shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} --step-length {args.step_length}")
@@ -110,4 +115,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--config", type=Path, default=None, help="stride agent YAML (default the package's)")
     p.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
     p.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")
+    p.add_argument("--batch", type=int, default=1,
+                   help="trials run at once on copies of the agent, their updates replayed in order "
+                        "(default 1: one at a time, as the thesis)")
+    add_runner_options(p, workers=True)
     p.set_defaults(func=_train)

@@ -19,6 +19,7 @@ The greedy action over the whole discrete action set is one vectorised CMAC eval
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -55,6 +56,9 @@ class QLearner:
                                  initial_output=config.initial_q))
         self.rng = np.random.default_rng(seed)
         self.updates = 0
+        # When a list: every update is also appended here, (state, action index, reward, next
+        # state or None, failed), so that a copy's learning can be replayed into this learner.
+        self.journal: list[tuple[Any, int, float, Any, bool]] | None = None
 
     def _inputs(self, state: ArrayLike) -> NDArray[np.float64]:
         s = np.asarray(state, dtype=np.float64).reshape(-1)
@@ -84,4 +88,13 @@ class QLearner:
         x = np.append(np.asarray(state, dtype=np.float64).reshape(-1), self.actions[action_index])
         before = float(self.q.update(x, target)[0])
         self.updates += 1
+        if self.journal is not None:
+            self.journal.append((np.array(state, dtype=np.float64), int(action_index), float(reward),
+                                 None if next_state is None else np.array(next_state, dtype=np.float64), failed))
         return target - before
+
+    def replay(self, journal: list[tuple[Any, int, float, Any, bool]]) -> None:
+        """Apply another learner's journal, in its order: the same updates on the same weights
+        give the same weights, so a trial learnt on a copy and replayed here equals one learnt here."""
+        for state, index, reward, next_state, failed in journal:
+            self.update(state, index, reward, next_state, failed)
