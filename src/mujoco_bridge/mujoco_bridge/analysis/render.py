@@ -3,7 +3,8 @@
 No physics is stepped: each frame sets qpos = [x, z, pitch, joints] from the
 bag and runs mj_forward (kinematics, and the CoM the tracking cameras need),
 then renders offscreen. MUJOCO_GL must name a headless backend (egl or
-osmesa) before mujoco is imported; ``gl_backend`` picks one that works.
+osmesa) before mujoco is imported: ``tfs`` sets it first thing
+(``mujoco_bridge.glenv``); ``gl_backend`` checks that one works.
 """
 
 from __future__ import annotations
@@ -41,10 +42,12 @@ def _probe(backend: str) -> bool:
         return False
 
 
-def gl_backend() -> str | None:
-    """The first working headless backend: MUJOCO_GL if set, else egl, then osmesa."""
-    chosen = os.environ.get("MUJOCO_GL")
-    for b in ([chosen] if chosen else ["egl", "osmesa"]):
+def gl_backend(candidates: list[str] | None = None) -> str | None:
+    """The first backend of ``candidates`` that can render (default: MUJOCO_GL if set, else egl, osmesa)."""
+    if candidates is None:
+        chosen = os.environ.get("MUJOCO_GL")
+        candidates = [chosen] if chosen else ["egl", "osmesa"]
+    for b in candidates:
         if _probe(b):
             return b
     return None

@@ -15,7 +15,9 @@ from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.launcher import Launcher, LaunchResult
 
 
-def add_run_options(p: argparse.ArgumentParser, default_scenario: str = "walk") -> None:
+def add_run_options(p: argparse.ArgumentParser, default_scenario: str = "walk", no_record: bool = True) -> None:
+    """The options ``tfs launch`` and ``tfs run`` share; ``no_record``: offer --no-record (not for
+    ``tfs run``, whose summary is read from the bag)."""
     p.add_argument("scenario", nargs="?", default=default_scenario,
                    help=f"scenario name in ros2_ws/scenarios, or a YAML path (default {default_scenario})")
     p.add_argument("--duration", type=float, help="simulated seconds (overrides the scenario)")
@@ -24,7 +26,8 @@ def add_run_options(p: argparse.ArgumentParser, default_scenario: str = "walk") 
     p.add_argument("--push", action="append", default=[], metavar="T0:T1:FX", help="extra push, sim time")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_<scenario>)")
     p.add_argument("--timeout", type=float, help="give up after this much wall time (s)")
-    p.add_argument("--no-record", action="store_true", help="leave the recorder out (nothing is recorded)")
+    if no_record:
+        p.add_argument("--no-record", action="store_true", help="leave the recorder out (nothing is recorded)")
     p.add_argument("--no-supervisor", action="store_true", help="leave the high-level supervisor out")
 
 

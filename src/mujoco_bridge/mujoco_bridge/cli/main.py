@@ -11,6 +11,7 @@ import importlib
 import sys
 
 from mujoco_bridge.core.errors import ConfigError
+from mujoco_bridge.glenv import ensure_gl_backend, unusable_choice
 from mujoco_bridge.rosenv import ensure_local_dds
 
 COMMAND_MODULES = (
@@ -47,6 +48,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     ensure_local_dds()
+    # Before build_parser: importing the command modules imports mujoco, which binds its GL backend then.
+    ensure_gl_backend()
+    problem = unusable_choice()
+    if problem:
+        print(f"tfs: error: {problem}", file=sys.stderr)
+        return 2
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args) or 0)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import subprocess
 import sys
 from pathlib import Path
 from typing import Any
@@ -12,17 +13,38 @@ from mujoco_bridge.bag.reader import BagError
 from mujoco_bridge.core.errors import ConfigError
 
 
-def _run(args: argparse.Namespace) -> int:
-    from mujoco_bridge.analysis import render  # imports nothing GL-related yet
+def _gl_ready() -> int | None:
+    """None when MUJOCO_GL (chosen by ``tfs`` before mujoco was imported) renders; otherwise
+    re-run this command with a headless backend that does, or the exit status of the error.
 
-    if "MUJOCO_GL" not in os.environ:
-        backend = render.gl_backend()  # must be chosen before mujoco is first imported
-        if backend is None:
-            print("tfs render: error: no headless GL backend (tried egl, osmesa; install libegl1 or "
-                  "libosmesa6 and PyOpenGL)", file=sys.stderr)
-            return 2
-        os.environ["MUJOCO_GL"] = backend
-        os.environ.setdefault("PYOPENGL_PLATFORM", backend)
+    The backend is bound when mujoco is imported, so a different one needs a fresh process."""
+    from mujoco_bridge.analysis import render
+    from mujoco_bridge.glenv import CHOSEN_ENV, headless_candidates
+
+    current = os.environ.get("MUJOCO_GL") or "glfw"  # unset: MuJoCo's default, glfw (needs a display)
+    if render.gl_backend([current]):
+        return None
+    if "MUJOCO_GL" in os.environ and not os.environ.get(CHOSEN_ENV):  # the user's own choice: theirs to change
+        print(f"tfs render: error: MUJOCO_GL={current} cannot create a GL context here (unset it to let tfs "
+              "choose, or try egl / osmesa)", file=sys.stderr)
+        return 2
+    others = [b for b in headless_candidates() if b != current]
+    backend = render.gl_backend(others)
+    if backend is None:
+        print("tfs render: error: no headless GL backend (tried egl, osmesa; install libegl1 and libegl-mesa0, "
+              "or libosmesa6)", file=sys.stderr)
+        return 2
+    env = dict(os.environ, MUJOCO_GL=backend, PYOPENGL_PLATFORM=backend)
+    env.pop(CHOSEN_ENV, None)
+    return subprocess.run([sys.executable, "-m", "mujoco_bridge.cli.main", *sys.argv[1:]], env=env).returncode
+
+
+def _run(args: argparse.Namespace) -> int:
+    from mujoco_bridge.analysis import render
+
+    status = _gl_ready()
+    if status is not None:
+        return status
     try:
         video, strip, n = render.render_bag(args.bag, Path(args.out), args.robot, args.camera, args.fps,
                                             args.start, args.duration)

@@ -14,9 +14,6 @@ from mujoco_bridge.run_summary import format_summary, summarize
 
 def _run(args: argparse.Namespace) -> int:
     sc = resolve_scenario(args)
-    if args.no_record:
-        print("tfs run: the summary is computed from the bag; --no-record is for tfs launch", file=sys.stderr)
-        return 2
     result, bag = launch_scenario(sc, args.bag, args.timeout)
     if result.exit_code != 0:
         print(f"tfs run: the graph failed (exit {result.exit_code}); bag so far: {bag}", file=sys.stderr)
@@ -44,6 +41,6 @@ def _run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="the main job: run the graph, record it, print a summary")
-    add_run_options(p, default_scenario="walk")
+    add_run_options(p, default_scenario="walk", no_record=False)  # the summary is read from the bag
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
     p.set_defaults(func=_run)

@@ -17,6 +17,9 @@ from typing import Any
 
 from tfs_controller.posture_search import PostureGrid, PostureResult, search_posture
 
+#: argparse reads "-0.3:..." after a space as an option, so a negative FIRST needs "--c-h=FIRST:...".
+EQUALS_FORM = "write it with '=' (--c-h=-0.3:0.15:0.025), as a negative FIRST read after a space is taken for an option"
+
 
 def grid_triple(text: str) -> tuple[float, float, float]:
     try:
@@ -99,7 +102,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("pattern", help="pattern name or YAML path")
     p.add_argument("--slope", type=float, required=True, help="terrain slope, degrees (uphill positive)")
     p.add_argument("--robot", default="nusbip", help="robot name or YAML path (default nusbip)")
-    p.add_argument("--c-h", type=grid_triple, default=(-0.3, 0.15, 0.025), help="c_h grid FIRST:LAST:STEP (rad)")
+    p.add_argument("--c-h", type=grid_triple, default=(-0.3, 0.15, 0.025),
+                   help=f"c_h grid FIRST:LAST:STEP (rad); {EQUALS_FORM}")
     p.add_argument("--c-k", type=grid_triple, default=(0.0, 0.4, 0.1), help="c_k grid FIRST:LAST:STEP (rad)")
     p.add_argument("--v0s", default="0.3,0.5,0.8", help="initial speeds every cell must walk from (m/s)")
     p.add_argument("--duration", type=float, default=20.0, help="simulated seconds per episode (default 20)")

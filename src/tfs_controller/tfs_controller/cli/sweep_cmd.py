@@ -6,7 +6,8 @@
 - ``scale``: the same with R_I = R_II (table 5.4);
 - ``speed``: omega x scale grid; the fastest and slowest stable mean speeds (table 5.6);
 - ``slope``: c_h, c_k per slope by walking episodes (tfs_controller.posture_search) and
-  their cubic regressions (eqs 5.16-5.17), written to config/slope_regression.yaml.
+  their cubic regressions (eqs 5.16-5.17), written to ``--out`` (or, with
+  ``--replace-shipped``, to the shipped config/slope_regression.yaml).
 
 A change counts as stable when the robot does not fall, its touch-down speeds
 converge to a limit cycle and it still walks forward (last steps longer than
@@ -34,7 +35,7 @@ from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import ParameterChange
 from mujoco_bridge.core.terrain import parse_terrain
-from tfs_controller.cli.posture_cmd import format_triple
+from tfs_controller.cli.posture_cmd import EQUALS_FORM, format_triple
 from tfs_controller.cli.posture_cmd import grid_triple as _triple
 from tfs_controller.cli.walk_cmd import add_walk_options
 from tfs_controller.episode import PATTERN_NODE, run_episode
@@ -215,8 +216,29 @@ def _sweep_push(args: argparse.Namespace) -> int:
     return 0
 
 
+#: A cubic has 4 coefficients: with 4 slopes it interpolates them (residual 0, nothing tested), so a
+#: fit that is written needs one slope more.
+MIN_FIT_SLOPES = 5
+
+
+def _slope_target(args: argparse.Namespace) -> Path | None:
+    """Where the regressions go: ``--out``, the shipped file with ``--replace-shipped``, else nowhere."""
+    from tfs_controller.core.slope_adaptation import CONFIG
+
+    if args.out is not None and args.replace_shipped:
+        raise ConfigError("--out", "value", "give --out FILE or --replace-shipped, not both")
+    target = CONFIG if args.replace_shipped else args.out
+    if target is not None and len(_values(args)) < MIN_FIT_SLOPES:
+        raise ConfigError("--from/--to/--step", "value", f"{len(_values(args))} slopes: a cubic fit that is written "
+                          f"needs at least {MIN_FIT_SLOPES} (4 coefficients and one slope to test them)")
+    return target
+
+
 def _sweep_slope(args: argparse.Namespace) -> int:
-    """c_h, c_k per slope by walking episodes (posture_search), cubic fits (eqs 5.16-5.17)."""
+    """c_h, c_k per slope by walking episodes (posture_search), cubic fits (eqs 5.16-5.17).
+
+    The fit goes to ``--out`` or, with ``--replace-shipped``, into the shipped
+    config/slope_regression.yaml; without either nothing but the JSON is written."""
     import sys
 
     import yaml
@@ -225,8 +247,9 @@ def _sweep_slope(args: argparse.Namespace) -> int:
     from tfs_controller.core.slope_adaptation import CONFIG, fit_cubic
     from tfs_controller.posture_search import PostureGrid, search_posture
 
+    target = _slope_target(args)
     pf = load_pattern(args.pattern)
-    target = float(pf.meta.get("target_speed_m_s", 0.45))
+    target_speed = float(pf.meta.get("target_speed_m_s", 0.45))
     grid = PostureGrid.spanning(args.c_h, args.c_k)
     v0s = [float(v) for v in args.v0s.split(",")]
     found: list[dict[str, Any]] = []
@@ -234,7 +257,8 @@ def _sweep_slope(args: argparse.Namespace) -> int:
     base = pf.pattern.effective_chromosome()
     reference = (float(base[15]), float(base[16]))  # the flat pattern's posture, then each slope's choice
     for deg in _values(args):
-        res = search_posture(args.robot, args.pattern, deg, grid, v0s, args.duration, target, reference, WORKERS)
+        res = search_posture(args.robot, args.pattern, deg, grid, v0s, args.duration, target_speed, reference,
+                             WORKERS)
         searches.append(res.as_dict())
         print(f"slope {deg:g} deg:", file=sys.stderr)
         print_grid(res, grid)
@@ -247,35 +271,41 @@ def _sweep_slope(args: argparse.Namespace) -> int:
                       "mean_speed_mps": round(c.mean_speed_mps, 4),
                       "walking_cells": sum(x.walks for x in res.cells)})
         print(found[-1], file=sys.stderr)
-    if len(found) < 2:
-        print("fewer than two slopes walk: no regression written", file=sys.stderr)
-        return 1
-    doc = (yaml.safe_load(CONFIG.read_text()) if CONFIG.is_file() else {}) or {}
-    entry = doc.setdefault("patterns", {}).setdefault(args.pattern, {})
     key = "up" if args.from_ > 0 else "down"
+    out: dict[str, Any] = {"range": key, "samples": found, "searches": searches, "written_to": None}
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    if len(found) < MIN_FIT_SLOPES:
+        args.json.write_text(json.dumps(out, indent=1))
+        print(f"{len(found)} slopes walk, a cubic needs {MIN_FIT_SLOPES}: no regression fitted; json: {args.json}")
+        return 1 if target is not None else 0
     xs = [r["slope_deg"] for r in found]
     c_h, res_h = fit_cubic(xs, [r["c_h"] for r in found])
     c_k, res_k = fit_cubic(xs, [r["c_k"] for r in found])
-
-    entry[key] = {"range_deg": [min(xs), max(xs)], "c_h": c_h, "c_k": c_k,
-                  "residual_c_h": res_h, "residual_c_k": res_k, "samples": found,
-                  "command": f"tfs sweep slope --from {args.from_:g} --to {args.to:g} --step {args.step:g} "
-                             f"--pattern {args.pattern} --c-h={format_triple(args.c_h)} "
-                             f"--c-k={format_triple(args.c_k)} "
-                             f"--v0s {args.v0s} --duration {args.duration:g} --json {args.json}"}
-    CONFIG.parent.mkdir(parents=True, exist_ok=True)
-    CONFIG.write_text("# c_h, c_k per slope (thesis 5.3, eqs 5.16-5.17 for this robot), written by tfs sweep slope.\n"
-                      + yaml.safe_dump(doc, sort_keys=False))
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps({**entry[key], "searches": searches}, indent=1))
-    print(f"{key}: c_h {c_h} (residual {res_h:.4g}), c_k {c_k} (residual {res_k:.4g}) -> {CONFIG}")
+    written = "" if target is None else (" --replace-shipped" if args.replace_shipped else f" --out {target}")
+    fit = {"range_deg": [min(xs), max(xs)], "c_h": c_h, "c_k": c_k,
+           "residual_c_h": res_h, "residual_c_k": res_k, "samples": found,
+           "command": f"tfs sweep slope --from {args.from_:g} --to {args.to:g} --step {args.step:g} "
+                      f"--pattern {args.pattern} --c-h={format_triple(args.c_h)} "
+                      f"--c-k={format_triple(args.c_k)} "
+                      f"--v0s {args.v0s} --duration {args.duration:g} --json {args.json}{written}"}
+    print(f"{key}: c_h {c_h} (residual {res_h:.3g}), c_k {c_k} (residual {res_k:.3g})")
+    if target is not None:
+        # A copy of the shipped file (every other pattern and range kept) with this range replaced.
+        doc = (yaml.safe_load(CONFIG.read_text()) if CONFIG.is_file() else {}) or {}
+        doc.setdefault("patterns", {}).setdefault(args.pattern, {})[key] = fit
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_text("# c_h, c_k per slope (thesis 5.3, eqs 5.16-5.17 for this robot), written by tfs sweep "
+                          "slope.\n" + yaml.safe_dump(doc, sort_keys=False))
+        out["written_to"] = str(target)
+        print(f"regressions: {target}")
+    else:
+        print("regressions not written (give --out FILE, or --replace-shipped for the shipped file)")
+    args.json.write_text(json.dumps({**out, **fit}, indent=1))
+    print(f"json: {args.json}")
     return 0
 
 
 def _sweep(args: argparse.Namespace) -> int:
-    if args.mode == "graph":
-        print("graph mode: not yet")
-        return 2
     if args.what == "slope":
         return _sweep_slope(args)
     if args.what == "push":
@@ -317,9 +347,14 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="omega/scale/speed: time of the change; push: the push's start (s)")
     p.add_argument("--push-duration-s", type=float, default=0.25, help="push: how long each push lasts (s)")
     p.add_argument("--scales", default="0.7,0.8,1.0,1.2,1.3", help="speed: R values crossed with the omegas")
-    p.add_argument("--c-h", type=_triple, default=(-0.3, 0.15, 0.05), help="slope: c_h grid FIRST:LAST:STEP (rad)")
+    p.add_argument("--c-h", type=_triple, default=(-0.3, 0.15, 0.05),
+                   help=f"slope: c_h grid FIRST:LAST:STEP (rad); {EQUALS_FORM}")
     p.add_argument("--c-k", type=_triple, default=(0.0, 0.4, 0.1), help="slope: c_k grid FIRST:LAST:STEP (rad)")
     p.add_argument("--v0s", default="0.5,0.8", help="slope: initial speeds every posture must walk from (m/s)")
-    add_walk_options(p)
+    p.add_argument("--out", type=Path, help="slope: write the regressions to this YAML (a copy of the shipped "
+                   "config/slope_regression.yaml with this pattern's range replaced)")
+    p.add_argument("--replace-shipped", action="store_true",
+                   help="slope: write the regressions into the shipped config/slope_regression.yaml")
+    add_walk_options(p, graph_mode=False)
     p.add_argument("--json", type=Path, required=True, help="results JSON (the PNG goes next to it)")
     p.set_defaults(func=_sweep)

@@ -35,15 +35,18 @@ SUMMARY_KEYS = (
 )
 
 
-def add_walk_options(p: argparse.ArgumentParser, defaults: bool = True) -> None:
-    """Options shared by ``tfs walk`` and ``tfs sweep`` (walk: None = the scenario's or the default)."""
+def add_walk_options(p: argparse.ArgumentParser, defaults: bool = True, graph_mode: bool = True) -> None:
+    """Options shared by ``tfs walk`` and ``tfs sweep`` (walk: None = the scenario's or the default);
+    ``graph_mode``: offer ``--mode inproc|graph`` (sweeps run in process only)."""
     d = (lambda v: v) if defaults else (lambda v: None)
     p.add_argument("--robot", default=d("nusbip"), help="robot name or YAML path (default nusbip)")
     p.add_argument("--terrain", default=d("flat"), help='"flat", "slope:DEG" or "profile:..." (default flat)')
     p.add_argument("--pattern", default=d("x_sym"), help="pattern name or YAML path (default x_sym)")
     p.add_argument("--duration", type=float, default=d(30.0), help="simulated seconds (default 30)")
     p.add_argument("--push", action="append", default=[], metavar="T0:T1:FX", help="push on the trunk (N)")
-    p.add_argument("--mode", choices=("inproc", "graph"), default="inproc")
+    if graph_mode:
+        p.add_argument("--mode", choices=("inproc", "graph"), default="inproc",
+                       help="inproc: one process (default); graph: the ROS 2 nodes in lockstep")
     p.add_argument("--seed", type=int, default=0)
 
 
