@@ -19,6 +19,7 @@ launch:
         - {from: "$(dirname)/../config/recorder.yaml"}
         - {name: bag_dir, value: "$(var bag_dir)"}
         - {name: scenario, value: "$(var scenario)"}
+        - {name: robot, value: "$(var robot)"}  # /robot_description and /tf
 
   - node:
       pkg: mujoco_bridge

@@ -23,6 +23,7 @@ launch:
         - {from: "$(dirname)/../config/recorder.yaml"}
         - {name: bag_dir, value: "$(var bag_dir)"}
         - {name: scenario, value: "$(var scenario)"}
+        - {name: robot, value: "$(var robot)"}  # /robot_description and /tf
 
   - node:
       pkg: tfs_pattern_gen

@@ -15,14 +15,19 @@ from rclpy.serialization import serialize_message
 
 from mujoco_bridge.bag.writer import BagWriter, qos_yaml
 from mujoco_bridge.cdr_template import CdrTemplate
+from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.recorder_node import qos_to_dict
+from mujoco_bridge.robot_tf import JOINT_STATES_TOPIC, ODOM_TOPIC, BagTf
 from mujoco_bridge.state_msgs import GROUND_TRUTH_TOPICS, JOINT_COMMANDS, REFERENCE, STATE_TOPICS, Topic
 
 
 class InprocRecorder:
-    def __init__(self, bag_dir: Path, extra_topics: tuple[Topic, ...] = (), flush_period_ns: int = 500_000_000):
+    def __init__(self, bag_dir: Path, extra_topics: tuple[Topic, ...] = (), flush_period_ns: int = 500_000_000,
+                 robot: RobotSpec | None = None):
+        """``robot``: also write /robot_description and /tf (``mujoco_bridge.robot_tf``), as /recorder does."""
         self.bag_dir = Path(bag_dir)
         self.writer = BagWriter(self.bag_dir, flush_period_ns)
+        self.tf = None if robot is None else BagTf(self.writer, robot)
         self._handle: dict[str, int] = {}
         self._exact_len: dict[tuple[str, int], int] = {}
         self._templates: dict[str, CdrTemplate] = {}
@@ -46,6 +51,12 @@ class InprocRecorder:
         if data is None:
             data = self._serialize(topic, msg)
         self._pending.append((self._handle[topic.name], data))
+        if self.tf is not None and self.tf.due(stamp_ns):
+            if topic.name == JOINT_STATES_TOPIC:
+                self._pending += self.tf.joints(stamp_ns, msg.name, msg.position)
+            elif topic.name == ODOM_TOPIC:
+                p, q = msg.pose.pose.position, msg.pose.pose.orientation
+                self._pending += self.tf.base(stamp_ns, (p.x, p.y, p.z), (q.x, q.y, q.z, q.w))
 
     def _write_pending(self) -> None:
         if self._pending:

@@ -100,6 +100,9 @@ class Recorder(Node):
         self.declare_parameter("bag_dir", "", ro)
         self.declare_parameter("scenario", "run", ro)
         self.declare_parameter("topics", Parameter.Type.STRING_ARRAY, ro)
+        robot_desc = ParameterDescriptor(read_only=True, description="robot name or YAML: also write "
+                                         "/robot_description and /tf (from /joint_states, /ground_truth/odom)")
+        self.declare_parameter("robot", "", robot_desc)
         flush_desc = ParameterDescriptor(description="max recorded time lost on a crash; (0, 1] s")
         self.declare_parameter("flush_period_s", 0.5, flush_desc)
         bag_dir = self.get_parameter("bag_dir").value
@@ -109,6 +112,13 @@ class Recorder(Node):
         self.bag_dir = Path(bag_dir) if bag_dir else default_bag_dir(scenario)
         period_ns = int(self.get_parameter("flush_period_s").value * 1e9)
         self.writer = BagWriter(self.bag_dir, flush_period_ns=period_ns)
+        self.tf: Any = None
+        robot = self.get_parameter("robot").value
+        if robot:
+            from mujoco_bridge.core.robot import load_robot
+            from mujoco_bridge.robot_tf import BagTf  # imports this module's qos_to_dict
+
+            self.tf = BagTf(self.writer, load_robot(robot))
         print(f"recording to {self.bag_dir.resolve()}", flush=True)
 
         self.sim_time = bool(self.get_parameter("use_sim_time").value)
@@ -164,16 +174,49 @@ class Recorder(Node):
             return
 
         is_clock = topic == "/clock" and msgtype == "rosgraph_msgs/msg/Clock"
+        tf_feed = self._tf_feed(topic, msgtype, cls)
 
         def on_msg(raw: bytes, h: int = handle) -> None:
             if is_clock:  # our own clock: log times need no time-source round trip
                 stamp = deserialize_message(raw, cls).clock
                 self._sim_now_ns = stamp.sec * 1_000_000_000 + stamp.nanosec
             self._on_msg(h, raw)
+            if tf_feed is not None:
+                for h_tf, data in tf_feed(raw):
+                    self._on_msg(h_tf, data)
 
         self._subs[topic] = self.create_subscription(cls, topic, on_msg, subscription_qos(offered), raw=True)
         self.hot.append(self._subs[topic])
         self.get_logger().info(f"recording {topic} [{msgtype}]")
+
+    def _tf_feed(self, topic: str, msgtype: str, cls: Any) -> Any:
+        """For /joint_states and /ground_truth/odom when writing /tf: raw message -> /tf records.
+
+        The header stamp is read from the CDR directly, so only the messages of a tick that gets
+        a tree (one per 10 ms) are deserialized."""
+        from mujoco_bridge.robot_tf import JOINT_STATES_TOPIC, ODOM_TOPIC, header_stamp_ns
+
+        tf = self.tf
+        if tf is None:
+            return None
+        if topic == JOINT_STATES_TOPIC and msgtype == "sensor_msgs/msg/JointState":
+            def joints(raw: bytes) -> list[tuple[int, bytes]]:
+                stamp = header_stamp_ns(raw)
+                if not tf.due(stamp):
+                    return []
+                m = deserialize_message(raw, cls)
+                return tf.joints(stamp, m.name, m.position)  # type: ignore[no-any-return]
+            return joints
+        if topic == ODOM_TOPIC and msgtype == "nav_msgs/msg/Odometry":
+            def base(raw: bytes) -> list[tuple[int, bytes]]:
+                stamp = header_stamp_ns(raw)
+                if not tf.due(stamp):
+                    return []
+                pose = deserialize_message(raw, cls).pose.pose
+                p, q = pose.position, pose.orientation
+                return tf.base(stamp, (p.x, p.y, p.z), (q.x, q.y, q.z, q.w))  # type: ignore[no-any-return]
+            return base
+        return None
 
     def _on_msg(self, handle: int, raw: bytes) -> None:
         assert self.writer is not None

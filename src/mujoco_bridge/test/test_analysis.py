@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -167,10 +168,11 @@ def test_render_few_frames(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Path) 
     if gl_backend() is None:
         pytest.skip("no headless GL backend (egl/osmesa)")
     out = tmp_path / "run.mp4"
-    code = ("import argparse,sys; from mujoco_bridge.cli import render_cmd; p=argparse.ArgumentParser();"
-            "render_cmd.register(p.add_subparsers()); a=p.parse_args(sys.argv[1:]); sys.exit(a.func(a))")
-    proc = subprocess.run([sys.executable, "-c", code, "render", str(walk_bag[0]), "--out", str(out),
-                           "--fps", "6", "--duration", "1.0"], capture_output=True, text=True, timeout=120)
+    # Through the entry point, with no GL variable: tfs chooses the backend (tests/test_robot_in_bag.py
+    # renders a `tfs run` bag the same way).
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM", "DISPLAY")}
+    proc = subprocess.run([str(Path(sys.executable).parent / "tfs"), "render", str(walk_bag[0]), "--out", str(out),
+                           "--fps", "6", "--duration", "1.0"], capture_output=True, text=True, timeout=120, env=env)
     assert proc.returncode == 0, proc.stderr
     assert "7 frames" in proc.stdout
     assert out.stat().st_size > 1000 and (tmp_path / "run_strip.png").stat().st_size > 1000

@@ -256,7 +256,7 @@ class Episode:
             from mujoco_bridge.state_msgs import JOINT_COMMANDS, REFERENCE, StateMessages, doubles, to_time
 
             self._cmd_topics, self._doubles, self._to_time = (JOINT_COMMANDS, REFERENCE), doubles, to_time
-            self.recorder = InprocRecorder(Path(bag_dir))
+            self.recorder = InprocRecorder(Path(bag_dir), robot=robot)  # + /robot_description, /tf
             self.msgs = StateMessages(sim)
             self.cmd = JointState(name=list(JOINT_NAMES))
             self.ref = JointState(name=list(JOINT_NAMES))
