@@ -143,6 +143,8 @@ class Recorder(Node):
         return SetParametersResult(successful=True)
 
     def _matches(self, topic: str) -> bool:
+        if self.tf is not None and topic in ("/tf", "/robot_description"):
+            return False  # written by this recorder itself (mujoco_bridge.robot_tf)
         if self.wanted:
             return topic in self.wanted
         return not any(part.startswith("_") for part in topic.split("/"))  # hidden topics, as rosbag2

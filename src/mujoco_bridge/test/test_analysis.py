@@ -91,14 +91,33 @@ def test_analyze_scripted_walk(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Pa
     assert np.allclose(s["touchdown_times_s"], walk.touchdowns_s[-counted:], atol=0.0025)
     assert np.allclose(s["touchdown_speeds_mps"], walk.touchdown_speeds[-counted:], atol=2e-3)
     assert s["fixed_point_speed_mps"] == pytest.approx(walk.fixed_point, abs=2e-3)
-    assert s["floquet_multiplier"] == pytest.approx(walk.multiplier, abs=0.02)
+    # 4 steps: too few return-map pairs for a multiplier (test_floquet_multiplier_... has enough)
+    assert s["floquet_multiplier"] is None and "needed" in s["floquet_withheld"]
     assert np.allclose(s["x0_times_s"], np.array(walk.touchdowns_s[:-1]) + walk.step_period_s / 2, atol=2e-3)
-    assert s["steady_step_length_m"] == pytest.approx(walk.step_length_m, abs=5e-3)
+    assert s["step_length_m"] == pytest.approx(walk.step_length_m, abs=5e-3)  # tfs walk's definition
     assert not s["fell"] and s["reference_topic"] == "/pattern/reference"
     assert s["zmp_outside_support_share"] < 0.01  # only the ticks the tracker takes to confirm a touch-down
     for name in ("velocity", "stick", "joints", "return_map", "zmp", "grf"):
         assert (tmp_path / "out" / f"{name}.png").stat().st_size > 10_000
     assert "![stick](stick.png)" in (tmp_path / "out" / "report.md").read_text()
+
+
+def test_floquet_multiplier_comes_with_its_fit_quality_or_is_withheld(tmp_path: Path) -> None:
+    walk = ScriptedWalk(duration_s=6.4)  # 8 steps: 7 pairs, the 5 nearest the fixed point fitted
+    record_scripted_walk(tmp_path / "bag", ROBOT, walk)
+    assert _analyze(str(tmp_path / "bag"), "--json", str(tmp_path / "s.json")) == 0
+    s = json.loads((tmp_path / "s.json").read_text())
+    assert s["floquet_multiplier"] == pytest.approx(walk.multiplier, abs=0.02)  # a transient the fit explains
+    assert s["floquet_fit_r2"] >= 0.99 and s["return_map_fit_points"] == 5 and s["floquet_withheld"] is None
+
+    # Speeds that differ by noise alone (a converged cycle): the slope of their scatter is not reported.
+    from mujoco_bridge.analysis.events import Step, return_map
+
+    rng = np.random.default_rng(0)
+    steps = [Step("left", 0, 1, 0.0, 0.7, 0.748 + 0.001 * rng.standard_normal(), 0.3, None) for _ in range(40)]
+    rm = return_map(steps)
+    assert rm.multiplier is None and rm.slope is not None and rm.r_squared is not None and rm.r_squared < 0.8
+    assert rm.fit_points == 39 // 2 and "R^2" in (rm.withheld or "")  # the half of 39 pairs nearest
 
 
 def test_analyze_standing_skips_step_plots(stand_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -223,27 +223,46 @@ def gait_events(run: Run) -> Gait:
     return Gait(tds, steps, fall)
 
 
+#: The Floquet multiplier is reported only from a return map that supports it: a slope fitted
+#: through at least this many pairs that explains at least this share of their variance. A
+#: converged walk's touch-down speeds differ by noise alone, and a slope fitted to noise is
+#: anything (-3 to 1.2 over converged bags): it is withheld, with the reason.
+MIN_FLOQUET_POINTS = 5
+MIN_FLOQUET_R2 = 0.8
+
+
 @dataclass
 class ReturnMap:
     """Touch-down speed of step i+1 against step i, with a linear fit near the fixed point."""
 
     v: Array  # touch-down speeds, one per step
     fixed_point: float | None
-    multiplier: float | None  # slope of the fit: the largest Floquet multiplier estimate
+    multiplier: float | None  # slope of the fit: the largest Floquet multiplier estimate; None if withheld
     fit_points: int
+    r_squared: float | None = None  # of the fit the slope comes from
+    slope: float | None = None  # that fit's slope, reported or not (the plot draws it)
+    withheld: str | None = None  # why ``multiplier`` is None, when a fit was tried
+
+
+def _r_squared(x: Array, y: Array, a: float, b: float) -> float:
+    ss_tot = float(np.sum((y - np.mean(y)) ** 2))
+    return 1.0 - float(np.sum((y - (a * x + b)) ** 2)) / ss_tot if ss_tot > 0 else 0.0
 
 
 def return_map(steps: list[Step], min_points: int = 3) -> ReturnMap:
     """Fit v[i+1] = a v[i] + b over the pairs nearest the fixed point b / (1 - a).
 
     A first fit over all pairs locates the fixed point; the second uses the
-    half of the pairs nearest it (at least ``min_points``), where the map is
+    half of the pairs nearest it (at least MIN_FLOQUET_POINTS), where the map is
     closest to linear. A fit through pairs that hardly spread (a converged
     limit cycle) has no defined slope: the fixed point is then their mean.
+    The slope is reported as the multiplier only when the fit has
+    MIN_FLOQUET_POINTS pairs and an R^2 of MIN_FLOQUET_R2.
     """
     v = np.array([s.v_touchdown for s in steps])
     if v.size < min_points + 1:
-        return ReturnMap(v, None, None, 0)
+        return ReturnMap(v, None, None, 0, withheld=f"{max(v.size - 1, 0)} return-map pairs, "
+                         f"{MIN_FLOQUET_POINTS} needed" if v.size else None)
     x, y = v[:-1], v[1:]
 
     def fit(sel: NDArray[np.bool_]) -> tuple[float, float] | None:
@@ -255,15 +274,25 @@ def return_map(steps: list[Step], min_points: int = 3) -> ReturnMap:
     everything = np.ones(x.size, dtype=bool)
     first = fit(everything)
     if first is None or abs(1.0 - first[0]) < 1e-9:
-        return ReturnMap(v, float(np.mean(y)), None, int(x.size))
+        return ReturnMap(v, float(np.mean(y)), None, int(x.size),
+                         withheld=f"the touch-down speeds do not spread (range {np.ptp(x):.2g} m/s): no slope")
     star = first[1] / (1.0 - first[0])
-    n = max(min_points, x.size // 2)
+    n = min(x.size, max(min_points, MIN_FLOQUET_POINTS, x.size // 2))
     near = np.zeros(x.size, dtype=bool)
     near[np.argsort(np.abs(x - star))[:n]] = True
-    second = fit(near) or first
-    a, b = second
+    second = fit(near)
+    sel = near if second is not None else everything
+    a, b = second or first
     star = b / (1.0 - a) if abs(1.0 - a) > 1e-9 else star
-    return ReturnMap(v, float(star), float(a), int(near.sum()))
+    r2 = _r_squared(x[sel], y[sel], a, b)
+    points = int(sel.sum())
+    withheld = None
+    if points < MIN_FLOQUET_POINTS:
+        withheld = f"{points} pairs in the fit, {MIN_FLOQUET_POINTS} needed"
+    elif r2 < MIN_FLOQUET_R2:
+        withheld = (f"the fit explains R^2 {r2:.2f} of the scatter ({MIN_FLOQUET_R2:g} needed): the touch-down "
+                    f"speeds vary by {np.ptp(x[sel]):.2g} m/s, noise rather than a return to the cycle")
+    return ReturnMap(v, float(star), None if withheld else float(a), points, r2, float(a), withheld)
 
 
 def centre_of_pressure(run: Run) -> tuple[Array, Array]:

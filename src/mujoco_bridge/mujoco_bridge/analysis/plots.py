@@ -6,6 +6,7 @@ reason) when the run has nothing to show for it (no steps, no forces).
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import matplotlib
@@ -19,9 +20,10 @@ from mujoco_bridge.core.robot import FEET
 
 COLORS = {"left": "tab:orange", "right": "tab:blue"}  # as the MJCF's leg materials
 DPI = 110
-STICK_PERIOD_S = 0.04  # stick diagram sampling: evenly in time, so density shows speed (fig. 4.8)
-STICK_STEPS = 4
-STICK_WINDOW_S = 3.0  # shown when there are no steps
+STICK_PERIOD_S = 0.08  # stick diagram sampling: evenly in time, so density shows speed (fig. 4.8)
+STICK_ROW_M = 3.0  # metres of walk per row of the stick diagram: the robot ~0.7 m tall stays legible
+STICK_MAX_ROWS = 8
+STICK_WINDOW_S = 3.0  # the joint plot's span when there are no steps
 
 
 def _save(fig: plt.Figure, path: Path) -> Path:
@@ -31,8 +33,15 @@ def _save(fig: plt.Figure, path: Path) -> Path:
     return path
 
 
-def _window(run: Run, gait: Gait, n_steps: int) -> tuple[int, int]:
-    """Sample range of the last ``n_steps`` steps, or the first seconds when there are none."""
+def _window(run: Run, gait: Gait, n_steps: int, window_s: tuple[float, float] | None = None) -> tuple[int, int]:
+    """Sample range of ``window_s`` (run time, from the first sample) if given, else of the last ``n_steps``
+    steps (the whole run when ``n_steps`` is 0), or the first seconds when there are none."""
+    if window_s is not None:
+        t0, t1 = run.t[0] + window_s[0], run.t[0] + window_s[1]
+        i0, i1 = int(np.searchsorted(run.t, t0)), int(np.searchsorted(run.t, t1, side="right")) - 1
+        return max(0, i0), max(min(i1, run.t.size - 1), max(0, i0) + 1)
+    if n_steps == 0:
+        return 0, run.t.size - 1
     if gait.steps:
         steps = gait.steps[-n_steps:]
         return steps[0].i0, steps[-1].i1
@@ -57,35 +66,61 @@ def plot_velocity(run: Run, gait: Gait, path: Path) -> Path:
     ax.set_xlabel("time [s]")
     ax.set_ylabel("forward velocity [m/s]")
     ax.set_title("Walking velocity (cf. thesis fig. 4.7)")
-    ax.legend(loc="upper right", fontsize=7)
+    ax.legend(loc="upper right", fontsize=8)
     ax.grid(alpha=0.3)
     return _save(fig, path)
 
 
-def plot_stick(run: Run, gait: Gait, path: Path) -> Path:
-    """Stick diagram of the sagittal motion, evenly sampled in time (fig. 4.8)."""
-    i0, i1 = _window(run, gait, STICK_STEPS)
+def plot_stick(run: Run, gait: Gait, path: Path, window_s: tuple[float, float] | None = None) -> Path:
+    """Stick diagram of the sagittal motion, evenly sampled in time (fig. 4.8): the whole run, or ``window_s``.
+
+    The robot keeps one scale (equal axes, STICK_ROW_M of walk per row of the page); a long run is cut
+    into rows, one under the other, each labelled with its time span. Past STICK_MAX_ROWS rows the rows
+    lengthen instead, and the sticks thin out so each row keeps about the same number."""
+    i0, i1 = _window(run, gait, 0, window_s)
     dt = float(np.median(np.diff(run.t)))
-    idx = np.arange(i0, i1 + 1, max(1, round(STICK_PERIOD_S / dt)))
     sk = run.skel
-    fig, ax = plt.subplots(figsize=(10, 3.8))
-    for i in idx:
-        ax.plot(*np.array([sk.hip[i], sk.trunk_top[i]]).T, color="0.35", lw=0.7)
-        for f in FEET:
-            leg = sk.legs[f]
-            pts = np.array([sk.hip[i], leg.knee[i], leg.ankle[i], leg.heel[i], leg.toe[i], leg.ankle[i]])
-            ax.plot(pts[:, 0], pts[:, 1], color=COLORS[f], lw=0.7, alpha=0.8)
-    ax.axhline(0.0, color="k", lw=0.8)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("z [m]")
-    ax.set_title(f"Stick diagram, one stick per {1000 * STICK_PERIOD_S:.0f} ms (cf. thesis fig. 4.8)")
+    x_all = np.concatenate([sk.hip[i0:i1 + 1, 0], *(sk.legs[f].toe[i0:i1 + 1, 0] for f in FEET),
+                            *(sk.legs[f].heel[i0:i1 + 1, 0] for f in FEET)])
+    x_lo, x_hi = float(np.min(x_all)) - 0.05, float(np.max(x_all)) + 0.05
+    rows = max(1, min(STICK_MAX_ROWS, math.ceil((x_hi - x_lo) / STICK_ROW_M)))
+    row_m = (x_hi - x_lo) / rows  # rows of equal length, at most STICK_ROW_M until STICK_MAX_ROWS
+    period = STICK_PERIOD_S * max(1.0, row_m / STICK_ROW_M)
+    idx = np.arange(i0, i1 + 1, max(1, round(period / dt)))
+    z_hi = float(np.max(sk.trunk_top[i0:i1 + 1, 1])) + 0.05
+    z_lo = min(0.0, float(np.min([np.minimum(sk.legs[f].heel[i0:i1 + 1, 1], sk.legs[f].toe[i0:i1 + 1, 1])
+                                  for f in FEET]))) - 0.05
+    width_in = min(12.0, max(6.0, 4.0 * row_m))  # 4 in per metre of walk: a short window is not blown up
+    row_in = width_in * (z_hi - z_lo) / row_m + 0.6  # equal axes, plus the row's labels
+    fig, axes = plt.subplots(rows, 1, figsize=(width_in, rows * row_in + 0.5), squeeze=False)
+    hip_x = sk.hip[:, 0]
+    for r, ax in enumerate(axes[:, 0]):
+        a, b = x_lo + r * row_m, x_lo + (r + 1) * row_m
+        mine = [i for i in idx if a <= hip_x[i] < b or (r == rows - 1 and hip_x[i] >= b)]
+        for i in mine:
+            ax.plot(*np.array([sk.hip[i], sk.trunk_top[i]]).T, color="0.35", lw=0.8)
+            for f in FEET:
+                leg = sk.legs[f]
+                pts = np.array([sk.hip[i], leg.knee[i], leg.ankle[i], leg.heel[i], leg.toe[i], leg.ankle[i]])
+                ax.plot(pts[:, 0], pts[:, 1], color=COLORS[f], lw=0.8, alpha=0.8)
+        ax.axhline(0.0, color="k", lw=0.8)
+        ax.set_xlim(a, b)
+        ax.set_ylim(z_lo, z_hi)
+        ax.set_aspect("equal")
+        ax.set_ylabel("z [m]")
+        if mine:
+            ax.set_title(f"t {run.t[mine[0]] - run.t[0]:.1f}-{run.t[mine[-1]] - run.t[0]:.1f} s", fontsize=9,
+                         loc="left")
+    axes[-1, 0].set_xlabel("x [m]")
+    span = f"{run.t[i0] - run.t[0]:.1f}-{run.t[i1] - run.t[0]:.1f} s"
+    fig.suptitle(f"Stick diagram {span}, one stick per {1000 * period:.0f} ms (cf. thesis fig. 4.8)")
     return _save(fig, path)
 
 
-def plot_joints(run: Run, gait: Gait, path: Path) -> Path:
-    """Joint angles (against the reference when recorded) and trunk pitch (fig. 4.9)."""
-    i0, i1 = _window(run, gait, 4)
+def plot_joints(run: Run, gait: Gait, path: Path, window_s: tuple[float, float] | None = None) -> Path:
+    """Joint angles (against the reference when recorded) and trunk pitch (fig. 4.9): the last 4 steps,
+    or ``window_s``."""
+    i0, i1 = _window(run, gait, 4, window_s)
     sl = slice(i0, i1 + 1)
     t = run.t[sl]
     fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
@@ -97,7 +132,7 @@ def plot_joints(run: Run, gait: Gait, path: Path) -> Path:
                 ax.plot(t, run.reference[name][sl], color=COLORS[f], lw=0.9, ls="--", label=f"{f} reference")
         ax.set_ylabel(f"{kind} [rad]")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="upper right", ncol=2)
+        ax.legend(fontsize=8, loc="upper right", ncol=2)
     axes[3].plot(t, run.pitch[sl], color="k", lw=1.0)
     axes[3].set_ylabel("trunk pitch [rad]")
     axes[3].grid(alpha=0.3)
@@ -115,7 +150,7 @@ def plot_return_map(rm: ReturnMap, path: Path) -> Path | str:
     """Touch-down speed of step i+1 against step i, with the fixed point and fitted slope."""
     if rm.v.size < 2:
         return f"return map skipped: {rm.v.size} step(s), at least 2 needed"
-    fig, ax = plt.subplots(figsize=(4.5, 4.5))
+    fig, ax = plt.subplots(figsize=(5.5, 5.5))
     x, y = rm.v[:-1], rm.v[1:]
     ax.plot(x, y, "o-", ms=4, lw=0.5, color="tab:blue", label="steps")
     lo, hi = float(min(x.min(), y.min())), float(max(x.max(), y.max()))
@@ -124,15 +159,18 @@ def plot_return_map(rm: ReturnMap, path: Path) -> Path | str:
     title = "Return map of touch-down speed"
     if rm.fixed_point is not None:
         ax.plot([rm.fixed_point], [rm.fixed_point], "r*", ms=12, label=f"fixed point {rm.fixed_point:.3f} m/s")
-        if rm.multiplier is not None:
+        if rm.slope is not None:
             xs = np.array([lo - pad, hi + pad])
-            ax.plot(xs, rm.fixed_point + rm.multiplier * (xs - rm.fixed_point), "r-", lw=0.8,
-                    label=f"fit, slope {rm.multiplier:.3f}")
-            title += f"\nlargest Floquet multiplier ≈ {rm.multiplier:.3f}"
+            ax.plot(xs, rm.fixed_point + rm.slope * (xs - rm.fixed_point), "r-" if rm.multiplier is not None else "r:",
+                    lw=0.8, label=f"fit, slope {rm.slope:.2f} (R$^2$ {rm.r_squared:.2f}, {rm.fit_points} pairs)")
+        if rm.multiplier is not None:
+            title += f"\nlargest Floquet multiplier ≈ {rm.multiplier:.2f} (R$^2$ {rm.r_squared:.2f})"
+        else:
+            title += "\nFloquet multiplier withheld: the map does not support a slope"
     ax.set_xlabel("$v_i$ [m/s]")
     ax.set_ylabel("$v_{i+1}$ [m/s]")
-    ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7)
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return _save(fig, path)
 

@@ -23,6 +23,7 @@ from mujoco_bridge.analysis.events import (
     return_map,
 )
 from mujoco_bridge.analysis.series import load_bag
+from mujoco_bridge.core.figures import rounded
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 
 ANALYSIS_TOPICS = ("/joint_states", "/foot_contacts", "/ground_truth/odom", "/ground_truth/com",
@@ -42,7 +43,9 @@ def gait_summary(run: Run, gait: Gait, rm: ReturnMap) -> dict[str, Any]:
     Field names follow tfs_controller.episode.EpisodeResult (fell, fall_time_s,
     sim_time_s, touchdowns, touchdown_times_s, touchdown_speeds_mps,
     distance_m) so a bag's summary compares field by field with what the
-    episode computed while running; the rest is analysis only.
+    episode computed while running; the rest is analysis only. The step
+    length, period and speed are not here: ``analyze`` takes them from
+    tfs_controller.gait_summary, the one definition ``tfs walk`` prints.
     """
     end = gait.fall_index if gait.fall_index is not None else run.t.size - 1
     cop, _ = centre_of_pressure(run)
@@ -56,9 +59,6 @@ def gait_summary(run: Run, gait: Gait, rm: ReturnMap) -> dict[str, Any]:
         ok = f[:, 2] > 0.05 * run.robot.total_mass_kg() * 9.81
         if ok.any():
             mu_max = max(mu_max, float(np.max(np.abs(f[ok, 0]) / f[ok, 2])))
-    steady = gait.steps[len(gait.steps) // 2:]  # the second half: past the start-up transient
-    period = float(np.mean([s.t1 - s.t0 for s in steady])) if steady else None
-    length = float(np.mean([s.length_m for s in steady])) if steady else None
     return {
         "fell": gait.fall_index is not None,
         "fall_time_s": _f(float(run.t[gait.fall_index])) if gait.fall_index is not None else None,
@@ -71,12 +71,11 @@ def gait_summary(run: Run, gait: Gait, rm: ReturnMap) -> dict[str, Any]:
         "steps": len(gait.steps),
         "x0_times_s": [_f(s.x0_time) for s in gait.steps],
         "step_lengths_m": [_f(s.length_m) for s in gait.steps],
-        "steady_step_period_s": _f(period),
-        "steady_step_length_m": _f(length),
-        "steady_speed_mps": _f(length / period) if length is not None and period else None,
         "fixed_point_speed_mps": _f(rm.fixed_point),
         "floquet_multiplier": _f(rm.multiplier),
+        "floquet_fit_r2": _f(rm.r_squared),
         "return_map_fit_points": rm.fit_points,
+        "floquet_withheld": rm.withheld,
         "zmp_outside_support_share": _f(float(np.mean(outside))) if outside else None,
         "max_required_friction": _f(mu_max) if gait.steps else None,
         "reference_topic": run.reference_topic,
@@ -95,8 +94,12 @@ class Analysis:
 
 
 def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str = "nusbip",
-            reference_topic: str | None = None, make_plots: bool = True) -> Analysis:
+            reference_topic: str | None = None, make_plots: bool = True,
+            window_s: tuple[float, float] | None = None) -> Analysis:
     """Load, find the gait events, summarise; with ``out_dir``, also write the plots and report.md.
+
+    ``window_s``: (t0, t1) run time for the stick diagram and joint plot (default: the whole run
+    and the last 4 steps). Figures are rounded (core.figures), the same for JSON and report.
 
     Raises BagError (one line) for a bag that cannot be read or is no robot run.
     """
@@ -113,6 +116,7 @@ def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str = "nu
     rm = return_map(gait.steps)
     summary = {"bag": str(bs.path), "robot": spec.name, **gait_summary(run, gait, rm)}
     summary.update(_episode_fields(bag, spec.total_mass_kg()))
+    summary = rounded(summary)
     t2 = time.perf_counter()
     result = Analysis(summary, timings_s={"load": t1 - t0, "events": t2 - t1})
     if not gait.steps:
@@ -122,8 +126,8 @@ def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str = "nu
         out.mkdir(parents=True, exist_ok=True)
         makers = {
             "velocity": lambda p: plots.plot_velocity(run, gait, p),
-            "stick": lambda p: plots.plot_stick(run, gait, p),
-            "joints": lambda p: plots.plot_joints(run, gait, p),
+            "stick": lambda p: plots.plot_stick(run, gait, p, window_s),
+            "joints": lambda p: plots.plot_joints(run, gait, p, window_s),
             "return_map": lambda p: plots.plot_return_map(rm, p),
             "zmp": lambda p: plots.plot_zmp(run, gait, p),
             "grf": lambda p: plots.plot_grf(run, gait, p),
@@ -154,13 +158,21 @@ def _episode_fields(bag: Path | str, mass_kg: float) -> dict[str, Any]:
 
 _CAPTIONS = {
     "velocity": "Forward trunk velocity; touch-downs (solid, by foot) and X = 0 instants (dash-dot).",
-    "stick": "Stick diagram, evenly sampled in time: dense sticks = slow motion.",
+    "stick": "Stick diagram of the run (or its --window), evenly sampled in time: dense sticks = slow motion.",
     "joints": "Joint angles (solid) against the pattern reference (dashed) and trunk pitch.",
     "return_map": "Return map of touch-down speed; the slope near the fixed point estimates the largest "
-                  "Floquet multiplier (|slope| < 1: the limit cycle is stable).",
+                  "Floquet multiplier (|slope| < 1: the limit cycle is stable), reported when the fit "
+                  "has 5 pairs and R^2 >= 0.8.",
     "zmp": "Centre of pressure (ZMP) under the stance foot, relative to the ankle; dashed: the sole.",
     "grf": "Ground reaction force vectors over one stance and the friction coefficient it needs.",
 }
+
+
+def floquet_text(s: dict[str, Any]) -> str:
+    """The multiplier with its fit quality, or why it is withheld."""
+    if s["floquet_multiplier"] is not None:
+        return f"{s['floquet_multiplier']} (R^2 {s['floquet_fit_r2']} over {s['return_map_fit_points']} pairs)"
+    return f"withheld: {s['floquet_withheld']}" if s["floquet_withheld"] else "none (no steps)"
 
 
 def write_report(path: Path, a: Analysis) -> Path:
@@ -169,10 +181,11 @@ def write_report(path: Path, a: Analysis) -> Path:
     rows = [("bag", f"`{s['bag']}`"), ("robot", s["robot"]), ("simulated time", f"{s['sim_time_s']} s"),
             ("fell", f"{s['fell']}" + (f" at {s['fall_time_s']} s" if s["fell"] else "")),
             ("touch-downs / steps", f"{s['touchdowns']} / {s['steps']}"), ("distance", f"{s['distance_m']} m"),
-            ("steady step length / period", f"{s['steady_step_length_m']} m / {s['steady_step_period_s']} s"),
-            ("steady speed", f"{s['steady_speed_mps']} m/s"),
+            ("step length / period (median, last 10 steps)",
+             f"{s.get('step_length_m')} m / {s.get('step_period_s')} s"),
+            ("mean speed", f"{s.get('mean_speed_mps')} m/s"),
             ("fixed point (touch-down speed)", f"{s['fixed_point_speed_mps']} m/s"),
-            ("largest Floquet multiplier (est.)", f"{s['floquet_multiplier']}"),
+            ("largest Floquet multiplier (est.)", floquet_text(s)),
             ("ZMP outside the sole (share of stance)", f"{s['zmp_outside_support_share']}"),
             ("max required friction |Fx|/Fz", f"{s['max_required_friction']}"),
             ("reference topic", f"{s['reference_topic']}")]

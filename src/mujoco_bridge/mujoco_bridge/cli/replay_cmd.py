@@ -46,6 +46,21 @@ def qos_from_offered(profiles: list[Any]) -> Any:
     return qos
 
 
+def _message_class(msgtype: str) -> Any:
+    """The rclpy class of ``pkg/msg/Name``, or None when the package is not installed."""
+    pkg, _, name = msgtype.split("/")
+    try:
+        return getattr(__import__(f"{pkg}.msg", fromlist=[name]), name)
+    except (ImportError, AttributeError):
+        return None
+
+
+def _with_python_types(conns: list[Any]) -> tuple[list[Any], list[str]]:
+    """The connections whose type rclpy can publish, and the topics of the others."""
+    kept = [c for c in conns if _message_class(c.msgtype) is not None]
+    return kept, sorted({c.topic for c in conns} - {c.topic for c in kept})
+
+
 def replay(bag: Path | str, rate: float = 1.0, topics: list[str] | None = None, wait_for_subscribers: int = 0,
            wait_timeout_s: float = 10.0, linger_s: float = 0.5) -> int:
     """Publish the bag's messages in log-time order; returns the number published."""
@@ -61,6 +76,11 @@ def replay(bag: Path | str, rate: float = 1.0, topics: list[str] | None = None, 
             missing = wanted - {c.topic for c in conns}
             if missing:
                 raise BagError(bag, f"topics not in the bag: {sorted(missing)}")
+        conns, untyped = _with_python_types(conns)
+        if untyped and wanted:
+            raise BagError(bag, f"no Python message type here for {untyped} (no such ROS package installed)")
+        if untyped:  # /tf: tf2_msgs has no wheel; the recorder that re-records it writes its own /tf
+            print(f"tfs replay: not replaying {', '.join(untyped)} (no Python message type here)", file=sys.stderr)
         if not conns:
             raise BagError(bag, "no topics to replay")
         rclpy.init()
@@ -70,8 +90,7 @@ def replay(bag: Path | str, rate: float = 1.0, topics: list[str] | None = None, 
             by_topic: dict[str, Any] = {}
             for c in conns:
                 if c.topic not in by_topic:
-                    pkg, _, name = c.msgtype.split("/")
-                    cls = getattr(__import__(f"{pkg}.msg", fromlist=[name]), name)
+                    cls = _message_class(c.msgtype)
                     by_topic[c.topic] = node.create_publisher(cls, c.topic, qos_from_offered(
                         list(getattr(c.ext, "offered_qos_profiles", []) or [])))
                 pubs[c.id] = by_topic[c.topic]

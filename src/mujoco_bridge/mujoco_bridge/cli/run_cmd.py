@@ -9,6 +9,7 @@ from pathlib import Path
 
 from mujoco_bridge.bag.reader import BagError
 from mujoco_bridge.cli.launch_cmd import add_run_options, launch_scenario, resolve_scenario
+from mujoco_bridge.core.figures import rounded
 from mujoco_bridge.run_summary import format_summary, summarize
 
 
@@ -31,6 +32,7 @@ def _run(args: argparse.Namespace) -> int:
         from tfs_controller.gait_summary import summarize_bag
 
         gait = summarize_bag(bag, mass_kg=load_robot(sc.robot).total_mass_kg(), duration_s=sc.duration_s)
+        gait = rounded(gait)
         print_gait(gait)
         summary["gait"] = gait
     if args.json:

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from mujoco_bridge.core.errors import ConfigError
+from mujoco_bridge.core.figures import rounded
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import ParameterChange, Scenario, load_scenario
@@ -130,10 +131,10 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
 
 
 def print_gait(summary: dict[str, Any]) -> None:
+    """The summary figures, rounded as the JSON and ``tfs analyze`` round them (core.figures)."""
     for key in SUMMARY_KEYS:
-        value = summary[key]
-        print(f"{key:26s} {value:.4g}" if isinstance(value, float) else f"{key:26s} {value}")
-    print(f"{'touchdown_speeds_mps':26s} {[round(v, 3) for v in summary['touchdown_speeds_mps'][-10:]]} (last 10)")
+        print(f"{key:26s} {rounded(summary[key])}")
+    print(f"{'touchdown_speeds_mps':26s} {rounded(summary['touchdown_speeds_mps'][-10:], 3)} (last 10)")
 
 
 def _walk(args: argparse.Namespace) -> int:
@@ -157,6 +158,7 @@ def _walk(args: argparse.Namespace) -> int:
     except RuntimeError as err:
         print(f"tfs walk: {err}; bag so far: {bag}", file=sys.stderr)
         return 1
+    summary = rounded(summary)
     print_gait(summary)
     if summary.get("method2_steps"):
         print(f"{'method2_step_lengths_m':26s} {[round(v, 3) for v in summary['method2_steps']]} "
