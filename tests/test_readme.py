@@ -19,7 +19,8 @@ def test_every_parameter_is_documented() -> None:
     specs = (*BRIDGE_PARAMS, *CONTROLLER_PARAMS, *GAIN_PARAMS, *PATTERN_FILE_PARAMS, *ONLINE_PARAMS,
              SLOPE_PARAM, *SUPERVISOR_NODE_PARAMS)
     names = [s.name for s in specs]
-    names += ["bag_dir", "scenario", "topics", "flush_period_s", "robot", "use_sim_time", "initial_qpos", "initial_qvel"]
+    names += ["bag_dir", "scenario", "topics", "flush_period_s", "robot", "use_sim_time", "initial_qpos",
+              "initial_qvel"]
     missing = [n for n in names if f"`{n}`" not in README]
     assert not missing, f"README lacks parameters {missing}"
 
