@@ -195,3 +195,21 @@ def test_render_few_frames(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Path) 
     assert proc.returncode == 0, proc.stderr
     assert "7 frames" in proc.stdout
     assert out.stat().st_size > 1000 and (tmp_path / "run_strip.png").stat().st_size > 1000
+
+
+def test_render_falls_back_when_egl_cannot_make_a_context(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Path) -> None:
+    """EGL loads but has no vendor library (a broken install): tfs render re-runs itself with OSMesa when
+    libOSMesa is there, else says in one line what to install."""
+    from mujoco_bridge.glenv import headless_candidates
+
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM", "DISPLAY")}
+    env["__EGL_VENDOR_LIBRARY_FILENAMES"] = str(tmp_path / "no_vendor.json")  # glvnd: no EGL driver
+    out = tmp_path / "run.mp4"
+    proc = subprocess.run([str(Path(sys.executable).parent / "tfs"), "render", str(walk_bag[0]), "--out", str(out),
+                           "--fps", "6", "--duration", "0.5"], capture_output=True, text=True, timeout=120, env=env)
+    if "osmesa" in headless_candidates():
+        assert proc.returncode == 0, proc.stderr
+        assert "4 frames" in proc.stdout and "osmesa" in proc.stdout and out.stat().st_size > 1000
+    else:
+        assert proc.returncode == 2 and "no headless GL backend" in proc.stderr
+        assert len(proc.stderr.strip().splitlines()) == 1

@@ -55,7 +55,9 @@ def test_a_short_recorded_episode_walks_and_its_bag_is_complete(tmp_path: Path) 
     assert s["steps"] > 0 and s["distance_m"] > 0.5
     assert s["sim_time_s"] == pytest.approx(3.0)
     counts = s["message_counts"]
-    assert set(counts.values()) == {3000}  # every topic once a tick: nothing lost
+    # Every topic once a tick: nothing lost; the robot for ROS tools once, and its tree at 100 Hz.
+    assert counts.pop("/robot_description") == 1 and counts.pop("/tf") == 300
+    assert set(counts.values()) == {3000}
     assert "/joint_commands" in counts and "/foot_contacts" in counts
     assert s["touchdown_speeds_mps"] == pytest.approx(res.touchdown_speeds_mps, abs=1e-9)
     assert 0.0 < s["cost_of_transport"] < 2.0
