@@ -51,7 +51,9 @@ def _window(run: Run, gait: Gait, n_steps: int, window_s: tuple[float, float] | 
 
 def plot_velocity(run: Run, gait: Gait, path: Path) -> Path:
     """Forward trunk velocity with touch-down (solid) and X = 0 (dash-dot) instants (fig. 4.7)."""
-    fig, ax = plt.subplots(figsize=(8, 3.5))
+    # Half an inch per second of run (8-16 in): a step keeps its width however long the run.
+    width_in = min(16.0, max(8.0, 0.5 * float(run.t[-1] - run.t[0])))
+    fig, ax = plt.subplots(figsize=(width_in, 4.0))
     ax.plot(run.t, run.vx, color="k", lw=1.0, label="trunk $v_x$")
     for i, foot in gait.touchdowns:
         ax.axvline(run.t[i], color=COLORS[foot], lw=0.8, alpha=0.8)
@@ -66,7 +68,7 @@ def plot_velocity(run: Run, gait: Gait, path: Path) -> Path:
     ax.set_xlabel("time [s]")
     ax.set_ylabel("forward velocity [m/s]")
     ax.set_title("Walking velocity (cf. thesis fig. 4.7)")
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=5, fontsize=8, frameon=False)  # off the data
     ax.grid(alpha=0.3)
     return _save(fig, path)
 
@@ -123,7 +125,7 @@ def plot_joints(run: Run, gait: Gait, path: Path, window_s: tuple[float, float] 
     i0, i1 = _window(run, gait, 4, window_s)
     sl = slice(i0, i1 + 1)
     t = run.t[sl]
-    fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
+    fig, axes = plt.subplots(4, 1, figsize=(10, 8), sharex=True)
     for ax, kind in zip(axes[:3], ("hip", "knee", "ankle"), strict=True):
         for f in FEET:
             name = f"{f}_{kind}"
@@ -132,7 +134,7 @@ def plot_joints(run: Run, gait: Gait, path: Path, window_s: tuple[float, float] 
                 ax.plot(t, run.reference[name][sl], color=COLORS[f], lw=0.9, ls="--", label=f"{f} reference")
         ax.set_ylabel(f"{kind} [rad]")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="upper right", ncol=2)
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))  # beside the curves, not on them
     axes[3].plot(t, run.pitch[sl], color="k", lw=1.0)
     axes[3].set_ylabel("trunk pitch [rad]")
     axes[3].grid(alpha=0.3)
