@@ -60,7 +60,8 @@ def main() -> int:
         from mujoco_bridge.analysis.report import analyze, write_json
 
         DOCS.mkdir(exist_ok=True)
-        res = analyze(bag, DOCS)
+        # The README shows the last 4 s of the stick diagram: the whole 30 s run is 5 rows, a 1.7 MB PNG.
+        res = analyze(bag, DOCS, window_s=(max(0.0, args.duration - 4.0), args.duration))
         write_json(DOCS / "summary.json", res.summary)
         report = DOCS / "report.md"
         report.write_text(report.read_text().replace(f"`{res.summary['bag']}`", "(temporary)")
