@@ -55,7 +55,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("bag", help="bag directory")
     p.add_argument("--out", help="output directory (default: <bag>_analysis next to the bag)")
     p.add_argument("--json", help="write the summary JSON here")
-    p.add_argument("--robot", default="nusbip", help="robot name or YAML (the bag does not store it)")
+    p.add_argument("--robot", default="nusbip", help="robot name or YAML the run used (default nusbip)")
     p.add_argument("--window", type=time_window, metavar="T0:T1",
                    help="stick diagram and joint plot over this run time span, s (default: the stick diagram "
                         "over the whole run, the joints over the last 4 steps)")

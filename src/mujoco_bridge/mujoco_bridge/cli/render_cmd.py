@@ -62,7 +62,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("bag", help="bag directory")
     p.add_argument("--out", required=True, help="video file (.mp4)")
     p.add_argument("--camera", choices=("side", "track"), default="side")
-    p.add_argument("--robot", default="nusbip", help="robot name or YAML (the bag does not store it)")
+    p.add_argument("--robot", default="nusbip", help="robot name or YAML the run used (default nusbip)")
     p.add_argument("--fps", type=float, default=30.0)
     p.add_argument("--start", type=float, help="first frame at this sim time [s]")
     p.add_argument("--duration", type=float, help="render this many seconds")
