@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -90,14 +91,33 @@ def test_analyze_scripted_walk(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Pa
     assert np.allclose(s["touchdown_times_s"], walk.touchdowns_s[-counted:], atol=0.0025)
     assert np.allclose(s["touchdown_speeds_mps"], walk.touchdown_speeds[-counted:], atol=2e-3)
     assert s["fixed_point_speed_mps"] == pytest.approx(walk.fixed_point, abs=2e-3)
-    assert s["floquet_multiplier"] == pytest.approx(walk.multiplier, abs=0.02)
+    # 4 steps: too few return-map pairs for a multiplier (test_floquet_multiplier_... has enough)
+    assert s["floquet_multiplier"] is None and "needed" in s["floquet_withheld"]
     assert np.allclose(s["x0_times_s"], np.array(walk.touchdowns_s[:-1]) + walk.step_period_s / 2, atol=2e-3)
-    assert s["steady_step_length_m"] == pytest.approx(walk.step_length_m, abs=5e-3)
+    assert s["step_length_m"] == pytest.approx(walk.step_length_m, abs=5e-3)  # tfs walk's definition
     assert not s["fell"] and s["reference_topic"] == "/pattern/reference"
     assert s["zmp_outside_support_share"] < 0.01  # only the ticks the tracker takes to confirm a touch-down
     for name in ("velocity", "stick", "joints", "return_map", "zmp", "grf"):
         assert (tmp_path / "out" / f"{name}.png").stat().st_size > 10_000
     assert "![stick](stick.png)" in (tmp_path / "out" / "report.md").read_text()
+
+
+def test_floquet_multiplier_comes_with_its_fit_quality_or_is_withheld(tmp_path: Path) -> None:
+    walk = ScriptedWalk(duration_s=6.4)  # 8 steps: 7 pairs, the 5 nearest the fixed point fitted
+    record_scripted_walk(tmp_path / "bag", ROBOT, walk)
+    assert _analyze(str(tmp_path / "bag"), "--json", str(tmp_path / "s.json")) == 0
+    s = json.loads((tmp_path / "s.json").read_text())
+    assert s["floquet_multiplier"] == pytest.approx(walk.multiplier, abs=0.02)  # a transient the fit explains
+    assert s["floquet_fit_r2"] >= 0.99 and s["return_map_fit_points"] == 5 and s["floquet_withheld"] is None
+
+    # Speeds that differ by noise alone (a converged cycle): the slope of their scatter is not reported.
+    from mujoco_bridge.analysis.events import Step, return_map
+
+    rng = np.random.default_rng(0)
+    steps = [Step("left", 0, 1, 0.0, 0.7, 0.748 + 0.001 * rng.standard_normal(), 0.3, None) for _ in range(40)]
+    rm = return_map(steps)
+    assert rm.multiplier is None and rm.slope is not None and rm.r_squared is not None and rm.r_squared < 0.8
+    assert rm.fit_points == 39 // 2 and "R^2" in (rm.withheld or "")  # the half of 39 pairs nearest
 
 
 def test_analyze_standing_skips_step_plots(stand_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -167,10 +187,29 @@ def test_render_few_frames(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Path) 
     if gl_backend() is None:
         pytest.skip("no headless GL backend (egl/osmesa)")
     out = tmp_path / "run.mp4"
-    code = ("import argparse,sys; from mujoco_bridge.cli import render_cmd; p=argparse.ArgumentParser();"
-            "render_cmd.register(p.add_subparsers()); a=p.parse_args(sys.argv[1:]); sys.exit(a.func(a))")
-    proc = subprocess.run([sys.executable, "-c", code, "render", str(walk_bag[0]), "--out", str(out),
-                           "--fps", "6", "--duration", "1.0"], capture_output=True, text=True, timeout=120)
+    # Through the entry point, with no GL variable: tfs chooses the backend (tests/test_robot_in_bag.py
+    # renders a `tfs run` bag the same way).
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM", "DISPLAY")}
+    proc = subprocess.run([str(Path(sys.executable).parent / "tfs"), "render", str(walk_bag[0]), "--out", str(out),
+                           "--fps", "6", "--duration", "1.0"], capture_output=True, text=True, timeout=120, env=env)
     assert proc.returncode == 0, proc.stderr
     assert "7 frames" in proc.stdout
     assert out.stat().st_size > 1000 and (tmp_path / "run_strip.png").stat().st_size > 1000
+
+
+def test_render_falls_back_when_egl_cannot_make_a_context(walk_bag: tuple[Path, ScriptedWalk], tmp_path: Path) -> None:
+    """EGL loads but has no vendor library (a broken install): tfs render re-runs itself with OSMesa when
+    libOSMesa is there, else says in one line what to install."""
+    from mujoco_bridge.glenv import headless_candidates
+
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM", "DISPLAY")}
+    env["__EGL_VENDOR_LIBRARY_FILENAMES"] = str(tmp_path / "no_vendor.json")  # glvnd: no EGL driver
+    out = tmp_path / "run.mp4"
+    proc = subprocess.run([str(Path(sys.executable).parent / "tfs"), "render", str(walk_bag[0]), "--out", str(out),
+                           "--fps", "6", "--duration", "0.5"], capture_output=True, text=True, timeout=120, env=env)
+    if "osmesa" in headless_candidates():
+        assert proc.returncode == 0, proc.stderr
+        assert "4 frames" in proc.stdout and "osmesa" in proc.stdout and out.stat().st_size > 1000
+    else:
+        assert proc.returncode == 2 and "no headless GL backend" in proc.stderr
+        assert len(proc.stderr.strip().splitlines()) == 1

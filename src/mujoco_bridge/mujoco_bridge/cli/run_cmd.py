@@ -9,14 +9,12 @@ from pathlib import Path
 
 from mujoco_bridge.bag.reader import BagError
 from mujoco_bridge.cli.launch_cmd import add_run_options, launch_scenario, resolve_scenario
+from mujoco_bridge.core.figures import rounded
 from mujoco_bridge.run_summary import format_summary, summarize
 
 
 def _run(args: argparse.Namespace) -> int:
     sc = resolve_scenario(args)
-    if args.no_record:
-        print("tfs run: the summary is computed from the bag; --no-record is for tfs launch", file=sys.stderr)
-        return 2
     result, bag = launch_scenario(sc, args.bag, args.timeout)
     if result.exit_code != 0:
         print(f"tfs run: the graph failed (exit {result.exit_code}); bag so far: {bag}", file=sys.stderr)
@@ -34,6 +32,7 @@ def _run(args: argparse.Namespace) -> int:
         from tfs_controller.gait_summary import summarize_bag
 
         gait = summarize_bag(bag, mass_kg=load_robot(sc.robot).total_mass_kg(), duration_s=sc.duration_s)
+        gait = rounded(gait)
         print_gait(gait)
         summary["gait"] = gait
     if args.json:
@@ -44,6 +43,6 @@ def _run(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="the main job: run the graph, record it, print a summary")
-    add_run_options(p, default_scenario="walk")
+    add_run_options(p, default_scenario="walk", no_record=False)  # the summary is read from the bag
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
     p.set_defaults(func=_run)

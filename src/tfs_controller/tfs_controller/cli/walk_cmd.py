@@ -22,6 +22,7 @@ from mujoco_bridge.bag.reader import BagError
 from mujoco_bridge.cli.argtypes import finite_float, positive_float
 from mujoco_bridge.core.episode_end import FALL_HIP_HEIGHT_FRACTION
 from mujoco_bridge.core.errors import ConfigError
+from mujoco_bridge.core.figures import rounded
 from mujoco_bridge.core.mjcf import standing_hip_height
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
@@ -40,15 +41,18 @@ SUMMARY_KEYS = (
 )
 
 
-def add_walk_options(p: argparse.ArgumentParser, defaults: bool = True) -> None:
-    """Options shared by ``tfs walk`` and ``tfs sweep`` (walk: None = the scenario's or the default)."""
+def add_walk_options(p: argparse.ArgumentParser, defaults: bool = True, graph_mode: bool = True) -> None:
+    """Options shared by ``tfs walk`` and ``tfs sweep`` (walk: None = the scenario's or the default);
+    ``graph_mode``: offer ``--mode inproc|graph`` (sweeps run in process only)."""
     d = (lambda v: v) if defaults else (lambda v: None)
     p.add_argument("--robot", default=d("nusbip"), help="robot name or YAML path (default nusbip)")
     p.add_argument("--terrain", default=d("flat"), help='"flat", "slope:DEG" or "profile:..." (default flat)')
     p.add_argument("--pattern", default=d("x_sym"), help="pattern name or YAML path (default x_sym)")
     p.add_argument("--duration", type=positive_float, default=d(30.0), help="simulated seconds (default 30)")
     p.add_argument("--push", action="append", default=[], metavar="T0:T1:FX", help="push on the trunk (N)")
-    p.add_argument("--mode", choices=("inproc", "graph"), default="inproc")
+    if graph_mode:
+        p.add_argument("--mode", choices=("inproc", "graph"), default="inproc",
+                       help="inproc: one process (default); graph: the ROS 2 nodes in lockstep")
     p.add_argument("--seed", type=int, default=0)
 
 
@@ -160,10 +164,10 @@ def recording_losses(bag: Path) -> dict[str, int]:
 
 
 def print_gait(summary: dict[str, Any]) -> None:
+    """The summary figures, rounded as the JSON and ``tfs analyze`` round them (core.figures)."""
     for key in SUMMARY_KEYS:
-        value = summary[key]
-        print(f"{key:26s} {value:.4g}" if isinstance(value, float) else f"{key:26s} {value}")
-    print(f"{'touchdown_speeds_mps':26s} {[round(v, 3) for v in summary['touchdown_speeds_mps'][-10:]]} (last 10)")
+        print(f"{key:26s} {rounded(summary[key])}")
+    print(f"{'touchdown_speeds_mps':26s} {rounded(summary['touchdown_speeds_mps'][-10:], 3)} (last 10)")
 
 
 def _walk(args: argparse.Namespace) -> int:
@@ -188,6 +192,7 @@ def _walk(args: argparse.Namespace) -> int:
     except RuntimeError as err:
         print(f"tfs walk: {err}; bag so far: {bag}", file=sys.stderr)
         return 1
+    summary = rounded(summary)
     print_gait(summary)
     if summary.get("method2_steps"):
         print(f"{'method2_step_lengths_m':26s} {[round(v, 3) for v in summary['method2_steps']]} "
