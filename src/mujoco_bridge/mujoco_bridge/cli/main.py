@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 
 from mujoco_bridge.core.errors import ConfigError
@@ -33,11 +34,19 @@ COMMAND_MODULES = (
 )
 
 
-def build_parser() -> argparse.ArgumentParser:
+def command_module(name: str) -> str | None:
+    """The module of command ``name`` (each ``<pkg>.cli.<name>_cmd`` registers one), or None."""
+    return next((m for m in COMMAND_MODULES if m.rsplit(".", 1)[-1] == f"{name}_cmd"), None)
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """Every command's parser, or only command ``only``'s: ``tfs param`` then imports neither
+    MuJoCo nor the controller (a second less per call)."""
     parser = argparse.ArgumentParser(prog="tfs", description="TFS biped walking stack")
     parser.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     sub = parser.add_subparsers(dest="command", required=True)
-    for name in COMMAND_MODULES:
+    wanted = command_module(only) if only else None
+    for name in (wanted,) if wanted else COMMAND_MODULES:
         try:
             module = importlib.import_module(name)
         except ModuleNotFoundError as err:
@@ -58,7 +67,8 @@ def main(argv: list[str] | None = None) -> int:
     if problem:
         print(f"tfs: error: {problem}", file=sys.stderr)
         return 2
-    args = build_parser().parse_args(argv)
+    words = [a for a in (sys.argv[1:] if argv is None else argv) if not a.startswith("-")]
+    args = build_parser(words[0] if words else None).parse_args(argv)
     try:
         return int(args.func(args) or 0)
     except ConfigError as err:
@@ -67,6 +77,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("tfs: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `tfs ... | head`: the reader left; nothing to report
+        sys.stdout = open(os.devnull, "w")
+        return 141
     except Exception as err:
         if args.debug:
             raise
