@@ -18,8 +18,8 @@ def _boom(_args: argparse.Namespace) -> int:
 def boom_parser(monkeypatch: pytest.MonkeyPatch) -> None:
     real = cli_main.build_parser
 
-    def build() -> argparse.ArgumentParser:
-        parser = real()
+    def build(only: str | None = None) -> argparse.ArgumentParser:
+        parser = real(only)
         parse = parser.parse_args
 
         def parse_and_break(argv: list[str] | None = None) -> argparse.Namespace:
