@@ -25,6 +25,9 @@ class ParamSpec:
 
     def check(self, value: object) -> str | None:
         """None when ``value`` is acceptable, else the reason it is refused."""
+        wrong_type = self._type_reason(value)
+        if wrong_type is not None:
+            return wrong_type
         if isinstance(value, float) and not math.isfinite(value):
             return f"{self.name} must be finite, got {value}"
         if isinstance(value, list) and any(isinstance(v, float) and not math.isfinite(v) for v in value):
@@ -35,5 +38,21 @@ class ParamSpec:
             if self.high is not None and value > self.high:
                 return f"{self.name} = {value} is above its maximum {self.high} {self.unit}".rstrip()
         if self.choices and value not in self.choices:
-            return f"{self.name} must be one of {', '.join(self.choices)}, got {value!r}"
+            return f"{self.name} must be one of {', '.join(self.choices)}, got {value!r:.80}"
         return None
+
+    def _type_reason(self, value: object) -> str | None:
+        """The type the default has (rclpy refuses others at its services too, but the pure check
+        must not pass a string for a number). A whole number is taken for a double, as typed."""
+        d = self.default
+        if isinstance(d, bool):
+            ok = isinstance(value, bool)
+        elif isinstance(d, int):
+            ok = isinstance(value, int) and not isinstance(value, bool)
+        elif isinstance(d, float):
+            ok = isinstance(value, int | float) and not isinstance(value, bool)
+        elif isinstance(d, str):
+            ok = isinstance(value, str)
+        else:
+            ok = isinstance(value, list | tuple)
+        return None if ok else f"{self.name} must be a {type(d).__name__}, got {type(value).__name__} {value!r:.80}"
