@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import array
 import math
+import os
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -19,7 +20,8 @@ from hypothesis import strategies as st
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-CASES = 200  # generated cases per node and per file kind in CI (issue 16 acceptance)
+# Generated cases per node and per file kind: 200 in CI (issue 16 acceptance); more for a deeper local run.
+CASES = int(os.environ.get("TFS_FUZZ_CASES", "200"))
 FUZZ = settings(max_examples=CASES, deadline=None, database=None)  # no .hypothesis/ in the tree
 
 INT64_MAX = 2**63 - 1

@@ -12,6 +12,8 @@ class ConfigError(ValueError):
 
     def __init__(self, source: str, field: str, reason: str) -> None:
         self.source = source
-        self.field = field
-        self.reason = reason
-        super().__init__(f"{source}: {field}: {reason}")
+        # A field is a file's key, which can be anything YAML allows (empty, several lines):
+        # shown as repr then, so the message stays one line and FIELD is never blank.
+        self.field = field if field.strip() and field.isprintable() else repr(field)
+        self.reason = " ".join(reason.split())
+        super().__init__(f"{source}: {self.field}: {self.reason}")

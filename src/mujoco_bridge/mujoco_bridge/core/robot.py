@@ -177,8 +177,11 @@ def _check_keys(
 def _number(value: Any, source: str, path: str, rule: str) -> float:
     # bool is an int subclass; a YAML `yes` is almost certainly a typo here.
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ConfigError(source, path, f"must be a number, got {value!r}")
-    out = float(value)
+        raise ConfigError(source, path, f"must be a number, got {value!r:.80}")
+    try:
+        out = float(value)
+    except OverflowError:  # a whole number beyond any float
+        out = math.inf
     if not math.isfinite(out):
         raise ConfigError(source, path, f"must be finite, got {out}")
     if rule == "pos" and out <= 0.0:

@@ -8,10 +8,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from mujoco_bridge.core.data_file import read_yaml
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.pushes import Push, parse_push
+from mujoco_bridge.core.terrain import parse_terrain
 
 _FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
            "parameter_changes", "supervisor"}
@@ -72,35 +72,51 @@ def load_scenario(name_or_path: str) -> Scenario:
     if path.suffix not in (".yaml", ".yml"):
         path = workspace_dir() / "scenarios" / f"{name_or_path}.yaml"
     source = str(path)
-    try:
-        doc: Any = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise ConfigError(source, "file", "scenario not found") from None
-    except yaml.YAMLError as err:
-        raise ConfigError(source, "file", f"not valid YAML ({err.__class__.__name__})") from None
+    if not path.is_file():
+        raise ConfigError(source, "file", "scenario not found")
+    doc: Any = read_yaml(path)
     if not isinstance(doc, dict):
         raise ConfigError(source, "file", "expected a mapping")
     extra = set(doc) - _FIELDS
     if extra:
-        raise ConfigError(source, sorted(extra)[0], f"unknown field (known: {', '.join(sorted(_FIELDS))})")
+        raise ConfigError(source, _field_name(sorted(extra, key=str)[0]),
+                          f"unknown field (known: {', '.join(sorted(_FIELDS))})")
+    for key in ("name", "launch", "robot", "terrain", "pattern"):
+        if key in doc and not (key == "pattern" and doc[key] is None) and not (
+                isinstance(doc[key], str) and doc[key].strip()):
+            raise ConfigError(source, key, f"must be a non-empty string, got {_short(doc[key])}")
+    if "terrain" in doc:
+        try:
+            parse_terrain(doc["terrain"])
+        except ConfigError as err:  # names the spec's part; here the file and its field
+            raise ConfigError(source, "terrain", f"{err.field}: {err.reason}") from None
+    duration = doc.get("duration_s", 10.0)
+    if isinstance(duration, bool) or not isinstance(duration, int | float):
+        raise ConfigError(source, "duration_s", f"must be a number of seconds, got {_short(duration)}")
     try:
-        duration = float(doc.get("duration_s", 10.0))
-    except (TypeError, ValueError):
-        raise ConfigError(source, "duration_s", "must be a number of seconds") from None
+        duration = float(duration)
+    except OverflowError:  # a whole number beyond any float
+        duration = math.inf
     if not (math.isfinite(duration) and duration > 0.0):
         raise ConfigError(source, "duration_s", f"must be positive and finite, got {duration}")
     pushes = []
-    for i, item in enumerate(doc.get("pushes") or []):
+    push_items = doc.get("pushes") or []
+    if not isinstance(push_items, list):
+        raise ConfigError(source, "pushes", f"must be a list of pushes, got {_short(push_items)}")
+    for i, item in enumerate(push_items):
         if isinstance(item, dict):
             try:
                 pushes.append(Push(float(item["start_s"]), float(item["end_s"]), float(item["force_n"])))
-            except (KeyError, TypeError, ValueError) as err:
+            except (KeyError, TypeError, ValueError, OverflowError) as err:
                 raise ConfigError(source, f"pushes[{i}]", f"needs start_s, end_s, force_n ({err})") from None
         else:
-            pushes.append(parse_push(str(item), f"{source}: pushes[{i}]"))
+            try:
+                pushes.append(parse_push(str(item), source))
+            except ConfigError as err:
+                raise ConfigError(source, f"pushes[{i}]", f"{item!r:.80}: {err.reason}") from None
     v0 = doc.get("v0_mps")
-    if v0 is not None and not (isinstance(v0, int | float) and math.isfinite(v0)):
-        raise ConfigError(source, "v0_mps", f"must be a finite speed in m/s, got {v0!r}")
+    if v0 is not None and not _finite(v0):
+        raise ConfigError(source, "v0_mps", f"must be a finite speed in m/s, got {_short(v0)}")
     changes = _parameter_changes(doc.get("parameter_changes"), source)
     supervisor = doc.get("supervisor", True)
     if not isinstance(supervisor, bool):
@@ -123,6 +139,25 @@ def load_scenario(name_or_path: str) -> Scenario:
     )
 
 
+def _field_name(key: object) -> str:
+    """A key as the message's FIELD: never empty, and one line."""
+    return key if isinstance(key, str) and key.strip() and "\n" not in key else repr(key)
+
+
+def _finite(value: object) -> bool:
+    """A number (not a bool) that is a finite float (a whole number beyond any float is not)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
+def _short(value: object) -> str:
+    return f"{value!r:.80}"
+
+
 def _parameter_changes(items: Any, source: str) -> tuple[ParameterChange, ...]:
     """Validate ``parameter_changes``: a list of {t_s, node, name, value}, sorted by time."""
     if items is None:
@@ -141,7 +176,7 @@ def _parameter_changes(items: Any, source: str) -> tuple[ParameterChange, ...]:
         if extra:
             raise ConfigError(source, f"{where}.{sorted(extra)[0]}", "unknown field (known: t_s, node, name, value)")
         t = item["t_s"]
-        if isinstance(t, bool) or not isinstance(t, int | float) or not math.isfinite(t) or t < 0:
+        if not _finite(t) or t < 0:
             raise ConfigError(source, f"{where}.t_s", f"must be a time >= 0 in seconds, got {t!r}")
         node = item["node"]
         if node not in NODES:
@@ -149,7 +184,7 @@ def _parameter_changes(items: Any, source: str) -> tuple[ParameterChange, ...]:
         name, value = item["name"], item["value"]
         if not isinstance(name, str) or not name:
             raise ConfigError(source, f"{where}.name", f"must be a parameter name, got {name!r}")
-        if isinstance(value, float) and not math.isfinite(value):
+        if isinstance(value, int | float) and not isinstance(value, bool) and not _finite(value):
             raise ConfigError(source, f"{where}.value", f"must be finite, got {value!r}")
         if not isinstance(value, bool | int | float | str):
             raise ConfigError(source, f"{where}.value", f"must be a number, bool or string, got {value!r}")

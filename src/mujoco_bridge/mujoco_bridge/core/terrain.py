@@ -18,6 +18,11 @@ from mujoco_bridge.core.errors import ConfigError
 
 SOURCE = "--terrain"
 MAX_SLOPE_DEG = 45.0  # steeper than this no walking pattern in the thesis comes near
+# The ground is built from MJCF boxes written with 9 significant digits (core.mjcf): breakpoints
+# beyond a kilometre or closer than a millimetre would come out as zero-length boxes (MuJoCo
+# refuses the model) or in the wrong place; no walk in the thesis comes near either.
+MAX_PROFILE_X_M = 1000.0
+MIN_SEGMENT_M = 0.001
 
 
 @dataclass(frozen=True)
@@ -110,8 +115,13 @@ def parse_terrain(spec: str) -> Terrain:
                 raise ConfigError(SOURCE, f"{where}.x", f"not a number: {x_text!r}") from None
             if not math.isfinite(x):
                 raise ConfigError(SOURCE, f"{where}.x", f"must be finite, got {x_text}")
+            if abs(x) > MAX_PROFILE_X_M:
+                raise ConfigError(SOURCE, f"{where}.x", f"must satisfy |X| <= {MAX_PROFILE_X_M:g} m, got {x_text}")
             if points and x <= points[-1][0]:
                 raise ConfigError(SOURCE, f"{where}.x", f"X must increase, got {x:g} after {points[-1][0]:g}")
+            if points and x - points[-1][0] < MIN_SEGMENT_M:
+                raise ConfigError(SOURCE, f"{where}.x", f"segments must be at least {MIN_SEGMENT_M:g} m long, "
+                                  f"got {x - points[-1][0]:g} m after X = {points[-1][0]:g}")
             points.append((x, slope))
         return Terrain(spec=text, breakpoints=tuple(points))
     raise ConfigError(SOURCE, "spec", f"expected flat, slope:DEG or profile:DEG@X,..., got {spec!r}")

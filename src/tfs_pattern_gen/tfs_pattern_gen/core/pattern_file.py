@@ -33,9 +33,18 @@ class PatternFile:
     meta: dict[str, Any] = field(default_factory=dict)
 
 
+def _finite(value: Any) -> bool:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:  # a whole number beyond any float
+        return False
+
+
 def _number(value: Any, source: str, name: str, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise ConfigError(source, name, f"must be a finite number, got {value!r}")
+    if not _finite(value):
+        raise ConfigError(source, name, f"must be a finite number, got {value!r:.80}")
     if positive and value <= 0:
         raise ConfigError(source, name, f"must be > 0, got {value!r}")
     return float(value)
