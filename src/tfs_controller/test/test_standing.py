@@ -25,9 +25,24 @@ def test_tick_sync_releases_a_tick_only_when_complete_and_drops_stale() -> None:
     assert sync.put("joints", 1, "j1") is None
     assert sync.put("imu", 1, "i1") == {"joints": "j1", "imu": "i1"}
     assert sync.put("imu", 3, "i3") is None
-    assert sync.put("joints", 2, "j2") is None  # older than the tick in progress
-    assert sync.dropped_stale == 1
+    assert sync.put("joints", 2, "j2") is None  # older than the tick in progress: kept beside it
     assert sync.put("joints", 3, "j3") == {"joints": "j3", "imu": "i3"}
+    assert sync.dropped_incomplete == 1  # tick 2, overtaken by tick 3
+    assert sync.put("imu", 2, "i2") is None  # older than the last complete tick
+    assert sync.dropped_stale == 1
+
+
+def test_tick_sync_a_stray_stamp_neither_discards_nor_stalls_the_real_ticks() -> None:
+    sync = TickSync(("joints", "imu"))
+    assert sync.put("joints", 1_000_000, "j") is None
+    assert sync.put("imu", 1_000_000, "i") is not None
+    assert sync.put("joints", 2_000_000, "j") is None
+    assert sync.put("imu", 900_000_000, "stray") is None  # ahead, but within a second: held beside tick 2
+    assert sync.put("imu", 2_000_000, "i") == {"joints": "j", "imu": "i"}  # tick 2 not discarded by it
+    assert sync.put("imu", 10**18, "future") is None and sync.dropped_future == 1
+    assert sync.put("joints", 10**18, "future") is None and sync.dropped_future == 2  # never completes
+    assert sync.put("joints", 3_000_000, "j") is None
+    assert sync.put("imu", 3_000_000, "i") is not None  # the real ticks go on
 
 
 def test_gains_scale_with_the_robot_and_refuse_bad_values() -> None:

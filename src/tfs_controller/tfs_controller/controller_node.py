@@ -28,7 +28,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64, Float64MultiArray
 
-from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
+from mujoco_bridge.core.robot import CONTACT_POINTS, JOINT_NAMES, load_robot
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_msgs import (
@@ -43,6 +43,7 @@ from mujoco_bridge.state_msgs import (
 from tfs_controller import gait_event_msg
 from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
+from tfs_controller.core.sensor_check import SensorValidator
 from tfs_controller.core.step_length import LegGeometry
 from tfs_controller.core.supervisor import GaitEventDetector
 from tfs_controller.core.tick_sync import TickSync
@@ -74,6 +75,8 @@ class ControllerNode(Node):
         self._last_stamp = -1
         self.ticks = 0
         self.sync = TickSync(("joints", "imu", "contacts"))
+        self.sensors = SensorValidator(JOINT_NAMES, CONTACT_POINTS)
+        self.rejected_patterns = 0
         self.msg_cmd = JointState(name=list(JOINT_NAMES))
         self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
         self.msg_ref = JointState(name=list(JOINT_NAMES))
@@ -108,6 +111,7 @@ class ControllerNode(Node):
         try:
             pattern, slope = pattern_from_array(msg.data)
         except ValueError as err:
+            self.rejected_patterns += 1
             self.get_logger().error(f"/tfs_pattern dropped: {err}")
             return
         first = not self.have_pattern
@@ -148,7 +152,18 @@ class ControllerNode(Node):
             return
         self.phase_shifts += 1
 
+    def _valid(self, kind: str, msg: Any) -> bool:
+        """A malformed sensor message is dropped and counted (core.sensor_check): the tick waits."""
+        if kind == "joints":
+            return self.sensors.joints(msg.name, msg.position, msg.velocity)
+        if kind == "imu":
+            q, w = msg.orientation, msg.angular_velocity
+            return self.sensors.imu((q.x, q.y, q.z, q.w), (w.x, w.y, w.z))
+        return self.sensors.contacts(msg.name, msg.position)
+
     def _on_part(self, kind: str, msg: Any) -> None:
+        if not self._valid(kind, msg):
+            return
         stamp = stamp_ns(msg.header.stamp)
         parts = self.sync.put(kind, stamp, msg)
         if parts is None or (self.walking and not self.have_pattern):
@@ -198,6 +213,11 @@ class ControllerNode(Node):
                 "gait_phase": f"{c.phase:.4f}",
                 "touchdowns": c.support.touchdowns,
                 "stale_sensor_messages": self.sync.dropped_stale,
+                "future_sensor_messages": self.sync.dropped_future,
+                "incomplete_ticks": self.sync.dropped_incomplete,
+                "rejected_sensor_messages": self.sensors.rejected_total,
+                **{f"rejected_{k}": v for k, v in sorted(self.sensors.rejected.items())},
+                "rejected_patterns": self.rejected_patterns,
                 "phase_shifts": self.phase_shifts,
                 "dropped_phase_shifts": self.dropped_phase_shifts,
                 "superseded_phase_shifts": self.superseded_phase_shifts,

@@ -40,6 +40,18 @@ def from_msg(msg: JointState) -> GaitEvent:
         raise ValueError(f"unknown gait event kind {msg.header.frame_id!r}")
     p = list(msg.position)
     period, sole = p[9], p[10]
+    # What the supervisor computes with: finite angles and times, a real leg; the two optional
+    # values are NaN when unknown, else finite (a step period > 0).
+    if not all(math.isfinite(v) for v in p[:9]):
+        raise ValueError("gait event joint angles, pitch, stance and times must be finite")
+    if p[7] not in (0.0, 1.0):
+        raise ValueError(f"stance_leg must be 0 (left) or 1 (right), got {p[7]}")
+    if p[8] < 0.0:
+        raise ValueError(f"since_touchdown_s must be >= 0, got {p[8]}")
+    if not (math.isnan(period) or (math.isfinite(period) and period > 0.0)):
+        raise ValueError(f"step_period_s must be > 0 or NaN (unknown), got {period}")
+    if math.isinf(sole):
+        raise ValueError(f"landing_sole_rad must be finite or NaN (unknown), got {sole}")
     return GaitEvent(
         msg.header.frame_id,  # type: ignore[arg-type]
         stamp_ns(msg.header.stamp) * 1e-9, round(p[7]), tuple(p[:6]), p[6], p[8],

@@ -21,6 +21,7 @@ from __future__ import annotations
 import sys
 from typing import Any
 
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
@@ -66,6 +67,10 @@ class SupervisorNode(Node):
         self.decisions = 0
         self.refused = 0
         self.phase_shifts = 0
+        self.rejected_events = 0  # malformed /gait_events: dropped, counted, logged
+        self.rejected_patterns = 0  # malformed /tfs_pattern: dropped, counted, logged
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
+        self.create_timer(1.0, self._publish_diagnostics)
         self.pub_shift = self.create_publisher(Float64, PHASE_SHIFT_TOPIC, RELIABLE_QOS)
         self.hot_subscriptions = [
             self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS),
@@ -83,7 +88,9 @@ class SupervisorNode(Node):
     def _on_pattern(self, msg: Float64MultiArray) -> None:
         try:
             pattern, _slope = pattern_from_array(msg.data)
-        except ValueError:
+        except ValueError as err:
+            self.rejected_patterns += 1
+            self.get_logger().warning(f"/tfs_pattern dropped: {err}")
             return
         self.supervisor.observe({"omega_h_rad_s": pattern.omega_h_rad_s, "R_I": pattern.R_I, "R_II": pattern.R_II,
                                  "c_h_rad": float(pattern.effective_chromosome()[15]),
@@ -93,6 +100,7 @@ class SupervisorNode(Node):
         try:
             event = gait_event_msg.from_msg(msg)
         except ValueError as err:
+            self.rejected_events += 1
             self.get_logger().warning(f"/gait_events: dropped: {err}")
             return
         slope_before = self.supervisor.slope_rad
@@ -118,6 +126,17 @@ class SupervisorNode(Node):
         if response is not None and not response.result.successful:
             self.refused += 1
             self.get_logger().warning(f"{PATTERN_NODE} refused {changes}: {response.result.reason}")
+
+
+    def _publish_diagnostics(self) -> None:
+        values = {"decisions": self.decisions, "refused_changes": self.refused, "phase_shifts": self.phase_shifts,
+                  "rejected_events": self.rejected_events, "rejected_patterns": self.rejected_patterns}
+        level = DiagnosticStatus.WARN if self.rejected_events or self.rejected_patterns else DiagnosticStatus.OK
+        status = DiagnosticStatus(level=level, name="tfs_supervisor: decisions", message="running",
+                                  values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(msg)
 
 
 def main(argv: list[str] | None = None) -> int:

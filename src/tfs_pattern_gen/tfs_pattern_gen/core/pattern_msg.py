@@ -13,6 +13,11 @@ from collections.abc import Sequence
 import numpy as np
 
 from tfs_pattern_gen.core.tfs import N_GENES, TfsPattern
+from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, SLOPE_PARAM
+
+# The ranges /tfs_pattern_gen holds its parameters to (it never publishes others): a
+# header outside them did not come from it.
+_RANGES = {s.name: s for s in (*ONLINE_PARAMS, SLOPE_PARAM)}
 
 LAYOUT_LABEL = "tfs_pattern_v1"
 HEADER_FIELDS: tuple[str, ...] = (
@@ -37,5 +42,12 @@ def pattern_from_array(data: Sequence[float]) -> tuple[TfsPattern, float]:
     if not all(math.isfinite(v) for v in data):
         raise ValueError("pattern values must be finite")
     omega, r1, r2, c_h, c_k, design, slope = data[: len(HEADER_FIELDS)]
+    for name, value in zip(HEADER_FIELDS, data, strict=False):
+        spec = _RANGES.get(name)
+        reason = None if spec is None else spec.check(float(value))
+        if reason is not None:
+            raise ValueError(reason)
+    if not design > 0.0:
+        raise ValueError(f"design_omega_h_rad_s must be > 0, got {design}")
     x = np.asarray(data[len(HEADER_FIELDS):], dtype=float)
     return TfsPattern(x, omega, r1, r2, c_h, c_k, design_omega_h_rad_s=design), float(slope)
