@@ -115,6 +115,7 @@ class Recorder(Node):
         self._subs: dict[str, Any] = {}
         self.hot: list[Any] = []  # every recorded subscription: served first by the spin loop
         self._sim_now_ns = 0
+        self.negative_clocks = 0  # /clock messages before the epoch (not followed; see _subscribe)
         self._ignored: set[str] = set()
         self._pending: deque[tuple[int, int, bytes]] = deque(maxlen=PRE_CLOCK_LIMIT)
         self._last_wall_flush = time.monotonic()
@@ -168,7 +169,13 @@ class Recorder(Node):
         def on_msg(raw: bytes, h: int = handle) -> None:
             if is_clock:  # our own clock: log times need no time-source round trip
                 stamp = deserialize_message(raw, cls).clock
-                self._sim_now_ns = stamp.sec * 1_000_000_000 + stamp.nanosec
+                now = stamp.sec * 1_000_000_000 + stamp.nanosec
+                if now < 0:  # no log time (MCAP's are unsigned): recorded, the clock not followed
+                    self.negative_clocks += 1
+                    if self.negative_clocks == 1:
+                        self.get_logger().warning(f"/clock at a negative time ({stamp.sec} s): not followed")
+                else:
+                    self._sim_now_ns = now
             self._on_msg(h, raw)
 
         self._subs[topic] = self.create_subscription(cls, topic, on_msg, subscription_qos(offered), raw=True)
@@ -200,6 +207,8 @@ class Recorder(Node):
 
 def _close(node: Recorder) -> None:
     print(f"bag closed: {node.close()}", flush=True)
+    if node.negative_clocks:
+        print(f"/clock messages at a negative time (recorded, not followed): {node.negative_clocks}", flush=True)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -8,6 +8,11 @@ from dataclasses import dataclass
 
 from mujoco_bridge.core.errors import ConfigError
 
+# The thesis pushes with tens of newtons (5.1.3); MuJoCo stays stable under 1e5 N on the trunk
+# for seconds but reports NaN accelerations from 1e6 N on (probed). A push beyond 10 kN is a typo
+# or a malformed /push message, not an experiment.
+MAX_PUSH_FORCE_N = 10_000.0
+
 
 @dataclass(frozen=True)
 class Push:
@@ -23,6 +28,8 @@ class Push:
             raise ValueError(f"push values must be finite, got {values}")
         if self.start_s < 0.0 or self.end_s <= self.start_s:
             raise ValueError(f"push needs 0 <= start < end, got start {self.start_s} s, end {self.end_s} s")
+        if abs(self.force_n) > MAX_PUSH_FORCE_N:
+            raise ValueError(f"push force must satisfy |force| <= {MAX_PUSH_FORCE_N:g} N, got {self.force_n} N")
 
     def active(self, t_s: float) -> bool:
         return self.start_s <= t_s < self.end_s
