@@ -6,6 +6,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
+from rcl_interfaces.srv import SetParameters, SetParametersAtomically
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
@@ -65,3 +66,49 @@ def declare_params(
 
     node.add_on_set_parameters_callback(validate)
     return values
+
+
+_TYPE_CODES = frozenset(t.value for t in Parameter.Type)
+
+
+def guard_parameter_services(node: Node) -> None:
+    """Refuse, with a reason, set requests that carry an unknown ParameterValue type code.
+
+    rclpy's parameter service (7.1.6) turns such a request (type 10 or 255, say: any
+    client can send one) into a ValueError raised in the executor, and the node dies
+    of one bad ``set_parameters`` call; found by fuzzing the service. Each unknown-typed
+    parameter is refused here; the others of the request go on as before.
+    """
+    for srv in node.services:
+        if srv.srv_type is SetParameters:
+            srv.callback = _guard_set(srv.callback)
+        elif srv.srv_type is SetParametersAtomically:
+            srv.callback = _guard_set_atomically(srv.callback)
+
+
+def _unknown_type(p: Any) -> str | None:
+    code = p.value.type
+    return None if code in _TYPE_CODES else f"parameter {p.name!r:.80}: unknown parameter type code {code}"
+
+
+def _guard_set(callback: Callable[[Any, Any], Any]) -> Callable[[Any, Any], Any]:
+    def guarded(request: Any, response: Any) -> Any:
+        reasons = [_unknown_type(p) for p in request.parameters]
+        if not any(reasons):
+            return callback(request, response)
+        known = [p for p, r in zip(request.parameters, reasons, strict=True) if r is None]
+        done = iter(callback(SetParameters.Request(parameters=known), SetParameters.Response()).results)
+        response.results = [next(done) if r is None else SetParametersResult(successful=False, reason=r)
+                            for r in reasons]
+        return response
+    return guarded
+
+
+def _guard_set_atomically(callback: Callable[[Any, Any], Any]) -> Callable[[Any, Any], Any]:
+    def guarded(request: Any, response: Any) -> Any:
+        reason = next((r for r in map(_unknown_type, request.parameters) if r), None)
+        if reason is None:
+            return callback(request, response)
+        response.result = SetParametersResult(successful=False, reason=reason)  # atomic: none set
+        return response
+    return guarded
