@@ -28,12 +28,14 @@ from rcl_interfaces.srv import GetParameters, SetParameters, SetParametersAtomic
 from rclpy.node import Node
 from rclpy.parameter import parameter_value_to_python
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Float64MultiArray
 
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, SLOPE_PARAM
 
 NODE = "/tfs_pattern_gen"
-NAMES = [*(s.name for s in ONLINE_PARAMS), SLOPE_PARAM.name, "pattern", "use_sim_time", "not_declared", ""]
+# use_sim_time stays out: switched off, the node would no longer follow the /clock of the last test.
+NAMES = [*(s.name for s in ONLINE_PARAMS), SLOPE_PARAM.name, "pattern", "not_declared", ""]
 SERVICE_CASES = 60  # each a service round trip; the in-process fuzz runs 200 per node
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
@@ -60,7 +62,7 @@ requests = st.lists(st.tuples(st.sampled_from(NAMES), parameter_values()), min_s
 @pytest.fixture(scope="module")
 def graph(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
     log = tmp_path_factory.mktemp("svc") / "pattern_gen.log"
-    proc = node_process("tfs_pattern_gen", log=log)
+    proc = node_process("tfs_pattern_gen", "use_sim_time:=true", log=log)
     rclpy.init()
     node = Node("fuzz_client")
     clients = {"set": node.create_client(SetParameters, f"{NODE}/set_parameters"),
@@ -131,3 +133,18 @@ def test_the_node_still_publishes_a_playable_pattern(graph: dict[str, Any]) -> N
         rclpy.spin_once(graph["node"], timeout_sec=0.1)
     assert len(graph["patterns"]) > before and all(math.isfinite(v) for v in graph["patterns"][-1])
     assert graph["patterns"][-1][1] == 0.77  # R_I, the layout's second value
+
+
+def test_a_clock_before_the_epoch_does_not_end_a_sim_time_node(graph: dict[str, Any]) -> None:
+    pub = graph["node"].create_publisher(Clock, "/clock", 10)
+    end = time.monotonic() + 10
+    while pub.get_subscription_count() == 0 and time.monotonic() < end:
+        rclpy.spin_once(graph["node"], timeout_sec=0.1)
+    time.sleep(0.5)
+    for sec in (-1, -(2**31), 5):  # rclpy's TimeSource raised ValueError on the first two: the node died
+        msg = Clock()
+        msg.clock.sec = sec
+        pub.publish(msg)
+        time.sleep(0.5)  # its time source keeps one message: each must be taken before the next
+    assert current(graph)["R_I"] == 0.77  # still answering (and the last test's value kept)
+    assert "negative time" in Path(graph["log"]).read_text()

@@ -5,7 +5,8 @@ rclpy's own signal handler shuts the context down under a running callback
 a flag, the loop ends, and the node is destroyed in order; exit 0. A bad
 parameter or robot file at start is one line on stderr and exit 2. A set
 request with an unknown parameter type is refused (ros_params.guard_parameter_services)
-instead of raising in rclpy's parameter service, which would end the node.
+instead of raising in rclpy's parameter service, which would end the node; a
+/clock before the epoch is dropped instead of raising in rclpy's TimeSource.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import Subscription
 
 from mujoco_bridge.hot_path import HotPathSpinner
-from mujoco_bridge.ros_params import guard_parameter_services
+from mujoco_bridge.ros_params import guard_parameter_services, guard_sim_clock
 from mujoco_bridge.rosenv import ensure_local_dds
 
 N = TypeVar("N", bound=Node)
@@ -61,7 +62,8 @@ def run_node(
         print(f"{name}: error: {err}", file=sys.stderr)
         rclpy.try_shutdown()
         return 2
-    guard_parameter_services(node)  # one malformed set request must not kill the node
+    guard_parameter_services(node)  # one malformed set request must not kill the node,
+    guard_sim_clock(node)  # nor one /clock before the epoch
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     spinner = HotPathSpinner(node, hot(node), executor)

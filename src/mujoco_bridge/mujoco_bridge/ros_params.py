@@ -112,3 +112,41 @@ def _guard_set_atomically(callback: Callable[[Any, Any], Any]) -> Callable[[Any,
         response.result = SetParametersResult(successful=False, reason=reason)  # atomic: none set
         return response
     return guarded
+
+
+class ClockGuard:
+    """What guard_sim_clock dropped."""
+
+    def __init__(self) -> None:
+        self.dropped = 0
+
+
+def guard_sim_clock(node: Node) -> ClockGuard:
+    """Drop, count and log /clock messages before the epoch instead of dying of them.
+
+    With use_sim_time, rclpy's TimeSource turns each /clock into an rclpy Time, which
+    raises ValueError for a negative time (builtin_interfaces/Time.sec is signed): in
+    the executor, so one such message from anyone ends every sim-time node (found by
+    fuzzing). Covers the subscription made at start and one made later, when
+    use_sim_time is switched on through the parameter services.
+    """
+    guard = ClockGuard()
+    source = getattr(node, "_time_source", None)
+    if source is None:
+        return guard
+    original = source.clock_callback
+
+    def guarded(msg: Any) -> None:
+        if msg.clock.sec < 0:
+            guard.dropped += 1
+            if guard.dropped == 1:
+                node.get_logger().warning(f"/clock at a negative time ({msg.clock.sec} s) dropped (counted, "
+                                          "logged once)")
+            return
+        original(msg)
+
+    source.clock_callback = guarded
+    for sub in node.subscriptions:
+        if sub.callback == original:
+            sub.callback = guarded
+    return guard

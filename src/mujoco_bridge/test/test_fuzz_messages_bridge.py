@@ -29,6 +29,7 @@ from mujoco_bridge.bridge_node import BridgeNode
 from mujoco_bridge.core.pushes import MAX_PUSH_FORCE_N
 from mujoco_bridge.core.robot import JOINT_NAMES
 from mujoco_bridge.recorder_node import Recorder
+from mujoco_bridge.ros_params import guard_sim_clock
 from mujoco_bridge.scenario_player_node import ScenarioPlayer, parse_changes
 from mujoco_bridge.state_msgs import CLOCK_QOS, to_time
 
@@ -46,11 +47,12 @@ def nodes(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
     rclpy.init(args=["--ros-args", "-p", f"bag_dir:={bag}", "-p", "wait_for_node:=''", "-p", "use_sim_time:=true"])
     bridge, recorder, player = BridgeNode(), Recorder(), ScenarioPlayer()
     player.pending = parse_changes("{changes: [{t_s: 1.0e+6, node: /tfs_pattern_gen, name: R_I, value: 0.9}]}")
+    clock_guard = guard_sim_clock(bridge)  # as run_node does: every node runs with use_sim_time here
     bridge._started = True  # as after the start-up waits: tick 0 is out, commands are stepped on
     recorder._subscribe("/clock", ["rosgraph_msgs/msg/Clock"], [CLOCK_QOS])
     recorder._subscribe("/joint_commands", ["sensor_msgs/msg/JointState"], [CLOCK_QOS])
     try:
-        yield {"bridge": bridge, "recorder": recorder, "player": player, "bag": bag}
+        yield {"bridge": bridge, "recorder": recorder, "player": player, "bag": bag, "clock_guard": clock_guard}
     finally:
         for n in (bridge, recorder, player):
             n.destroy_node()
@@ -141,6 +143,10 @@ def test_recorder_and_player_survive_any_clock(nodes: dict[str, Any], stamps: li
     on_clock = rec._subs["/clock"].callback
     on_command = rec._subs["/joint_commands"].callback
     negative = rec.negative_clocks
+    guard = nodes["clock_guard"]
+    dropped = guard.dropped
+    bridge: BridgeNode = nodes["bridge"]
+    (time_source_sub,) = [s for s in bridge.subscriptions if s.topic_name == "/clock"]  # rclpy's TimeSource
     for sec, nanosec in stamps:
         msg = Clock()
         msg.clock.sec, msg.clock.nanosec = sec, nanosec
@@ -148,8 +154,12 @@ def test_recorder_and_player_survive_any_clock(nodes: dict[str, Any], stamps: li
         on_clock(raw)  # raw=True: the callback takes the bytes
         on_command(serialize_message(JointState(name=["x"], effort=[math.nan])))  # recorded as it is
         player._on_clock(deserialize_message(raw, Clock))
+        time_source_sub.callback(deserialize_message(raw, Clock))  # raised ValueError (< 0) unguarded
+        if sec >= 0:
+            assert bridge.get_clock().now().nanoseconds == sec * 1_000_000_000 + nanosec
     assert rec._sim_now_ns >= 0
     assert rec.negative_clocks - negative == sum(s * 1_000_000_000 + n < 0 for s, n in stamps)
+    assert guard.dropped - dropped == sum(s < 0 for s, _n in stamps)
 
 
 def test_the_fuzzed_bag_is_complete_and_readable(nodes: dict[str, Any]) -> None:
