@@ -44,7 +44,9 @@ def wire(msg: Any) -> Any:
 @pytest.fixture(scope="module")
 def nodes(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
     bag = tmp_path_factory.mktemp("fuzz_msgs") / "bag"
-    rclpy.init(args=["--ros-args", "-p", f"bag_dir:={bag}", "-p", "wait_for_node:=''", "-p", "use_sim_time:=true"])
+    # stop_on_fall off: random efforts topple the robot, and the bridge must go on stepping them.
+    rclpy.init(args=["--ros-args", "-p", f"bag_dir:={bag}", "-p", "wait_for_node:=''", "-p", "use_sim_time:=true",
+                     "-p", "stop_on_fall:=false"])
     bridge, recorder, player = BridgeNode(), Recorder(), ScenarioPlayer()
     player.pending = parse_changes("{changes: [{t_s: 1.0e+6, node: /tfs_pattern_gen, name: R_I, value: 0.9}]}")
     clock_guard = guard_sim_clock(bridge)  # as run_node does: every node runs with use_sim_time here
