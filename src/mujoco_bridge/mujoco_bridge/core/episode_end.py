@@ -10,7 +10,6 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import mujoco
-import numpy as np
 
 if TYPE_CHECKING:  # sim.py imports this module
     from mujoco_bridge.core.sim import BipedSim
@@ -47,12 +46,13 @@ def warning_counts(data: mujoco.MjData) -> tuple[int, ...]:
 
 def check_divergence(data: mujoco.MjData, before: tuple[int, ...], time_s: float) -> None:
     """Raise SimulationDivergedError when a divergence warning was raised since ``before``
-    (``warning_counts``) or the state is not finite."""
+    (``warning_counts``). MuJoCo checks positions, velocities and accelerations for NaN and huge
+    values itself, and resets the state when it warns: a non-finite state never outlives a step."""
     after = warning_counts(data)
+    if after == before:  # every tick of a healthy run
+        return
     raised = [w.name for w, a, b in zip(DIVERGENCE_WARNINGS, after, before, strict=True) if a > b]
     if raised:
         raise SimulationDivergedError(f"simulation diverged at {time_s:.3f} s (MuJoCo {', '.join(raised)}: "
                                  "NaN, infinite or huge values; MuJoCo reset the state)")
-    if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
-        raise SimulationDivergedError(f"simulation diverged at {time_s:.3f} s (non-finite state)")
 
