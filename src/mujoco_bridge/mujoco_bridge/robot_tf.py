@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import struct
 from collections.abc import Sequence
+from typing import Any
 
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
@@ -55,8 +56,10 @@ class BagTf:
         self._h_tf = writer.add_topic(TF_TOPIC, "tf2_msgs/msg/TFMessage", qos_yaml([qos_to_dict(TF_QOS)]))
         self._described = False
         self._last_period = -1
-        self._joints: tuple[int, dict[str, float]] | None = None
-        self._base: tuple[int, tuple[float, ...], tuple[float, ...]] | None = None
+        # By stamp: under load one topic's messages can arrive several ticks ahead of the
+        # other's, and the tree must be the period's first tick that has both.
+        self._joints: dict[int, dict[str, float]] = {}
+        self._base: dict[int, tuple[tuple[float, ...], tuple[float, ...]]] = {}
         self.trees_written = 0
 
     def due(self, stamp_ns: int) -> bool:
@@ -66,23 +69,34 @@ class BagTf:
     def joints(self, stamp_ns: int, names: Sequence[str], positions: Sequence[float]) -> list[tuple[int, bytes]]:
         if not self.due(stamp_ns):
             return []
-        self._joints = (stamp_ns, dict(zip(names, (float(p) for p in positions), strict=True)))
-        return self._tree()
+        self._joints[stamp_ns] = dict(zip(names, (float(p) for p in positions), strict=True))
+        self._forget_before(stamp_ns - self.period_ns, self._joints)
+        return self._tree(stamp_ns)
 
     def base(self, stamp_ns: int, position_m: Sequence[float], rotation_xyzw: Sequence[float]) \
             -> list[tuple[int, bytes]]:
         if not self.due(stamp_ns):
             return []
-        self._base = (stamp_ns, tuple(position_m), tuple(rotation_xyzw))
-        return self._tree()
+        self._base[stamp_ns] = (tuple(position_m), tuple(rotation_xyzw))
+        self._forget_before(stamp_ns - self.period_ns, self._base)
+        return self._tree(stamp_ns)
 
-    def _tree(self) -> list[tuple[int, bytes]]:
+    @staticmethod
+    def _forget_before(stamp_ns: int, pending: dict[int, Any]) -> None:
+        """Bounds what waits for its partner (a topic not recorded at all never sends one)."""
+        for s in [s for s in pending if s < stamp_ns]:
+            del pending[s]
+
+    def _tree(self, stamp: int) -> list[tuple[int, bytes]]:
         """The tree once both messages of one tick are in (they arrive in either order)."""
-        if self._joints is None or self._base is None or self._joints[0] != self._base[0]:
+        if stamp not in self._joints or stamp not in self._base:
             return []
-        stamp = self._joints[0]
-        tf = self.tree.transforms(self._joints[1], self._base[1], self._base[2])
+        position, rotation = self._base[stamp]
+        tf = self.tree.transforms(self._joints[stamp], position, rotation)
         self._last_period = stamp // self.period_ns
+        # Ticks of this period and earlier get no tree now; what one topic lost stays no longer.
+        self._joints = {s: v for s, v in self._joints.items() if self.due(s)}
+        self._base = {s: v for s, v in self._base.items() if self.due(s)}
         out = []
         if not self._described:
             self._described = True

@@ -200,8 +200,6 @@ def test_controller_answers_each_real_tick_once_and_counts_every_malformed_messa
     node._publish_diagnostics()
 
 
-@pytest.mark.xfail(strict=False, reason="open, intermittent: 1 run in 3 here, after this module's other tests have fed "
-                   "the shared controller (no command for a real tick): a stall left by an earlier hostile sequence?")
 @FUZZ
 @given(data=st.one_of(st.lists(hostile_floats, max_size=40),
                       st.lists(hostile_floats, min_size=len(FIELDS), max_size=len(FIELDS)),

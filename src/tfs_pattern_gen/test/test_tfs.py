@@ -160,3 +160,12 @@ def test_invalid_pattern() -> None:
     bad[I_T1] = 0.5
     with pytest.raises(ValueError):
         TfsPattern(bad, OMEGA)
+
+
+@pytest.mark.parametrize("gene", [0, 7, 14, 15, 16])
+@pytest.mark.parametrize("value", [3.2, -1e9, 1e308])
+def test_a_term_beyond_half_a_turn_is_refused(gene: int, value: float) -> None:
+    bad = X_SYM.copy()
+    bad[gene] = value
+    with pytest.raises(ValueError, match=f"x{gene}"):
+        TfsPattern(bad, OMEGA)

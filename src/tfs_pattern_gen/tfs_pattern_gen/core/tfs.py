@@ -58,6 +58,9 @@ SL_B = slice(5, 10)
 SL_C = slice(10, 15)
 I_CH, I_CK, I_T1, I_T2 = 15, 16, 17, 18
 LEFT, RIGHT = 0, 1  # support-leg codes
+# A Fourier term or offset of a joint angle beyond half a turn is no walking pattern, and
+# one near float range overflows the velocity and acceleration terms (n * omega * a).
+MAX_TERM_RAD = math.pi
 
 
 
@@ -232,6 +235,10 @@ class TfsPattern:
         x = np.asarray(self.chromosome, dtype=float).reshape(-1)
         if x.size != N_GENES or not np.all(np.isfinite(x)):
             raise ValueError(f"chromosome must be {N_GENES} finite numbers, got {x.size}")
+        terms = x[:I_T1]
+        if np.any(np.abs(terms) > MAX_TERM_RAD):
+            worst = int(np.argmax(np.abs(terms)))
+            raise ValueError(f"TFS coefficients and offsets must be within +-pi rad, got x{worst} = {terms[worst]:g}")
         if not (math.isfinite(self.omega_h_rad_s) and self.omega_h_rad_s > 0):
             raise ValueError("omega_h_rad_s must be > 0")
         ts = math.pi / (self.design_omega_h_rad_s or self.omega_h_rad_s)
