@@ -70,6 +70,7 @@ class BridgeNode(Node):
         self.paused = False
         self.finished = False
         self.late_commands = 0
+        self.slowest_round_trip_s = 0.0  # wall time from a state's publication to its command's step
         self.stale_commands = 0
         self.rejected_pushes = 0
         self.end_reason = ""  # why the run ended before its duration: a fall, or a diverged simulation
@@ -161,6 +162,10 @@ class BridgeNode(Node):
             return
         if self.finished or self.paused or now - self._published_at < self.deadline_s:
             return
+        # This timer and the command can become ready together (this process was kept off the
+        # CPU, not the controller late): a command already waiting is not late.
+        if self._take_waiting_command():
+            return
         # Before the first command the controller is still starting: waiting, not late.
         if self._ever_commanded and self._late_reported_tick != self.sim.tick:
             self.late_commands += 1
@@ -170,6 +175,18 @@ class BridgeNode(Node):
             )
             self._publish_diagnostics()
         self.publish_state()  # the state or the command may have been lost
+
+    def _take_waiting_command(self) -> bool:
+        """Serve commands already in the queue; whether one of them stepped the simulation."""
+        tick = self.sim.tick
+        sub = self.sub_commands
+        while self.sim.tick == tick and not self.finished:
+            with sub.handle:
+                taken = sub.handle.take_message(sub.msg_type, sub.raw)
+            if taken is None:
+                return False
+            self._on_command(taken[0])
+        return self.sim.tick != tick
 
     def _graph_ready(self) -> bool:
         """Before tick 0 (within ``start_wait_s``): every state topic has a subscriber, in lockstep a
@@ -200,6 +217,8 @@ class BridgeNode(Node):
             if efforts is not None:
                 self.stale_commands += 1
             return
+        if self._ever_commanded:  # the first waits for the controller's start-up
+            self.slowest_round_trip_s = max(self.slowest_round_trip_s, time.monotonic() - self._published_at)
         self._ever_commanded = True
         if efforts is not None:
             self.efforts = efforts  # a malformed command is dropped: the last valid one holds
@@ -301,6 +320,7 @@ class BridgeNode(Node):
             "real_time_factor": f"{self.real_time_factor():.3f}",
             "control_rate_hz": f"{1e9 / self.sim.config.control_period_ns:.1f}",
             "late_commands": self.late_commands,
+            "slowest_round_trip_ms": f"{self.slowest_round_trip_s * 1e3:.1f}",
             "stale_commands": self.stale_commands,
             "rejected_commands": self.validator.rejected_total,
             **{f"rejected_{k}": v for k, v in sorted(rejected.items())},
@@ -321,7 +341,8 @@ class BridgeNode(Node):
 def _report_and_drain(node: BridgeNode, spin: Callable[[float], None]) -> None:
     node.get_logger().info(
         f"done: {node.sim.clock_ns * 1e-9:.3f} s simulated, real-time factor "
-        f"{node.real_time_factor():.3f}, late commands {node.late_commands}, "
+        f"{node.real_time_factor():.3f}, late commands {node.late_commands} "
+        f"(slowest round trip {node.slowest_round_trip_s * 1e3:.1f} ms), "
         f"rejected commands {node.validator.rejected_total}"
     )
     spin(0.5)  # let subscribers (the recorder) take the last messages
