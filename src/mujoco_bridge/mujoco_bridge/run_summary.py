@@ -51,6 +51,7 @@ def summarize(bag: Path | str, duration_s: float | None, control_rate_hz: float 
         "control_rate_hz": rate,
         "real_time_factor": float(report.get("real_time_factor", "nan")),
         "late_commands": int(report.get("late_commands", "-1")),
+        "slowest_round_trip_ms": float(report.get("slowest_round_trip_ms", "nan")),
         "rejected_commands": int(report.get("rejected_commands", "-1")),
         "mujoco_warnings": int(report.get("mujoco_warnings", "-1")),
         "topics": topics,

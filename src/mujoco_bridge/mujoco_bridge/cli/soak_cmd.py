@@ -18,7 +18,8 @@ from mujoco_bridge.core.scenario import load_scenario
 def _report_md(r: dict[str, Any]) -> str:
     lines = [f"# Soak: {r['minutes']:g} min of simulated walking", "",
              f"Command: `{r['command']}`; wall {r['wall_time_s']:.0f} s, real-time factor "
-             f"{r['real_time_factor']:.3f}, late commands {r['late_commands']}, bag {r['bag_mb']:.0f} MB "
+             f"{r['real_time_factor']:.3f}, late commands {r['late_commands']} (slowest state-to-command round trip "
+             f"{r['slowest_round_trip_ms']:.1f} ms), bag {r['bag_mb']:.0f} MB "
              f"({r['bag_mb_per_sim_minute']:.1f} MB per simulated minute).", "",
              "| node | RSS at minute 2 (MB) | at the end (MB) | limit (MB) | ok |", "|---|---|---|---|---|"]
     for node, v in sorted(r["rss"].items()):
@@ -85,7 +86,8 @@ def _run(args: argparse.Namespace) -> int:
               "analysis": walked}
     report = {"minutes": args.minutes, "command": " ".join(["tfs", "soak", *sys.argv[2:]]),
               "wall_time_s": result.wall_time_s, "real_time_factor": summary["real_time_factor"],
-              "late_commands": summary["late_commands"], "bag": str(bag), "bag_mb": bag_mb,
+              "late_commands": summary["late_commands"],
+              "slowest_round_trip_ms": summary["slowest_round_trip_ms"], "bag": str(bag), "bag_mb": bag_mb,
               "bag_mb_per_sim_minute": bag_mb / args.minutes, "per_tick_min_share_pct": 100 * min(shares),
               "rss": rss, "readers": readers, "analysis": analysis,
               "samples": [dataclasses.asdict(s) for s in sampler.samples],
