@@ -102,7 +102,7 @@ def _bridge_rtf(lines: list[str]) -> tuple[float, int]:
     for line in reversed(lines):
         if "real-time factor" in line and "late commands" in line:
             rtf = float(line.split("real-time factor", 1)[1].split(",")[0])
-            late = int(line.split("late commands", 1)[1].split(",")[0])
+            late = int(line.split("late commands", 1)[1].split(",")[0].split()[0])  # "N (slowest ...)"
             return rtf, late
     raise RuntimeError("the bridge did not report its real-time factor")
 
