@@ -11,8 +11,10 @@ instead of raising in rclpy's parameter service, which would end the node; a
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
+import threading
 from collections.abc import Callable, Sequence
 from types import FrameType
 from typing import TypeVar
@@ -28,6 +30,9 @@ from mujoco_bridge.ros_params import guard_parameter_services, guard_sim_clock
 from mujoco_bridge.rosenv import ensure_local_dds
 
 N = TypeVar("N", bound=Node)
+
+
+TEARDOWN_LIMIT_S = 5.0  # wall time the rclpy/DDS teardown may take after the loop
 
 
 def run_node(
@@ -77,11 +82,23 @@ def run_node(
     finally:
         if on_exit is not None:
             on_exit(node)
-        executor.shutdown()
         status = 0 if exit_status is None else exit_status(node)
+        # DDS teardown has been seen to hang past the launcher's 10-s SIGINT grace once the
+        # node's work was done (bag closed): then exit with the status the run earned.
+        watchdog = threading.Timer(TEARDOWN_LIMIT_S, _exit_now, (status,))
+        watchdog.daemon = True
+        watchdog.start()
+        executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()
+        watchdog.cancel()
     return status
+
+
+def _exit_now(status: int) -> None:
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)
 
 
 def _spin_for(spinner: HotPathSpinner, seconds: float) -> None:
