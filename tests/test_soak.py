@@ -14,8 +14,9 @@ from graph_harness import tfs
 def test_three_minute_soak_passes(tmp_path: Path) -> None:
     run = tfs("soak", "--minutes", "3", "--sample-s", "20", "--out", str(tmp_path / "soak"), timeout_s=1100)
     report = json.loads((tmp_path / "soak" / "soak.json").read_text())
-    # Late commands are an open problem (README Reliability: a few per 30 min even on an idle
-    # machine), so they are reported, not asserted, here; every other check must pass.
+    # Late commands depend on the load beside the run (README Reliability: 0 in the quiet 30-minute
+    # soak, several with a second test suite on the same cores), so they are reported, not asserted,
+    # here; every other check must pass.
     print(f"soak: late commands {report['late_commands']}, failed checks {report['failed']}")
     assert set(report["failed"]) <= {"no_late_commands"}, (report["failed"], run.stdout[-3000:])
     assert run.returncode == (0 if not report["failed"] else 1)

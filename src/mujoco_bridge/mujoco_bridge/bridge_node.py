@@ -32,6 +32,7 @@ from mujoco_bridge.core.pushes import Push, PushSchedule, parse_push
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
 from mujoco_bridge.core.sim import BipedSim, SimConfig
 from mujoco_bridge.core.terrain import parse_terrain
+from mujoco_bridge.hot_path import take_one
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_msgs import (
@@ -179,13 +180,9 @@ class BridgeNode(Node):
     def _take_waiting_command(self) -> bool:
         """Serve commands already in the queue; whether one of them stepped the simulation."""
         tick = self.sim.tick
-        sub = self.sub_commands
         while self.sim.tick == tick and not self.finished:
-            with sub.handle:
-                taken = sub.handle.take_message(sub.msg_type, sub.raw)
-            if taken is None:
+            if not take_one(self.sub_commands):
                 return False
-            self._on_command(taken[0])
         return self.sim.tick != tick
 
     def _graph_ready(self) -> bool:

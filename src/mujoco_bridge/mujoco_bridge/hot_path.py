@@ -56,7 +56,14 @@ class HotPathSpinner:
             return
         for sub in self.hot:
             if sub.handle.pointer in ready:
-                with sub.handle:
-                    taken = sub.handle.take_message(sub.msg_type, sub.raw)
-                if taken is not None:
-                    sub.callback(taken[0])
+                take_one(sub)
+
+
+def take_one(sub: Subscription) -> bool:
+    """Take one message waiting on ``sub`` and run its callback; whether there was one."""
+    with sub.handle:
+        taken = sub.handle.take_message(sub.msg_type, sub.raw)
+    if taken is None:
+        return False
+    sub.callback(taken[0])
+    return True

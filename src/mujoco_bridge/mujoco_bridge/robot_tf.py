@@ -93,10 +93,7 @@ class BagTf:
             return []
         position, rotation = self._base[stamp]
         tf = self.tree.transforms(self._joints[stamp], position, rotation)
-        self._last_period = stamp // self.period_ns
-        # Ticks of this period and earlier get no tree now; what one topic lost stays no longer.
-        self._joints = {s: v for s, v in self._joints.items() if self.due(s)}
-        self._base = {s: v for s, v in self._base.items() if self.due(s)}
+        self._last_period = stamp // self.period_ns  # what waits of this period: forgotten on the next inserts
         out = []
         if not self._described:
             self._described = True
