@@ -113,3 +113,22 @@ def test_the_rule_basin_is_skipped_when_too_few_screening_walks_are_good() -> No
     assert not screen_promises_v0(cand)
     cand.screen[1] = _row(0.6)
     assert screen_promises_v0(cand)
+
+
+def test_the_basin_kept_is_the_widest_converging_one_that_gives_a_v0() -> None:
+    from tfs_controller.fit import Candidate, basin_rank
+
+    def cand(seed: int, score: float) -> Candidate:
+        c = Candidate(seed, {"fitness": 1.0}, 0.45)
+        c.screen, c.screen_score = [_row(0.3), _row(0.6), _row(0.9), _row(1.2)], score
+        return c
+
+    full = [_row(0.25 + 0.05 * i) for i in range(30)]  # 0.25 .. 1.70, every v0 converges
+    holed = [dict(r, fell=True) if round(r["v0_mps"], 2) in (0.4, 0.45, 1.2, 1.25) else r for r in full]
+    slow = [_row(r["v0_mps"], speed=0.1) for r in full]  # converges everywhere, never near the plan
+    best_screened, other, slow_one = cand(0, 16.0), cand(1, 15.0), cand(2, 15.5)
+    ranks = {"holed": basin_rank(best_screened, holed), "full": basin_rank(other, full),
+             "slow": basin_rank(slow_one, slow)}
+    assert max(ranks, key=ranks.__getitem__) == "full"  # wider beats better screened
+    assert ranks["slow"] < ranks["holed"]  # no v0 with its margin: last, however wide
+    assert basin_rank(best_screened, full) > basin_rank(other, full)  # a tie in width: the screening decides

@@ -82,3 +82,25 @@ def test_sweep_helpers() -> None:
     rows = [{"v0_mps": v, "converged": c} for v, c in
             [(0.2, False), (0.3, True), (0.4, False), (0.5, True), (0.6, True), (0.7, True), (0.8, False)]]
     assert converging_range(rows) == [0.5, 0.7]
+
+
+@pytest.mark.parametrize("push", [[], ["1.0:1.3:-150"]])  # a walk, and a fall backward
+def test_a_walk_summarised_live_equals_the_one_summarised_from_its_bag(tmp_path, push: list[str]) -> None:
+    """``walk_once`` with no bag (gait_summary.GaitLog, what ``tfs fit`` walks) gives the summary
+    ``tfs walk`` computes from the recorded bag, value for value."""
+    from tfs_controller.cli.walk_cmd import walk_once
+
+    recorded = walk_once("nusbip", "flat", "x_sym", 0.8, 12.0, push, 0, tmp_path / "bag")
+    live = walk_once("nusbip", "flat", "x_sym", 0.8, 12.0, push, 0, None)
+    assert live["bag"] is None and live["message_counts"] == {}
+    assert recorded["fell"] == bool(push) and recorded["steps"] >= 1
+    for key in recorded:
+        if key not in ("bag", "message_counts"):
+            assert live[key] == recorded[key], key
+
+
+def test_a_graph_walk_without_a_bag_is_refused() -> None:
+    from tfs_controller.cli.walk_cmd import walk_once
+
+    with pytest.raises(ValueError, match="always recorded"):
+        walk_once("nusbip", "flat", "x_sym", 0.8, 1.0, [], 0, None, mode="graph")

@@ -13,19 +13,23 @@ Stages, each deterministic for ``FitConfig.seed``:
    (``screen_duration_s``), each walk scored by its surviving fraction of the time, +1 for
    walking on with steps of about the period, +1 for a one-step limit cycle, +1 for a mean
    speed within ``SPEED_TOLERANCE`` of the plan's (patterns that meet every planned target
-   can still walk at half their speed); kept: the candidate that falls from the fewest of
-   these speeds, then the best-scoring one.
+   can still walk at half their speed); ranked (``screen_rank``) by the fewest falls from
+   these speeds, then the score.
 3. **Gains.** The rule (core.gains). Only when stage 4 finds no v0 with them (or when fewer
-   than ``MIN_GOOD_SCREEN`` of the chosen candidate's screening walks are good, so that its
+   than ``MIN_GOOD_SCREEN`` of the best-screened candidate's screening walks are good, so that its
    basin is not walked at all): a search in simulation (``gain_search.search``, strict: 30 s
    walks from the screening speeds must end in the walk summary's one-step cycle with a margin,
    ``gain_search.cycle_margin``, at a mean speed within ``SPEED_TOLERANCE`` of the plan's) on
-   the chosen candidate, "so that the step ends at the planned CG magnitude" (thesis 4.1),
+   the best-screened candidate, "so that the step ends at the planned CG magnitude" (thesis 4.1),
    within ``gain_budget_s``; then stages 2 (screening) and 4 again with the searched gains.
 4. **Basin.** 30 s walks from a grid of v0 (``V0_STEP_MPS`` apart, ``V0_GRID_FACTORS`` x the
    planned speed): the converging range (no fall, one-step limit cycle), and ``v0_mps``, the
    middle of the widest run of v0 that also walk within ``SPEED_TOLERANCE`` of the planned
-   speed, so that v0 +- ``V0_MARGIN_MPS`` lie in it too.
+   speed, so that v0 +- ``V0_MARGIN_MPS`` lie in it too. Walked for the ``BASIN_CONTENDERS``
+   best-screened candidates (``screen_rank``); kept: the one with a v0 and the widest converging
+   range (``basin_rank``). Four screening speeds cannot see a first step that fails from a few v0
+   between them: on nusbip the best-screened pattern fell from 0.40, 0.45, 1.20 and 1.25 m/s only,
+   the next two from none.
 
 Every episode is the one ``tfs walk`` runs (the supervisor included), so the fit's verdict is
 what a user sees. Outputs: ``DIR/robot.yaml`` (the input and a ``gains:`` block with
@@ -36,7 +40,6 @@ robot file tried.
 from __future__ import annotations
 
 import math
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -62,6 +65,7 @@ SCREEN_V0_FACTORS = (0.6, 1.2, 1.8, 2.6)  # screening v0 / planned speed (x_sym:
 V0_GRID_FACTORS = (0.5, 3.5)  # the basin grid, x the planned speed
 V0_STEP_MPS = 0.05
 V0_MARGIN_MPS = 0.15  # v0 +- this must walk too
+BASIN_CONTENDERS = 3  # best-screened candidates whose v0 basin is walked (the widest is kept)
 MIN_GOOD_SCREEN = 2  # good screening walks (of SCREEN_V0_FACTORS) before the rule's basin is walked
 WORKERS = 2  # the machine has 2 cores
 BASIN_KEYS = ("fell", "fall_time_s", "steps", "mean_speed_mps", "limit_cycle_period_steps", "step_length_m")
@@ -160,13 +164,13 @@ def _optimise_job(job: dict[str, Any]) -> dict[str, Any]:
 
 
 def _episode_job(job: dict[str, Any]) -> dict[str, Any]:
-    """One ``tfs walk`` (in-process, supervisor on, recorded to a scratch bag, summarised from it:
-    the verdict a user gets from the same command), and its screening score."""
+    """One ``tfs walk`` (in-process, supervisor on), summarised from the per-tick values its bag
+    would hold (``walk_once`` with no bag: the verdict a user gets from the same command, a third
+    of the wall time), and its screening score."""
     from tfs_controller.cli.walk_cmd import walk_once
 
-    with tempfile.TemporaryDirectory(prefix="tfs_fit_") as tmp:
-        summary = walk_once(job["robot_file"], job["terrain"], job["pattern_file"], job["v0"], job["duration"], [],
-                            0, Path(tmp) / "bag")
+    summary = walk_once(job["robot_file"], job["terrain"], job["pattern_file"], job["v0"], job["duration"], [],
+                        0, None)
     duration = job["duration"]
     row = {"v0_mps": job["v0"], **{k: summary[k] for k in BASIN_KEYS}}
     alive = min((summary["fall_time_s"] if summary["fell"] else summary["sim_time_s"]) / duration, 1.0)
@@ -231,6 +235,20 @@ def choose_v0(rows: list[dict[str, Any]], planned_mps: float) -> tuple[list[floa
         return rng, None
     mid = 0.5 * (good[0] + good[-1])
     return rng, round(round(mid / V0_STEP_MPS) * V0_STEP_MPS, 6)
+
+
+def screen_rank(cand: Candidate) -> tuple[int, float, float]:
+    """Screening order: the fewest falls, then the screening score, then the pattern's fitness."""
+    return sum(not r["fell"] for r in cand.screen), cand.screen_score, float(cand.record["fitness"])
+
+
+def basin_rank(cand: Candidate, rows: list[dict[str, Any]]) -> tuple[bool, float, tuple[int, float, float]]:
+    """Basin order: a v0 with its margin (``choose_v0``), then the widest converging range of v0
+    (a pattern whose first step fails from some v0 inside its range has a narrower one), then
+    ``screen_rank``."""
+    converging, v0 = choose_v0(rows, cand.planned_speed_mps)
+    width = round(converging[1] - converging[0], 6) if converging else -1.0
+    return v0 is not None, width, screen_rank(cand)
 
 
 def v0_grid(planned_mps: float) -> list[float]:
@@ -305,9 +323,16 @@ class Fitter:
             c.screen = rows[i * n:(i + 1) * n]
             c.screen_score = float(sum(r["score"] for r in c.screen))
 
-    def basin(self, cand: Candidate, robot_file: str) -> list[dict[str, Any]]:
-        jobs = self._walk_jobs(cand, robot_file, v0_grid(cand.planned_speed_mps), self.cfg.walk_duration_s)
-        return _pool_map(_episode_job, jobs, self.cfg, self.progress("basin", len(jobs)))
+    def basins(self, cands: list[Candidate], robot_file: str) -> list[list[dict[str, Any]]]:
+        """The v0 grid walked for each candidate (one pool, one progress bar)."""
+        jobs = [self._walk_jobs(c, robot_file, v0_grid(c.planned_speed_mps), self.cfg.walk_duration_s) for c in cands]
+        rows = _pool_map(_episode_job, [j for js in jobs for j in js], self.cfg,
+                         self.progress("basin", sum(map(len, jobs))))
+        out, start = [], 0
+        for js in jobs:
+            out.append(rows[start:start + len(js)])
+            start += len(js)
+        return out
 
     def search_gains(self, cand: Candidate) -> WalkingGains:
         from tfs_controller.gain_search import search
@@ -322,11 +347,13 @@ class Fitter:
 
     def _settle(self, report: FitReport, cands: list[Candidate], gains: WalkingGains, source: str,
                 basin_if: Callable[[Candidate], bool] = lambda _: True) -> None:
-        """Screen the candidates with these gains, keep the best, walk its v0 basin (when
-        ``basin_if`` says the screening leaves it a chance)."""
+        """Screen the candidates with these gains; when ``basin_if`` says the screening leaves the
+        best-screened one a chance, walk the v0 basins of the ``BASIN_CONTENDERS`` best and keep
+        the one ``basin_rank`` puts first (a v0 with its margin, then the widest converging range)."""
         robot_file = self._robot_file(gains, source)
         self.screen(cands, robot_file)
-        best = max(cands, key=lambda c: (sum(not r["fell"] for r in c.screen), c.screen_score, c.record["fitness"]))
+        ranked = sorted(cands, key=screen_rank, reverse=True)
+        best = ranked[0]
         report.chosen, report.gains, report.gain_source = best, gains, source
         if not basin_if(best):
             report.ok, report.basin, report.converging_v0_mps, report.v0_mps = False, [], None, None
@@ -334,7 +361,14 @@ class Fitter:
                              f"{len(best.screen)} screening walks reach a one-step cycle within "
                              f"{SPEED_TOLERANCE:.0%} of the planned speed (needs {MIN_GOOD_SCREEN})")
             return
-        report.basin = self.basin(best, robot_file)
+        contenders = [best, *(c for c in ranked[1:] if screen_promises_v0(c))][:BASIN_CONTENDERS]
+        basins = self.basins(contenders, robot_file)
+        for c, rows in zip(contenders, basins, strict=True):
+            converging, v0 = choose_v0(rows, c.planned_speed_mps)
+            self.log(f"basin of candidate seed {c.seed} ({source} gains): converging v0 {converging}, v0 {v0}")
+        pick = max(range(len(contenders)), key=lambda i: basin_rank(contenders[i], basins[i]))
+        best, report.basin = contenders[pick], basins[pick]
+        report.chosen = best
         report.converging_v0_mps, report.v0_mps = choose_v0(report.basin, best.planned_speed_mps)
         report.ok = report.v0_mps is not None
         good = [r["v0_mps"] for r in report.basin if good_walk(r, best.planned_speed_mps)]

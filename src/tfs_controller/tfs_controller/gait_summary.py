@@ -134,6 +134,37 @@ def summarize_arrays(a: GaitArrays, *, mass_kg: float, duration_s: float | None 
     }
 
 
+class GaitLog:
+    """The arrays ``load_gait_arrays`` reads from a bag, taken from a live episode instead
+    (``Episode(tick_hook=log.on_tick)``): the same per-tick values the recorder would write
+    (/foot_contacts switches, /ground_truth/odom, /joint_states), so the summary is the same,
+    without the cost of serialising and writing a bag (searches and ``tfs fit`` walk hundreds)."""
+
+    def __init__(self, contact_threshold_n: float) -> None:
+        self.contact_threshold_n = contact_threshold_n
+        self._rows: list[tuple[Any, ...]] = []
+
+    def on_tick(self, sim: Any, sensed: Any, _controller: Any) -> None:
+        """Episode tick hook: the tick's state, before it is stepped (as the bag stamps it)."""
+        g = sim.ground_truth()
+        half = 0.5 * g.trunk_pitch_rad
+        self._rows.append((sim.clock_ns, sensed.contact_normal_force_n > self.contact_threshold_n,
+                           float(g.trunk_position_m[0]), float(g.trunk_position_m[2]),
+                           float(g.trunk_linear_velocity_m_s[0]),
+                           2.0 * np.arctan2(np.sin(half), np.cos(half)),  # as read back from the odom quaternion
+                           sensed.joint_velocity_rad_s.copy(), sensed.joint_effort_nm.copy()))
+
+    def arrays(self) -> GaitArrays:
+        if not self._rows:
+            raise ValueError("no tick was logged")
+        ns, sw, x, z, vx, pitch, qd, tau = zip(*self._rows, strict=True)
+        stamps = np.asarray(ns, dtype=np.int64)
+        return GaitArrays(t_s=(stamps - stamps[0]) * 1e-9, switches=np.asarray(sw, dtype=float),
+                          trunk_x_m=np.asarray(x), trunk_z_m=np.asarray(z), trunk_vx_mps=np.asarray(vx),
+                          trunk_pitch_rad=np.asarray(pitch, dtype=float), joint_velocity=np.asarray(qd),
+                          joint_effort=np.asarray(tau))
+
+
 def load_gait_arrays(bag: Path | str) -> GaitArrays:
     """Read the arrays from a walking bag (/foot_contacts, /ground_truth/odom, /joint_states).
 

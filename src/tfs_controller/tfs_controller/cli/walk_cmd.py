@@ -27,10 +27,11 @@ from mujoco_bridge.core.mjcf import standing_hip_height
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import ParameterChange, Scenario, load_scenario
+from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.supervisor import SUPERVISOR_PARAMS
 from tfs_controller.episode import PATTERN_NODE, make_supervisor, run_episode
-from tfs_controller.gait_summary import summarize_bag
+from tfs_controller.gait_summary import GaitLog, summarize_arrays, summarize_bag
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS
 
@@ -107,16 +108,23 @@ def check_changes(changes: tuple[ParameterChange, ...], source: str) -> None:
 
 
 def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
-              push_specs: list[str], seed: int, bag: Path, mode: str = "inproc",
+              push_specs: list[str], seed: int, bag: Path | None, mode: str = "inproc",
               changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
               pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None) -> dict[str, Any]:
-    """Run one episode into ``bag`` and return the summary computed from the bag."""
+    """Run one episode into ``bag`` and return the summary computed from the bag.
+
+    ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
+    values taken live (gait_summary.GaitLog), with ``bag`` None and no ``message_counts``."""
+    if bag is None and mode != "inproc":
+        raise ValueError("a graph run is always recorded: give it a bag directory")
     robot = load_robot(robot_name)
     terrain = parse_terrain(terrain_spec)
     pf = load_pattern(pattern_name)
     pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
     extra: dict[str, Any] = {}
+    log: GaitLog | None = None
     if mode == "graph":
+        assert bag is not None  # refused above
         failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
                              timeout_s, supervisor=supervisor, changes=tuple(changes))
@@ -126,10 +134,14 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
         except BagError as err:
             raise RuntimeError(failure or str(err)) from err
     else:
-        check_bag_destination(bag, duration)
+        if bag is None:
+            log = GaitLog(CONTACT_THRESHOLD_N)
+        else:
+            check_bag_destination(bag, duration)
         sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name) if supervisor else None
         result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad,
-                             parameter_changes=changes, supervisor=sup)
+                             parameter_changes=changes, supervisor=sup,
+                             tick_hook=None if log is None else log.on_tick)
         fall_reason = result.fall_reason
         extra = {"failure": result.diverged,"touchdown_step_lengths_m": result.touchdown_step_lengths_m,
                  "touchdown_times_s": result.touchdown_times_s,
@@ -141,13 +153,20 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
                      if i < len(result.touchdown_step_lengths_m)]}
     stand = standing_hip_height(robot)
     flat = terrain.vertices() and len(terrain.vertices()) == 1 and terrain.slope_at(0.0) == 0.0
-    try:
-        summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=duration,
-                                fall_height_m=FALL_HIP_HEIGHT_FRACTION * stand if flat else None)
-    except BagError as err:
-        if extra.get("failure"):
-            raise RuntimeError(extra["failure"]) from err
-        raise
+    fall_height = FALL_HIP_HEIGHT_FRACTION * stand if flat else None
+    if bag is None:
+        assert log is not None
+        summary = summarize_arrays(log.arrays(), mass_kg=robot.total_mass_kg(), duration_s=duration,
+                                   fall_height_m=fall_height)
+        summary.update(bag=None, message_counts={})
+    else:
+        try:
+            summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=duration,
+                                    fall_height_m=fall_height)
+        except BagError as err:
+            if extra.get("failure"):
+                raise RuntimeError(extra["failure"]) from err
+            raise
     summary.update(v0_mps=v0, robot=robot.name, terrain=terrain.spec, pattern=pf.name,
                    fall_reason=fall_reason, seed=seed, mode=mode, supervisor=supervisor, **extra)
     return summary
