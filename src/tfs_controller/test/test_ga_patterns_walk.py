@@ -37,3 +37,17 @@ def test_ga_pattern_walks_30_s(name: str) -> None:
         expected = 30.0 / pf.pattern.step_period_s
         assert res.touchdowns >= 0.7 * expected
         assert np.all(np.asarray(res.touchdown_speeds_mps[-10:]) > 0.0)
+
+
+@pytest.mark.parametrize("v0", [0.4, 0.85])
+def test_the_category_2_pattern_converges_to_a_two_step_cycle(v0: float) -> None:
+    """Thesis 4.3.2: a pattern planned with uneven speed before and after X = 0 entrains a
+    two-step limit cycle (odd and even touch-down speeds each steady, different from each other)."""
+    from tfs_controller.gait_summary import limit_cycle_period
+
+    pf = load_pattern("x_cat2")
+    res = run_episode(load_robot("nusbip"), parse_terrain("flat"), pf.pattern, v0, 30.0)
+    assert not res.fell
+    speeds = np.asarray(res.touchdown_speeds_mps[-10:])
+    assert limit_cycle_period(speeds) == 2
+    assert abs(speeds[0::2].mean() - speeds[1::2].mean()) > 0.1  # 0.73 against 0.60 m/s

@@ -46,3 +46,12 @@ def test_x_asym3_is_the_more_asymmetric_in_speed() -> None:
     d3 = abs(np.subtract(*_planned("x_asym3")[2:4]))
     d4 = abs(np.subtract(*_planned("x_asym4")[2:4]))
     assert d3 > d4
+
+
+def test_the_projects_category_2_pattern_plans_what_table_4_4_asked_of_it() -> None:
+    """x_cat2 (tfs optimize --weights asym2 --speed 0.47 --speed-after 0.43): symmetric end posture,
+    the two planned speeds, the thesis's step."""
+    x_minus, x_plus, v_before, v_after, step = _planned("x_cat2")
+    assert abs(x_plus - x_minus) < 0.005
+    assert v_before == pytest.approx(0.47, abs=0.015) and v_after == pytest.approx(0.43, abs=0.015)
+    assert step == pytest.approx(0.33, abs=0.01)

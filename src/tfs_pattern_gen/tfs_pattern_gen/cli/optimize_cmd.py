@@ -18,6 +18,7 @@ from tfs_pattern_gen.core.fitness import (
     FitnessConfig,
     FitnessResult,
     evaluate,
+    objective_names,
 )
 from tfs_pattern_gen.core.ga import OptimResult
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
@@ -41,6 +42,9 @@ def register(subparsers: Any) -> None:
                    help="op1 / op2: the thesis's fitness; *_walkable: the project's variant (README)")
     p.add_argument("--step-length", type=positive_float, default=None, metavar="M", help="desired step length L0 (m)")
     p.add_argument("--speed", type=positive_float, default=None, metavar="M_S", help="desired average speed (m/s)")
+    p.add_argument("--speed-after", type=positive_float, default=None, metavar="M_S",
+                   help="op1: desired average speed after X = 0 (V_B2, Category 2, table 4.4); --speed is V_B1 "
+                        "(default: the same)")
     p.add_argument("--omega-h", type=positive_float, default=None, metavar="W",
                    help="stride frequency (rad/s); default: the robot's natural frequency (thesis 4.2, "
                         f"core/natural_frequency.py; NUSBIP-I thesis value {THESIS_OMEGA_H})")
@@ -78,7 +82,7 @@ def _plot(path: Path, result: OptimResult, title: str) -> None:
 def _command_line(args: argparse.Namespace, pop: int, gens: int) -> str:
     """The ``tfs optimize`` command that reproduces this run (every option spelled out)."""
     parts = ["tfs optimize"]
-    for key in ("robot", "terrain", "objective", "step_length", "speed", "omega_h", "optimizer",
+    for key in ("robot", "terrain", "objective", "step_length", "speed", "speed_after", "omega_h", "optimizer",
                 "pop", "gens", "seed", "weights"):
         value = {"pop": pop, "gens": gens}.get(key, getattr(args, key))
         if value is not None:
@@ -91,10 +95,12 @@ def _print_terms(res: FitnessResult, cfg: FitnessConfig) -> dict[str, Any]:
     """Each f_i, s_i with its weighted cost, the penalty and the fitness (eqs 3.12, 3.26, 3.27)."""
     rows: dict[str, Any] = {}
     print(f"{'term':<8}{'value':>12}{'weight':>9}{'cost':>10}")
-    for names, values, weights in (("f", res.f[0], cfg.w), ("s", res.s[0], cfg.p)):
-        for i, (v, w) in enumerate(zip(values, weights, strict=True)):
-            rows[f"{names}{i + 1}"] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
-            print(f"{names}{i + 1:<7}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
+    f_names = objective_names(res.f.shape[1])
+    s_names = tuple(f"s{i + 1}" for i in range(res.s.shape[1]))
+    for names, values, weights in ((f_names, res.f[0], cfg.w), (s_names, res.s[0], cfg.p)):
+        for name, v, w in zip(names, values, weights, strict=True):
+            rows[name] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
+            print(f"{name:<8}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
     if res.feasibility is not None and any(cfg.p_feasibility):
         for name, v, w in zip(FEASIBILITY_NAMES, res.feasibility[0], cfg.p_feasibility, strict=False):
             rows[name] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
@@ -118,10 +124,11 @@ def _evaluate(args: argparse.Namespace) -> int:
     pf = load_pattern(args.evaluate)
     meta = pf.meta
 
-    def pick(value: Any, key: str, default: Any = None) -> Any:
+    def pick(value: Any, key: str, default: Any = None, option: str | None = None) -> Any:
         chosen = value if value is not None else meta.get(key, default)
         if chosen is None:
-            raise ConfigError(args.evaluate, key, f"not in the pattern file: give --{key.replace('_', '-')}")
+            raise ConfigError(args.evaluate, key,
+                              f"not in the pattern file: give {option or '--' + key.replace('_', '-')}")
         return chosen
 
     robot = load_robot(str(pick(args.robot, "robot", "nusbip")))
@@ -131,9 +138,10 @@ def _evaluate(args: argparse.Namespace) -> int:
     if objective not in OBJECTIVES:
         raise ConfigError(args.evaluate, "objective", f"must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
     omega = float(args.omega_h if args.omega_h is not None else pf.pattern.omega_h_rad_s)
-    problem = PatternProblem(objective, float(pick(args.step_length, "target_step_length_m")),
-                             float(pick(args.speed, "target_speed_m_s")), omega, slope,
-                             args.weights or meta.get("weights"))
+    after = args.speed_after if args.speed_after is not None else meta.get("target_speed_after_m_s")
+    problem = PatternProblem(objective, float(pick(args.step_length, "target_step_length_m", option="--step-length")),
+                             float(pick(args.speed, "target_speed_m_s", option="--speed")), omega, slope,
+                             args.weights or meta.get("weights"), None if after is None else float(after))
     cfg = problem.config(robot)
     print(f"pattern {pf.name} on {robot.name}, {terrain}, objective {objective}, omega_h {omega:g} rad/s, "
           f"target {cfg.step_length_m:g} m at {cfg.speed_m_s:g} m/s")
@@ -178,7 +186,8 @@ def run(args: argparse.Namespace) -> int:
         f"using omega_h {omega:.4f} rad/s ({omega_source}), pattern speed {args.step_length * omega / math.pi:.3f} m/s",
         file=sys.stderr,
     )
-    problem = PatternProblem(args.objective, args.step_length, args.speed, omega, slope, args.weights)
+    problem = PatternProblem(args.objective, args.step_length, args.speed, omega, slope, args.weights,
+                             args.speed_after)
 
     from mujoco_bridge.progress import Progress
     from tfs_pattern_gen.core.ga import ga_config_from_yaml

@@ -56,6 +56,22 @@ fitness:
     a_max: 10.0            # chosen: where table 4.3's asymmetric patterns begin (a_min = 10 N m s)
     b_min: 0.0
     b_max: 6.0             # chosen: idem, table 4.3's b_min = 6 (% of Ts; x_sym 1.8)
+  asym1:                   # table 4.3 (flat, asymmetric Category 1: uniform speed, uneven end posture)
+    w: [10, 10, 10]
+    p: [60, 20, 20, 20, 70]
+    f2_percent_of_step: true
+    a_min: 10.0            # table 4.3: "a_min = 10, b_min = 6"
+    a_max: 1000.0          # no upper level is given: none
+    b_min: 6.0
+    b_max: 1000.0
+  asym2:                   # table 4.4 (flat, Category 2: V_B1 != V_B2 in f3, --speed-after; + f5)
+    w: [10, 10, 10, 10]    # f1, f2, f3 and Op2's f5 (eq 3.17: end posture symmetric)
+    p: [60, 20, 20, 20, 70]
+    f2_percent_of_step: true
+    a_min: 10.0
+    a_max: 1000.0
+    b_min: 6.0
+    b_max: 1000.0
   op2:                     # table 4.5 (up-slope)
     w: [50, 10, 40]
     p: [15, 50, 20, 30, 500]
@@ -72,6 +88,27 @@ fitness:
     a_max: 1.0             # chosen: |S+| - |S-| within 1 N m s
     b_min: 0.0
     b_max: 0.05            # chosen: t_m within 50 ms of Ts / 2 (x_sym: 13 ms); f2 itself in s
+    p_feasibility: [20, 20, 0, 20, 20]
+  asym1_walkable:          # table 4.3's levels, f2 in % of Ts as there
+    w: [10, 10, 10]
+    p: [60, 20, 20, 20, 70]
+    f2_percent_of_step: true
+    s1_f2_unit: 1.0
+    a_min: 10.0
+    a_max: 1000.0
+    b_min: 6.0
+    b_max: 1000.0
+    p_feasibility: [20, 20, 0, 20, 20]
+  asym2_walkable:          # table 4.4's, f5 in mm
+    w: [10, 10, 10, 10]
+    p: [60, 20, 20, 20, 70]
+    f2_percent_of_step: true
+    s1_f2_unit: 1.0
+    f5_unit: 1000.0
+    a_min: 10.0
+    a_max: 1000.0
+    b_min: 6.0
+    b_max: 1000.0
     p_feasibility: [20, 20, 0, 20, 20]
   op2_walkable:
     w: [50, 10, 40]

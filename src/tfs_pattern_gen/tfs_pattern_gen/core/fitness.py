@@ -71,6 +71,11 @@ backwards. So:
   knee still straightens fast hits its stop at the impact, the stance ankle
   answers with its whole toe-down budget and the robot stops and falls
   backward within a few steps (every pattern of 30 that fell had 0.22-0.61);
+* Asymmetric patterns (4.3, tables 4.3-4.4): Category 1 is op1 with non-zero
+  equivalent levels ``a_min``, ``b_min`` in s1 (sections ``asym1``); Category 2
+  gives f3 two speeds, V_B1 before X = 0 and V_B2 (``speed_after_m_s``) after,
+  and adds "Op2: f5", the end-posture symmetry of eq 3.17, as op1's fourth term
+  (a fourth weight in ``w``, section ``asym2``; ``f5_unit``).
 * s3 uses its own, smaller window ``s3_window`` (the swing foot must not
   dart backward right after lift-off either: it is still at the ground).
 """
@@ -122,6 +127,7 @@ class FitnessConfig:
     f2_percent_of_step: bool = False  # op1 f2 (eq 3.14) in % of Ts (True) or in s
     s4_unit: float = 1000.0  # eq 3.24 in mm
     s5_unit: float = 1000.0  # eq 3.25 in ms
+    f5_unit: float = 1.0  # op1's fourth term (eq 3.17, Category 2): m (walkable: mm)
     # Feasibility terms (module docstring): limits, units and weights.
     land_knee_min_rad: float = 0.0
     land_knee_max_rad: float = 0.25
@@ -140,6 +146,10 @@ class FitnessConfig:
     def __post_init__(self) -> None:
         if self.objective not in ("op1", "op2"):
             raise ValueError(f"objective must be op1 or op2, got {self.objective!r}")
+        n_terms = 4 if self.objective == "op1" else 3
+        if len(self.w) not in (3, n_terms):
+            raise ValueError(f"{self.objective} takes 3 weights{' or 4 (+ f5, table 4.4)' if n_terms == 4 else ''}, "
+                             f"got {len(self.w)}")
 
 
 @dataclass(frozen=True)
@@ -149,7 +159,7 @@ class FitnessResult:
     fitness: Array
     objective: Array  # f = sum w_i f_i (eq 3.12)
     penalty: Array  # P = sum p_i s_i (eq 3.26)
-    f: Array  # (P, 3)
+    f: Array  # (P, 3), or (P, 4) for op1 with f5 (table 4.4)
     s: Array  # (P, 5)
     step_length_m: Array
     touchdown_error_s: Array
@@ -229,7 +239,7 @@ def _velocity_deviation(v: Array, before: NDArray, after: NDArray, vb1: float, v
 
 
 def objectives(plan: PlannedStep, cfg: FitnessConfig) -> Array:
-    """f_1..f_3 of the objective code, (P, 3)."""
+    """f_1..f_3 of the objective code, (P, 3); op1 with four weights adds f5 (eq 3.17), (P, 4)."""
     before, after, _ = _split_masks(plan)
     tau = plan.ankle_torque
     vb1 = cfg.speed_m_s
@@ -248,14 +258,25 @@ def objectives(plan: PlannedStep, cfg: FitnessConfig) -> Array:
         t_m = -tmin * ts / span
         f2 = np.abs(t_m - 0.5 * ts) * (100.0 / ts if cfg.f2_percent_of_step else 1.0)
         f3 = cfg.velocity_unit * _velocity_deviation(plan.trunk_vel_x, before, after, vb1, vb2)  # eq 3.16
+        if len(cfg.w) == 4:  # table 4.4: "Op1: f1, f2, f3 + Op2: f5"
+            return np.stack([f1, f2, f3, cfg.f5_unit * _end_posture_asymmetry(plan)], axis=1)
     else:
         f1 = cfg.velocity_unit * _velocity_deviation(plan.trunk_vel_x, before, after, vb1, vb1)  # eq 3.16, V_B1 = V_B2
-        first = np.argmax(plan.in_step)
-        last = np.nonzero(plan.in_step)[0][-1]
-        # eq 3.17: CG distance from X = 0 at the start and the end of the step.
-        f2 = np.abs(np.abs(plan.cg_pos[:, 0, last]) - np.abs(plan.cg_pos[:, 0, first]))
+        f2 = _end_posture_asymmetry(plan)
         f3 = np.abs(_mean_zmp(plan) - plan.foot_center_x)  # eq 3.18
     return np.stack([f1, f2, f3], axis=1)
+
+
+def objective_names(n_terms: int) -> tuple[str, ...]:
+    """Names of the columns of ``FitnessResult.f``: f1-f3, and f5 (eq 3.17) as op1's fourth."""
+    return ("f1", "f2", "f3", "f5")[:n_terms]
+
+
+def _end_posture_asymmetry(plan: PlannedStep) -> Array:
+    """eq 3.17: | |x+| - |x-| |, the CG's distance from X = 0 at the end and the start of the step (m)."""
+    first = np.argmax(plan.in_step)
+    last = np.nonzero(plan.in_step)[0][-1]
+    return np.abs(np.abs(plan.cg_pos[:, 0, last]) - np.abs(plan.cg_pos[:, 0, first]))
 
 
 def _mean_zmp(plan: PlannedStep) -> Array:

@@ -19,6 +19,7 @@ from tfs_pattern_gen.core.fitness import (
     load_bounds,
     load_config,
     objective_code,
+    objective_names,
     scaled_to_leg,
 )
 from tfs_pattern_gen.core.ga import OptimResult, ProgressFn, ga_config_from_yaml, run_cmaes, run_ga
@@ -37,11 +38,12 @@ class PatternProblem:
     omega_h_rad_s: float
     slope_rad: float = 0.0
     weights: str | None = None  # weight section of config/gaofsf.yaml (e.g. op2_down)
+    speed_after_m_s: float | None = None  # V_B2 after X = 0 (Category 2, table 4.4); None: = speed_m_s
 
     def config(self, robot: RobotLike) -> FitnessConfig:
         """The objective's config, its length limits scaled to the robot's leg (core.fitness.scaled_to_leg)."""
         cfg = load_config(self.objective, section=self.weights, step_length_m=self.step_length_m,
-                          speed_m_s=self.speed_m_s)
+                          speed_m_s=self.speed_m_s, speed_after_m_s=self.speed_after_m_s)
         return scaled_to_leg(cfg, robot.thigh.length_m + robot.shank.length_m)
 
 
@@ -103,10 +105,11 @@ def pattern_record(run: PatternRun, problem: PatternProblem, name: str, robot_na
         "genes": list(GENE_NAMES),
         "target_step_length_m": problem.step_length_m,
         "target_speed_m_s": problem.speed_m_s,
+        **({} if problem.speed_after_m_s is None else {"target_speed_after_m_s": problem.speed_after_m_s}),
         "fitness": float(best.fitness[0]),
         "objective_value": float(best.objective[0]),
         "penalty": float(best.penalty[0]),
-        "f": {f"f{i + 1}": float(v) for i, v in enumerate(best.f[0])},
+        "f": dict(zip(objective_names(best.f.shape[1]), (float(v) for v in best.f[0]), strict=True)),
         "s": {f"s{i + 1}": float(v) for i, v in enumerate(best.s[0])},
         "weights_w": list(cfg.w),
         "weights_p": list(cfg.p),
