@@ -30,6 +30,7 @@ COMMAND_MODULES = (
     "tfs_controller.cli.posture_cmd",
     "tfs_controller.cli.bench_cmd",
     "tfs_controller.cli.fit_cmd",
+    "tfs_controller.cli.zmp_cmd",
     "tfs_learning.cli.train_cmd",
 )
 
