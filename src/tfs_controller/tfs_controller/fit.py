@@ -367,8 +367,8 @@ class Fitter:
             converging, v0 = choose_v0(rows, c.planned_speed_mps)
             self.log(f"basin of candidate seed {c.seed} ({source} gains): converging v0 {converging}, v0 {v0}")
         pick = max(range(len(contenders)), key=lambda i: basin_rank(contenders[i], basins[i]))
-        best, report.basin = contenders[pick], basins[pick]
-        report.chosen = best
+        report.chosen = best = contenders[pick]
+        report.basin = basins[pick]
         report.converging_v0_mps, report.v0_mps = choose_v0(report.basin, best.planned_speed_mps)
         report.ok = report.v0_mps is not None
         good = [r["v0_mps"] for r in report.basin if good_walk(r, best.planned_speed_mps)]

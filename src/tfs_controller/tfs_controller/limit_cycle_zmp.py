@@ -65,16 +65,14 @@ def planned_zmp(pattern: TfsPattern, robot: RobotSpec, slope_rad: float = 0.0) -
 def walked_zmp(bag: Path | str, robot: RobotSpec, last_steps: int = LAST_STEPS) -> tuple[Array, int]:
     """Mean centre of pressure from the stance ankle on ``PHASE`` over the bag's last steps, and
     how many steps it averages. ValueError when the bag holds no complete step with forces."""
-    from mujoco_bridge.analysis.events import build_run, centre_of_pressure, gait_events
+    from mujoco_bridge.analysis.events import build_run, centre_of_pressure, gait_events, stance_relative
     from mujoco_bridge.analysis.report import ANALYSIS_TOPICS
     from mujoco_bridge.analysis.series import load_bag
 
     run = build_run(load_bag(bag, lambda topic, _type: topic in ANALYSIS_TOPICS), robot)
     cop, _ = centre_of_pressure(run)
     curves = []
-    for s in gait_events(run).steps[-last_steps:]:
-        t = run.t[s.i0:s.i1]
-        rel = cop[s.i0:s.i1] - run.skel.legs[s.foot].ankle[s.i0:s.i1, 0]
+    for t, rel in stance_relative(run, gait_events(run).steps[-last_steps:], cop):
         ok = np.isfinite(rel)
         if t.size < 2 or ok.sum() < 2:
             continue

@@ -295,6 +295,11 @@ def return_map(steps: list[Step], min_points: int = 3) -> ReturnMap:
     return ReturnMap(v, float(star), None if withheld else float(a), points, r2, float(a), withheld)
 
 
+def stance_relative(run: Run, steps: list[Step], values: Array) -> list[tuple[Array, Array]]:
+    """Per step: (time, value - stance ankle x), e.g. the centre of pressure from the stance ankle."""
+    return [(run.t[s.i0:s.i1], values[s.i0:s.i1] - run.skel.legs[s.foot].ankle[s.i0:s.i1, 0]) for s in steps]
+
+
 def centre_of_pressure(run: Run) -> tuple[Array, Array]:
     """Net centre of pressure x on the ground (NaN in flight) and the total vertical force.
 

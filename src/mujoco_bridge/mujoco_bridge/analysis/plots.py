@@ -15,7 +15,7 @@ matplotlib.use("Agg")  # headless: no display on CI or the device machines
 import matplotlib.pyplot as plt
 import numpy as np
 
-from mujoco_bridge.analysis.events import Gait, ReturnMap, Run, Step, centre_of_pressure
+from mujoco_bridge.analysis.events import Gait, ReturnMap, Run, centre_of_pressure, stance_relative
 from mujoco_bridge.core.robot import FEET
 
 COLORS = {"left": "tab:orange", "right": "tab:blue"}  # as the MJCF's leg materials
@@ -177,11 +177,6 @@ def plot_return_map(rm: ReturnMap, path: Path) -> Path | str:
     return _save(fig, path)
 
 
-def _stance_relative(run: Run, steps: list[Step], values: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Per step: (time, value - stance ankle x)."""
-    return [(run.t[s.i0:s.i1], values[s.i0:s.i1] - run.skel.legs[s.foot].ankle[s.i0:s.i1, 0]) for s in steps]
-
-
 def plot_zmp(run: Run, gait: Gait, path: Path) -> Path | str:
     """Centre of pressure (= ZMP on flat ground) relative to the stance ankle, with the sole (fig. 4.6b)."""
     if not gait.steps:
@@ -191,7 +186,7 @@ def plot_zmp(run: Run, gait: Gait, path: Path) -> Path | str:
         return "ZMP plot skipped: no ground reaction forces recorded"
     steps = gait.steps[-4:]
     fig, ax = plt.subplots(figsize=(8, 3.5))
-    for s, (t, rel) in zip(steps, _stance_relative(run, steps, cop), strict=True):
+    for s, (t, rel) in zip(steps, stance_relative(run, steps, cop), strict=True):
         ax.plot(t, rel, color=COLORS[s.foot], lw=1.0)
     ft = run.robot.foot
     ax.axhline(ft.toe_length_m, color="k", lw=0.8, ls="--")

@@ -122,7 +122,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     pf = load_pattern(pattern_name)
     pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
     extra: dict[str, Any] = {}
-    log: GaitLog | None = None
+    log = GaitLog(CONTACT_THRESHOLD_N) if bag is None else None  # no bag: summarised live
     if mode == "graph":
         assert bag is not None  # refused above
         failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
@@ -134,9 +134,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
         except BagError as err:
             raise RuntimeError(failure or str(err)) from err
     else:
-        if bag is None:
-            log = GaitLog(CONTACT_THRESHOLD_N)
-        else:
+        if bag is not None:
             check_bag_destination(bag, duration)
         sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name) if supervisor else None
         result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad,
@@ -155,7 +153,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     flat = terrain.vertices() and len(terrain.vertices()) == 1 and terrain.slope_at(0.0) == 0.0
     fall_height = FALL_HIP_HEIGHT_FRACTION * stand if flat else None
     if bag is None:
-        assert log is not None
+        assert log is not None  # made above for a run without a bag
         summary = summarize_arrays(log.arrays(), mass_kg=robot.total_mass_kg(), duration_s=duration,
                                    fall_height_m=fall_height)
         summary.update(bag=None, message_counts={})

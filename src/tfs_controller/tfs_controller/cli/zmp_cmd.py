@@ -14,7 +14,7 @@ from typing import Any
 
 from mujoco_bridge.cli.argtypes import positive_float
 from mujoco_bridge.core.robot import load_robot
-from tfs_controller.limit_cycle_zmp import ZmpComparison, across_patterns, planned_zmp, walked_zmp
+from tfs_controller.limit_cycle_zmp import PHASE, ZmpComparison, across_patterns, planned_zmp, walked_zmp
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 DEFAULT_PATTERNS = "x_sym,flat_op1,x_asym1,x_cat2"  # the shipped flat patterns that walk 30 s from 0.8 m/s
@@ -25,8 +25,6 @@ def plot(comparisons: list[ZmpComparison], r_across: float | None, path: Path, f
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from tfs_controller.limit_cycle_zmp import PHASE
 
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4), gridspec_kw={"width_ratios": [2, 1]})
     cmap = plt.get_cmap("tab10")

@@ -5,6 +5,9 @@
 # and 0.433 after, step 0.325 m. With V_B1 - V_B2 of 0.1 m/s (0.5 / 0.4) the robot walked every
 # v0 to no cycle at all; at 0.04 it converges to the two-step limit cycle of section 4.3.2
 # (`tfs sweep v0 --pattern x_cat2 --from 0.2 --to 1.4 --step 0.05 --duration 30`, README).
+# `fitness` below is the optimiser's, of its unrounded best; the chromosome as stored (6 decimals)
+# scores 1185.86 (`tfs optimize --evaluate x_cat2`): the optimum sits on table 4.4's levels
+# (f1 10.02 against a_min 10, f2 6.03 against b_min 6) and the rounding moves f2 to 5.91.
 name: x_cat2
 source: tfs optimize (GAOFSF op1_walkable, cmaes, seed 1)
 command: tfs optimize --robot nusbip --terrain flat --objective op1_walkable --step-length
