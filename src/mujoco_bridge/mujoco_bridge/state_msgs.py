@@ -21,7 +21,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 
-from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES
+from mujoco_bridge.core.robot import CONTACT_POINTS, FEET
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim
 
 
@@ -85,7 +85,7 @@ class StateMessages:
     def __init__(self, sim: BipedSim) -> None:
         self.sim = sim
         self.clock = Clock()
-        self.joints = JointState(name=list(JOINT_NAMES))
+        self.joints = JointState(name=list(sim.joint_names))
         self.imu = Imu()
         self.imu.header.frame_id = "imu"
         self.contacts = JointState(name=list(CONTACT_POINTS))  # position: switch 0/1, effort: normal force N
@@ -150,12 +150,11 @@ class StateMessages:
         o.header.stamp = stamp
         pose = o.pose.pose
         pose.position.x, pose.position.y, pose.position.z = (float(v) for v in g.trunk_position_m)
-        half = 0.5 * g.trunk_pitch_rad
-        pose.orientation.x, pose.orientation.y = 0.0, float(np.sin(half))
-        pose.orientation.z, pose.orientation.w = 0.0, float(np.cos(half))
+        qw, qx, qy, qz = (float(v) for v in g.trunk_quat_wxyz)
+        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = qx, qy, qz, qw
         tw = o.twist.twist
         tw.linear.x, tw.linear.y, tw.linear.z = (float(v) for v in g.trunk_linear_velocity_m_s)
-        tw.angular.y = g.trunk_pitch_rate_rad_s
+        tw.angular.x, tw.angular.y, tw.angular.z = (float(v) for v in g.trunk_angular_velocity_rad_s)
         yield ODOM, o
         self.com.header.stamp = stamp
         p = self.com.point

@@ -37,6 +37,8 @@ def fall_reason(sim: BipedSim, stand_z_m: float) -> str | None:
         return "non-foot contact"
     if abs(gt.trunk_pitch_rad) > FALL_PITCH_RAD:
         return "trunk pitch beyond limit"
+    if abs(gt.trunk_roll_rad) > FALL_PITCH_RAD:
+        return "trunk roll beyond limit"
     return None
 
 

@@ -1,10 +1,17 @@
-"""MJCF generation: a planar (sagittal) biped on a terrain, menagerie style.
+"""MJCF generation: a planar (sagittal) or 3D biped on a terrain, menagerie style.
 
-Generalised coordinates (qpos, 9 numbers, body-tree order):
+Planar (``model: planar``) generalised coordinates (qpos, 9 numbers, body-tree order):
 ``root_x, root_z, root_pitch`` then the leg joints in JOINT_NAMES order.
 ``root_x``/``root_z`` are the world x/z of the hip axis (the trunk frame's
 origin; the slide joints' ``ref`` makes qpos equal to the world coordinate),
 ``root_pitch`` is the trunk pitch, positive = leaning forward (+y axis).
+
+3D (``model: 3d``): a free joint ``root`` (qpos: hip-centre position, then the trunk's
+quaternion w, x, y, z; qvel: world linear velocity, then body-frame angular velocity),
+then per leg, in body-tree order, hip_yaw (z), hip_roll (x), hip (pitch, y), knee, ankle
+(pitch), ankle_roll (x): the hip's three hinges share the thigh body and the ankle's two
+the foot body, so they are applied in that order (thesis 6.1: R_p = R_hz R_hx R_hy).
+``joint_qpos_order`` gives the order; read and write joints by name, not position.
 
 Collision bits (contype / conaffinity; two geoms collide when
 ``contype_a & conaffinity_b or contype_b & conaffinity_a``):
@@ -27,7 +34,7 @@ import xml.etree.ElementTree as ET
 import mujoco
 import numpy as np
 
-from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, RobotSpec
+from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, RobotSpec
 from mujoco_bridge.core.terrain import Terrain
 
 # Contact parameters, shared by ground and robot geoms (MuJoCo averages solref/
@@ -50,16 +57,34 @@ LINK_RADIUS_M = 0.035  # capsule radius of thighs and shanks
 TRUNK_HALF_SIZE_M = (0.07, 0.12)  # trunk box half depth (x) and half width (y)
 
 JOINT_AXIS = "0 1 0"
+FRONTAL_AXES = {"hip_yaw": "0 0 1", "hip_roll": "1 0 0", "ankle_roll": "1 0 0"}
+ROOT_QPOS_3D, ROOT_QVEL_3D = 7, 6  # the free joint's share of qpos and qvel
 
 
 def _f(*values: float) -> str:
     return " ".join(f"{v + 0.0:.9g}" for v in values)  # + 0.0 turns -0.0 into 0
 
 
-def _diag_inertia(pitch: float) -> str:
-    # Only rotation about y exists in this planar model, so the x/z inertias never
-    # enter the dynamics; they only have to satisfy MuJoCo's triangle inequality.
-    return _f(pitch, pitch, 0.5 * pitch)
+def _diag_inertia(robot: RobotSpec, link: str, pitch: float) -> str:
+    if robot.frontal is None:
+        # Only rotation about y exists in the planar model, so the x/z inertias never
+        # enter the dynamics; they only have to satisfy MuJoCo's triangle inequality.
+        return _f(pitch, pitch, 0.5 * pitch)
+    axes = robot.frontal.inertia[link]
+    return _f(axes.roll_kg_m2, pitch, axes.yaw_kg_m2)
+
+
+def joint_qpos_order(robot: RobotSpec) -> tuple[str, ...]:
+    """The leg joints in qpos (body-tree) order, after the root's coordinates."""
+    if not robot.is_3d:
+        return robot.joint_names
+    per_leg = ("hip_yaw", "hip_roll", "hip", "knee", "ankle", "ankle_roll")
+    return tuple(f"{side}_{kind}" for side in FEET for kind in per_leg)
+
+
+def root_size(robot: RobotSpec) -> tuple[int, int]:
+    """How many qpos and qvel entries the root joint(s) take before the leg joints."""
+    return (ROOT_QPOS_3D, ROOT_QVEL_3D) if robot.is_3d else (3, 3)
 
 
 def _quat_y(angle: float) -> str:
@@ -87,13 +112,19 @@ def home_qpos(robot: RobotSpec, terrain: Terrain, x_m: float = 0.0) -> np.ndarra
     ankle_x = x_m - robot.foot.height_m * math.sin(slope)
     ankle_z = ground_z + robot.foot.height_m * math.cos(slope)
     leg = robot.thigh.length_m + robot.shank.length_m
-    qpos = np.zeros(3 + len(JOINT_NAMES))
-    qpos[0] = ankle_x
-    qpos[1] = ankle_z + leg
-    qpos[2] = 0.0
-    for i, name in enumerate(JOINT_NAMES):
+    n_root, _ = root_size(robot)
+    order = joint_qpos_order(robot)
+    qpos = np.zeros(n_root + len(order))
+    if robot.is_3d:
+        qpos[0:3] = (ankle_x, 0.0, ankle_z + leg)
+        qpos[3:7] = (1.0, 0.0, 0.0, 0.0)
+    else:
+        qpos[0] = ankle_x
+        qpos[1] = ankle_z + leg
+        qpos[2] = 0.0
+    for i, name in enumerate(order):
         if name.endswith("_ankle"):
-            qpos[3 + i] = -slope
+            qpos[n_root + i] = -slope
     return qpos
 
 
@@ -229,12 +260,15 @@ def _valley_overlap(slope_before: float, slope_after: float) -> float:
     return 2.0 * GROUND_HALF_THICKNESS_M * math.sin(bend) + 0.01
 
 
-def _inertial(parent: ET.Element, mass: float, pos: tuple[float, float, float], pitch: float) -> None:
-    ET.SubElement(parent, "inertial", pos=_f(*pos), mass=_f(mass), diaginertia=_diag_inertia(pitch))
+def _inertial(parent: ET.Element, robot: RobotSpec, link: str, mass: float, pos: tuple[float, float, float],
+              pitch: float) -> None:
+    ET.SubElement(parent, "inertial", pos=_f(*pos), mass=_f(mass), diaginertia=_diag_inertia(robot, link, pitch))
 
 
 def _joint(parent: ET.Element, robot: RobotSpec, name: str) -> None:
     spec = robot.joint(name)
+    kind = name.partition("_")[2]
+    extra = {"axis": FRONTAL_AXES[kind]} if kind in FRONTAL_AXES else {}
     ET.SubElement(
         parent,
         "joint",
@@ -242,7 +276,16 @@ def _joint(parent: ET.Element, robot: RobotSpec, name: str) -> None:
         range=_f(*spec.range_rad),
         damping=_f(spec.damping_nm_s_rad),
         armature=_f(spec.armature_kg_m2),
+        **extra,
     )
+
+
+def _link_radius(robot: RobotSpec) -> float:
+    # 3D: a small robot's shank capsule must clear the ground when the foot rolls (HOAP's ankle
+    # is 35 mm above the sole). Planar models keep the radius their figures were measured with.
+    if robot.is_3d:
+        return min(LINK_RADIUS_M, 0.45 * robot.foot.height_m, 0.2 * robot.hip_spacing_m)
+    return LINK_RADIUS_M
 
 
 def _add_leg(trunk: ET.Element, robot: RobotSpec, side: str) -> None:
@@ -250,28 +293,32 @@ def _add_leg(trunk: ET.Element, robot: RobotSpec, side: str) -> None:
     material = f"{side}_leg"
     thigh, shank, foot = robot.thigh, robot.shank, robot.foot
 
+    radius = _link_radius(robot)
     thigh_b = ET.SubElement(trunk, "body", name=f"{side}_thigh", pos=_f(0.0, lateral, 0.0))
-    _inertial(thigh_b, thigh.mass_kg, (0.0, 0.0, -thigh.com_offset_m), thigh.inertia_kg_m2)
+    _inertial(thigh_b, robot, "thigh", thigh.mass_kg, (0.0, 0.0, -thigh.com_offset_m), thigh.inertia_kg_m2)
+    if robot.is_3d:
+        _joint(thigh_b, robot, f"{side}_hip_yaw")
+        _joint(thigh_b, robot, f"{side}_hip_roll")
     _joint(thigh_b, robot, f"{side}_hip")
     ET.SubElement(
         thigh_b,
         "geom",
         name=f"{side}_thigh",
         type="capsule",
-        size=_f(LINK_RADIUS_M),
+        size=_f(radius),
         fromto=_f(0, 0, 0, 0, 0, -thigh.length_m),
         material=material,
     )
 
     shank_b = ET.SubElement(thigh_b, "body", name=f"{side}_shank", pos=_f(0.0, 0.0, -thigh.length_m))
-    _inertial(shank_b, shank.mass_kg, (0.0, 0.0, -shank.com_offset_m), shank.inertia_kg_m2)
+    _inertial(shank_b, robot, "shank", shank.mass_kg, (0.0, 0.0, -shank.com_offset_m), shank.inertia_kg_m2)
     _joint(shank_b, robot, f"{side}_knee")
     ET.SubElement(
         shank_b,
         "geom",
         name=f"{side}_shank",
         type="capsule",
-        size=_f(0.9 * LINK_RADIUS_M),
+        size=_f(0.9 * radius),
         fromto=_f(0, 0, 0, 0, 0, -shank.length_m),
         material=material,
     )
@@ -279,11 +326,15 @@ def _add_leg(trunk: ET.Element, robot: RobotSpec, side: str) -> None:
     foot_b = ET.SubElement(shank_b, "body", name=f"{side}_foot", pos=_f(0.0, 0.0, -shank.length_m))
     _inertial(
         foot_b,
+        robot,
+        "foot",
         foot.mass_kg,
         (foot.com_offset_x_m, 0.0, foot.com_height_m - foot.height_m),
         foot.inertia_kg_m2,
     )
     _joint(foot_b, robot, f"{side}_ankle")
+    if robot.is_3d:
+        _joint(foot_b, robot, f"{side}_ankle_roll")
     # A 6-axis force/torque sensor between shank and foot, on the ankle axis (foot frame).
     ET.SubElement(foot_b, "site", name=f"{side}_ankle_ft", type="sphere", size="0.01", rgba="0 0 0 0")
     sole_thickness = min(0.02, foot.height_m)
@@ -305,7 +356,7 @@ def _add_leg(trunk: ET.Element, robot: RobotSpec, side: str) -> None:
         type="box",
         material="foot",
         pos=_f(0.0, 0.0, -0.5 * foot.height_m),
-        size=_f(0.03, 0.03, 0.5 * foot.height_m),
+        size=_f(min(0.03, radius), min(0.03, radius), 0.5 * foot.height_m),
     )
     # Inner = towards the body's midline (y = 0).
     inward = -1.0 if side == "left" else 1.0
@@ -340,11 +391,20 @@ def build_mjcf(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -
     bot = ET.SubElement(world, "body", {"childclass": "robot"}, name="trunk", pos=_f(0.0, 0.0, hip_z))
     ET.SubElement(bot, "light", name="spotlight", mode="trackcom", pos="0 -3 3", dir="0 1 -1")
     ET.SubElement(bot, "camera", name="side", mode="trackcom", pos=_f(0, -3.0, 0.0), xyaxes="1 0 0 0 0 1")
-    _inertial(bot, trunk_l.mass_kg, (0.0, 0.0, trunk_l.com_offset_m), trunk_l.inertia_kg_m2)
-    # ref = the body's height, so qpos root_z is the hip's world height (qpos0 = standing).
-    ET.SubElement(bot, "joint", name="root_x", type="slide", axis="1 0 0", limited="false")
-    ET.SubElement(bot, "joint", name="root_z", type="slide", axis="0 0 1", limited="false", ref=_f(hip_z))
-    ET.SubElement(bot, "joint", name="root_pitch", type="hinge", axis=JOINT_AXIS, limited="false")
+    if robot.is_3d:
+        ET.SubElement(bot, "camera", name="front", mode="trackcom", pos=_f(3.0, 0.0, 0.0), xyaxes="0 1 0 0 0 1")
+    _inertial(bot, robot, "trunk", trunk_l.mass_kg, (0.0, 0.0, trunk_l.com_offset_m), trunk_l.inertia_kg_m2)
+    half_size = TRUNK_HALF_SIZE_M
+    if robot.is_3d:
+        assert robot.frontal is not None
+        ET.SubElement(bot, "freejoint", name="root")
+        half_width = 0.5 * robot.frontal.trunk_width_m
+        half_size = (min(TRUNK_HALF_SIZE_M[0], half_width), half_width)
+    else:
+        # ref = the body's height, so qpos root_z is the hip's world height (qpos0 = standing).
+        ET.SubElement(bot, "joint", name="root_x", type="slide", axis="1 0 0", limited="false")
+        ET.SubElement(bot, "joint", name="root_z", type="slide", axis="0 0 1", limited="false", ref=_f(hip_z))
+        ET.SubElement(bot, "joint", name="root_pitch", type="hinge", axis=JOINT_AXIS, limited="false")
     ET.SubElement(
         bot,
         "geom",
@@ -352,7 +412,7 @@ def build_mjcf(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -
         type="box",
         material="trunk",
         pos=_f(0.0, 0.0, 0.5 * trunk_l.length_m),
-        size=_f(*TRUNK_HALF_SIZE_M, 0.5 * trunk_l.length_m),
+        size=_f(*half_size, 0.5 * trunk_l.length_m),
     )
     # IMU at the trunk CoM: the accelerometer then reads the trunk's CoM acceleration.
     ET.SubElement(
@@ -361,8 +421,9 @@ def build_mjcf(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -
     for side in FEET:
         _add_leg(bot, robot, side)
 
+    joint_names = robot.joint_names
     actuator = ET.SubElement(root, "actuator")
-    for name in JOINT_NAMES:
+    for name in joint_names:
         limit = robot.joint(name).torque_limit_nm
         ET.SubElement(
             actuator, "motor", {"class": "robot"}, name=name, joint=name, ctrlrange=_f(-limit, limit)
@@ -373,9 +434,9 @@ def build_mjcf(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -
     ET.SubElement(sensor, "gyro", name="imu_gyro", site="imu")
     ET.SubElement(sensor, "accelerometer", name="imu_accel", site="imu")
     ET.SubElement(sensor, "subtreecom", name="whole_body_com", body="trunk")
-    for name in JOINT_NAMES:
+    for name in joint_names:
         ET.SubElement(sensor, "jointpos", name=f"{name}_pos", joint=name)
-    for name in JOINT_NAMES:
+    for name in joint_names:
         ET.SubElement(sensor, "jointvel", name=f"{name}_vel", joint=name)
     for point in CONTACT_POINTS:
         ET.SubElement(sensor, "touch", name=f"{point}_touch", site=point)
@@ -389,7 +450,7 @@ def build_mjcf(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -
         "key",
         name="home",
         qpos=_f(*home_qpos(robot, terrain, 0.0)),
-        ctrl=_f(*np.zeros(len(JOINT_NAMES))),
+        ctrl=_f(*np.zeros(len(joint_names))),
     )
 
     ET.indent(root, space="  ")
@@ -404,4 +465,4 @@ def build_model(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) 
     return mujoco.MjModel.from_xml_string(build_mjcf(robot, terrain, timestep_s))
 
 
-__all__ = ["build_mjcf", "build_model", "home_qpos", "standing_hip_height"]
+__all__ = ["build_mjcf", "build_model", "home_qpos", "joint_qpos_order", "root_size", "standing_hip_height"]

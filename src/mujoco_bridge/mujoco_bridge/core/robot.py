@@ -39,6 +39,13 @@ CONTACT_POINTS: tuple[str, ...] = (
 )
 FEET: tuple[str, ...] = ("left", "right")
 JOINT_TYPES: tuple[str, ...] = ("hip", "knee", "ankle")
+# A 3D robot (``model: 3d``) adds these per leg, after the six sagittal joints (whose names and
+# order stay those of the planar model: hip pitch, knee, ankle pitch). Hip: yaw, then roll, then
+# pitch (thesis 6.1: R_p = R_hz R_hx R_hy); ankle: pitch, then roll.
+FRONTAL_JOINT_TYPES: tuple[str, ...] = ("hip_yaw", "hip_roll", "ankle_roll")
+FRONTAL_JOINT_NAMES: tuple[str, ...] = tuple(f"{side}_{kind}" for side in FEET for kind in FRONTAL_JOINT_TYPES)
+JOINT_NAMES_3D: tuple[str, ...] = JOINT_NAMES + FRONTAL_JOINT_NAMES
+MODELS: tuple[str, ...] = ("planar", "3d")
 
 ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
 
@@ -85,6 +92,25 @@ class JointSpec:
 
 
 @dataclass(frozen=True)
+class AxisInertia:
+    """A link's inertias about its roll (x) and yaw (z) axes through its CoM (3D robots)."""
+
+    roll_kg_m2: float = field(metadata=_POS)
+    yaw_kg_m2: float = field(metadata=_POS)
+
+
+FRONTAL_LINKS: tuple[str, ...] = ("trunk", "thigh", "shank", "foot")
+
+
+@dataclass(frozen=True)
+class FrontalSpec:
+    """What a 3D robot adds: roll and yaw inertias per link (the pitch ones are the links')."""
+
+    inertia: dict[str, AxisInertia]  # keyed by FRONTAL_LINKS
+    trunk_width_m: float  # lateral size of the trunk box (visual and collision)
+
+
+@dataclass(frozen=True)
 class RobotSpec:
     """A validated robot: links, foot, joints keyed "hip"/"knee"/"ankle", gains."""
 
@@ -98,17 +124,28 @@ class RobotSpec:
     gains: dict[str, float]
     hip_spacing_m: float = 0.2  # lateral distance between the hip axes
     gains_source: str = ""  # where the file's gains came from (e.g. tfs fit: "rule", "search")
+    model: str = "planar"  # "planar" (root slides in x, z and pitches) or "3d" (floating base)
+    frontal: FrontalSpec | None = None  # 3d only
+
+    @property
+    def is_3d(self) -> bool:
+        return self.model == "3d"
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """The actuated joints, in the order of /joint_states and every command."""
+        return JOINT_NAMES_3D if self.is_3d else JOINT_NAMES
 
     def joint(self, name: str) -> JointSpec:
-        """``"left_knee"`` -> ``joints["knee"]``."""
+        """``"left_knee"`` -> ``joints["knee"]``, ``"left_hip_roll"`` -> ``joints["hip_roll"]``."""
         side, _, kind = name.partition("_")
         if side not in FEET or kind not in self.joints:
             raise KeyError(name)
         return self.joints[kind]
 
     def torque_limits(self) -> np.ndarray:
-        """Torque limits (N m) in JOINT_NAMES order."""
-        return np.array([self.joint(n).torque_limit_nm for n in JOINT_NAMES])
+        """Torque limits (N m) in ``joint_names`` order."""
+        return np.array([self.joint(n).torque_limit_nm for n in self.joint_names])
 
     def total_mass_kg(self) -> float:
         """Trunk plus two legs."""
@@ -125,16 +162,22 @@ def load_robot(name_or_path: str) -> RobotSpec:
 def robot_from_dict(data: Any, source: str) -> RobotSpec:
     """Validate a parsed robot file; raise ConfigError naming the dotted field."""
     top = _mapping(data, source, "<root>")
-    required = {"name", "trunk", "thigh", "shank", "foot", "joints", "hip_spacing_m"}
-    _check_keys(top, required, {"gains", "gains_source"}, source, "")
+    model = top.get("model", "planar")
+    if model not in MODELS:
+        raise ConfigError(source, "model", f"must be one of {list(MODELS)}, got {model!r:.40}")
+    is_3d = model == "3d"
+    required = {"name", "trunk", "thigh", "shank", "foot", "joints", "hip_spacing_m"} | ({"frontal"} if is_3d else set())
+    _check_keys(top, required, {"gains", "gains_source", "model"}, source, "")
     name = top["name"]
     if not isinstance(name, str) or not name.strip():
         raise ConfigError(source, "name", "must be a non-empty string")
     links = {k: _numeric_dataclass(LinkSpec, top[k], source, k) for k in ("trunk", "thigh", "shank")}
     foot = _numeric_dataclass(FootSpec, top["foot"], source, "foot")
     joints_raw = _mapping(top["joints"], source, "joints")
-    _check_keys(joints_raw, set(JOINT_TYPES), set(), source, "joints")
-    joints = {k: _joint(joints_raw[k], source, f"joints.{k}") for k in JOINT_TYPES}
+    joint_types = JOINT_TYPES + (FRONTAL_JOINT_TYPES if is_3d else ())
+    _check_keys(joints_raw, set(joint_types), set(), source, "joints")
+    joints = {k: _joint(joints_raw[k], source, f"joints.{k}") for k in joint_types}
+    frontal = _frontal(top["frontal"], source) if is_3d else None
     gains = _gains(top.get("gains"), source)
     gains_source = top.get("gains_source", "")
     if not isinstance(gains_source, str):
@@ -150,6 +193,8 @@ def robot_from_dict(data: Any, source: str) -> RobotSpec:
         gains=gains,
         gains_source=gains_source,
         hip_spacing_m=_number(top["hip_spacing_m"], source, "hip_spacing_m", "pos"),
+        model=model,
+        frontal=frontal,
     )
     _check_geometry(spec)
     return spec
@@ -220,6 +265,16 @@ def _joint(value: Any, source: str, path: str) -> JointSpec:
     return JointSpec(range_rad=(low, high), **nums)
 
 
+def _frontal(value: Any, source: str) -> FrontalSpec:
+    data = _mapping(value, source, "frontal")
+    _check_keys(data, {"inertia", "trunk_width_m"}, set(), source, "frontal")
+    raw = _mapping(data["inertia"], source, "frontal.inertia")
+    _check_keys(raw, set(FRONTAL_LINKS), set(), source, "frontal.inertia")
+    inertia = {k: _numeric_dataclass(AxisInertia, raw[k], source, f"frontal.inertia.{k}") for k in FRONTAL_LINKS}
+    width = _number(data["trunk_width_m"], source, "frontal.trunk_width_m", "pos")
+    return FrontalSpec(inertia=inertia, trunk_width_m=width)
+
+
 def _gains(value: Any, source: str) -> dict[str, float]:
     if value is None:
         return {}
@@ -239,6 +294,14 @@ def _check_geometry(spec: RobotSpec) -> None:
         link: LinkSpec = getattr(spec, name)
         if link.com_offset_m > link.length_m:
             raise ConfigError(src, f"{name}.com_offset_m", f"beyond the link length {link.length_m}")
+    if spec.frontal is not None:
+        # MuJoCo refuses a body whose principal inertias break the triangle inequality.
+        for name, axes in spec.frontal.inertia.items():
+            link = getattr(spec, name)
+            roll, pitch, yaw = axes.roll_kg_m2, link.inertia_kg_m2, axes.yaw_kg_m2
+            if max(roll, pitch, yaw) > 1.0001 * (roll + pitch + yaw - max(roll, pitch, yaw)):
+                raise ConfigError(src, f"frontal.inertia.{name}", f"roll {roll:g}, pitch {pitch:g} and yaw {yaw:g} "
+                                  "kg m^2 break the triangle inequality (each at most the sum of the others)")
     foot = spec.foot
     if not -foot.heel_length_m <= foot.com_offset_x_m <= foot.toe_length_m:
         raise ConfigError(src, "foot.com_offset_x_m", "must lie between the heel and the toe")

@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 from mujoco_bridge.core.episode_end import check_divergence, warning_counts
 from mujoco_bridge.core.mjcf import build_model, home_qpos
 from mujoco_bridge.core.pushes import PushSchedule
-from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, RobotSpec
+from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, RobotSpec
 from mujoco_bridge.core.terrain import Terrain
 
 CONTACT_THRESHOLD_N = 1.0  # a contact switch closes above this normal force
@@ -84,6 +84,18 @@ class GroundTruth:
     foot_force_n: dict[str, NDArray[np.float64]]  # world-frame ground reaction force per foot
     foot_torque_nm: dict[str, NDArray[np.float64]]  # about the ankle, world frame
     non_foot_contact: bool
+    trunk_quat_wxyz: NDArray[np.float64] = field(default_factory=lambda: np.array([1.0, 0.0, 0.0, 0.0]))
+    trunk_angular_velocity_rad_s: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))  # world
+    trunk_roll_rad: float = 0.0  # 3D only (0 on a planar robot)
+
+
+def euler_from_quat_wxyz(q: NDArray[np.float64]) -> tuple[float, float, float]:
+    """(roll, pitch, yaw) of a unit quaternion, intrinsic z-y-x (yaw, then pitch, then roll)."""
+    w, x, y, z = (float(v) for v in q)
+    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
+    yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return roll, pitch, yaw
 
 
 class BipedSim:
@@ -103,14 +115,16 @@ class BipedSim:
         self.model = build_model(robot, terrain, timestep_s=self.config.physics_timestep_s)
         self.data = mujoco.MjData(self.model)
         self._torque_limit = robot.torque_limits().astype(np.float64)
-        self._applied = np.zeros(len(JOINT_NAMES))
+        self.joint_names = robot.joint_names
+        n_joints = len(self.joint_names)
+        self._applied = np.zeros(n_joints)
         self._clock_offset_ns = 0  # keeps the clock monotonic across resets
         self._tick = 0
         self._index_model()
         self._reading = SensorReading(
-            joint_position_rad=np.zeros(len(JOINT_NAMES)),
-            joint_velocity_rad_s=np.zeros(len(JOINT_NAMES)),
-            joint_effort_nm=np.zeros(len(JOINT_NAMES)),
+            joint_position_rad=np.zeros(n_joints),
+            joint_velocity_rad_s=np.zeros(n_joints),
+            joint_effort_nm=np.zeros(n_joints),
             imu_orientation_xyzw=np.zeros(4),
             imu_angular_velocity_rad_s=np.zeros(3),
             imu_linear_acceleration_m_s2=np.zeros(3),
@@ -130,16 +144,17 @@ class BipedSim:
         def sensor_adr(name: str) -> int:
             return int(m.sensor_adr[sid(mujoco.mjtObj.mjOBJ_SENSOR, name)])
 
-        joints = [sid(mujoco.mjtObj.mjOBJ_JOINT, j) for j in JOINT_NAMES]
+        joints = [sid(mujoco.mjtObj.mjOBJ_JOINT, j) for j in self.joint_names]
         self._qpos_adr = np.array([m.jnt_qposadr[j] for j in joints])
         self._dof_adr = np.array([m.jnt_dofadr[j] for j in joints])
-        self._actuator = np.array([sid(mujoco.mjtObj.mjOBJ_ACTUATOR, j) for j in JOINT_NAMES])
-        self._root_x = int(m.jnt_qposadr[sid(mujoco.mjtObj.mjOBJ_JOINT, "root_x")])
-        self._root_z = int(m.jnt_qposadr[sid(mujoco.mjtObj.mjOBJ_JOINT, "root_z")])
-        self._root_pitch = int(m.jnt_qposadr[sid(mujoco.mjtObj.mjOBJ_JOINT, "root_pitch")])
-        self._root_dof = [
-            int(m.jnt_dofadr[sid(mujoco.mjtObj.mjOBJ_JOINT, n)]) for n in ("root_x", "root_z", "root_pitch")
-        ]
+        self._actuator = np.array([sid(mujoco.mjtObj.mjOBJ_ACTUATOR, j) for j in self.joint_names])
+        if self.robot.is_3d:
+            sid(mujoco.mjtObj.mjOBJ_JOINT, "root")
+        else:
+            self._root_pitch = int(m.jnt_qposadr[sid(mujoco.mjtObj.mjOBJ_JOINT, "root_pitch")])
+            self._root_dof = [
+                int(m.jnt_dofadr[sid(mujoco.mjtObj.mjOBJ_JOINT, n)]) for n in ("root_x", "root_z", "root_pitch")
+            ]
         self._trunk = sid(mujoco.mjtObj.mjOBJ_BODY, "trunk")
         self._quat_adr = sensor_adr("imu_quat")
         self._gyro_adr = sensor_adr("imu_gyro")
@@ -245,17 +260,31 @@ class BipedSim:
             fx, fy, fz = force
             forces[foot] = force
             torques[foot] = wrench[0:3] + np.array([ly * fz - lz * fy, lz * fx - lx * fz, lx * fy - ly * fx])
-        dof = self._root_dof
+        if self.robot.is_3d:
+            quat = d.qpos[3:7].copy()
+            roll, pitch, _ = euler_from_quat_wxyz(quat)
+            omega = d.xmat[self._trunk].reshape(3, 3) @ d.qvel[3:6]  # body-frame rates to world
+            linear = d.qvel[0:3].copy()
+        else:
+            pitch, roll = float(d.qpos[self._root_pitch]), 0.0
+            half = 0.5 * pitch
+            quat = np.array([math.cos(half), 0.0, math.sin(half), 0.0])
+            dof = self._root_dof
+            omega = np.array([0.0, d.qvel[dof[2]], 0.0])
+            linear = np.array([d.qvel[dof[0]], 0.0, d.qvel[dof[1]]])
         return GroundTruth(
             trunk_position_m=d.xpos[self._trunk].copy(),
-            trunk_pitch_rad=float(d.qpos[self._root_pitch]),
-            trunk_linear_velocity_m_s=np.array([d.qvel[dof[0]], 0.0, d.qvel[dof[1]]]),
-            trunk_pitch_rate_rad_s=float(d.qvel[dof[2]]),
+            trunk_pitch_rad=float(pitch),
+            trunk_linear_velocity_m_s=linear,
+            trunk_pitch_rate_rad_s=float(omega[1]),
             com_position_m=d.sensordata[self._com_adr : self._com_adr + 3].copy(),
             push_force_n=float(d.xfrc_applied[self._trunk, 0]),
             foot_force_n=forces,
             foot_torque_nm=torques,
             non_foot_contact=non_foot,
+            trunk_quat_wxyz=quat,
+            trunk_angular_velocity_rad_s=omega,
+            trunk_roll_rad=float(roll),
         )
 
     def warnings(self) -> dict[str, int]:

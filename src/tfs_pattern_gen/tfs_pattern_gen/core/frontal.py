@@ -21,6 +21,9 @@ exactly the printed condition; with higher orders ``sin(i pi / 2)`` is
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -104,3 +107,63 @@ def lateral_velocity_7_2(t: ArrayLike, r_y: float, omega: float, phi: float) -> 
 def damping_torque_7_3(y_dot_desired: ArrayLike, y_dot: ArrayLike, k_d: float) -> NDArray:
     """Stance-ankle roll reaction torque ``k_d (y_dot_hat - y_dot)`` (eq 7.3)."""
     return k_d * (np.asarray(y_dot_desired, float) - np.asarray(y_dot, float))
+
+
+N_FRONTAL_GENES = 5  # D1..D5 of eq 6.9
+
+
+@dataclass(frozen=True)
+class FrontalPattern:
+    """The hip-roll reference of one step, in the stance leg's sense (positive: the trunk over
+    the stance foot), from the step's touch-down (t = 0) to the next (t = T, the step period).
+
+    Eq 6.8 (``R sum D_i sin(i pi t / T) + c``) unless ``halves = (c1, R1, c2)`` is given: then
+    eq 6.11 with D1, R2 from its continuity condition ``c1 + R1 D1 = c2 + R2 D1``.
+    """
+
+    d: tuple[float, ...]
+    r: float = 1.0
+    c: float = 0.0
+    halves: tuple[float, float, float] | None = None
+
+    def __post_init__(self) -> None:
+        if not self.d or not all(math.isfinite(v) and abs(v) <= math.pi for v in self.d):
+            raise ValueError(f"frontal D must be finite amplitudes within +-pi rad, got {list(self.d)}")
+        if not (math.isfinite(self.r) and math.isfinite(self.c)):
+            raise ValueError("frontal R and c must be finite")
+        if self.halves is not None:
+            if len(self.halves) != 3 or not all(math.isfinite(v) for v in self.halves):
+                raise ValueError(f"frontal (c1, R1, c2) must be three finite numbers, got {self.halves}")
+            if self.d[0] == 0.0:
+                raise ValueError("eq 6.11 needs a non-zero D1")
+
+    @property
+    def r2(self) -> float:
+        """R2 of eq 6.11 (continuity at T/2)."""
+        if self.halves is None:
+            raise ValueError("R2 exists only for the two-half form (c1, R1, c2)")
+        c1, r1, c2 = self.halves
+        return (c1 + r1 * self.d[0] - c2) / self.d[0]
+
+    def with_halves(self, c1: float, r1: float, c2: float) -> FrontalPattern:
+        return FrontalPattern(self.d, self.r, self.c, (float(c1), float(r1), float(c2)))
+
+    def sample(self, t_s: ArrayLike, step_period_s: float) -> tuple[NDArray, NDArray]:
+        """Reference and its rate at ``t_s`` seconds since the touch-down (clipped to [0, T])."""
+        period = float(step_period_s)
+        t = np.clip(np.asarray(t_s, dtype=float), 0.0, period)
+        w = math.pi / period
+        if self.halves is None:
+            i = np.arange(1, len(self.d) + 1)
+            d = np.asarray(self.d)
+            arg = np.multiply.outer(t, i * w)
+            q = self.r * (d * np.sin(arg)).sum(-1) + self.c  # eq 6.8
+            qd = self.r * (d * i * w * np.cos(arg)).sum(-1)
+            return q, qd
+        c1, r1, c2 = self.halves
+        d1, r2 = self.d[0], self.r2
+        first = t <= 0.5 * period
+        # eq 6.11; second half mirrored to meet c2 at T (module docstring).
+        q = np.where(first, c1 + r1 * d1 * np.sin(w * t), c2 + r2 * d1 * np.sin(w * t))
+        qd = np.where(first, r1 * d1 * w * np.cos(w * t), r2 * d1 * w * np.cos(w * t))
+        return q, qd

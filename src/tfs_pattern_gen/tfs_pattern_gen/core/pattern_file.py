@@ -4,6 +4,11 @@ Required fields: ``chromosome`` (19 numbers, ``[A1..A5, B1..B5, C1..C5, c_h,
 c_k, t1, t2]``) and ``omega_h_rad_s``. Optional: ``R_I``, ``R_II`` (default
 1), ``c_h``, ``c_k`` (overrides), ``slope_rad`` / terrain / robot / objective
 metadata, ``source`` (the thesis equation it comes from).
+
+A 3D pattern (for a ``model: 3d`` robot) has 24 genes, ``[D1..D5, A1..A5, B1..B5,
+C1..C5, c_h, c_k, t1, t2]`` as eq 6.9 prints them: D the hip-roll TFS of eq 6.8. Its
+optional ``frontal`` mapping sets eq 6.8's ``R`` and ``c``, or eq 6.11's ``c1``, ``R1``,
+``c2`` (all three).
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ import yaml
 
 from mujoco_bridge.core.data_file import read_named_yaml
 from mujoco_bridge.core.errors import ConfigError
+from tfs_pattern_gen.core.frontal import N_FRONTAL_GENES, FrontalPattern
 from tfs_pattern_gen.core.tfs import N_GENES, TfsPattern
 
 PATTERNS_DIR = Path(__file__).resolve().parent.parent / "patterns"
@@ -31,6 +37,20 @@ class PatternFile:
     pattern: TfsPattern
     slope_rad: float = 0.0
     meta: dict[str, Any] = field(default_factory=dict)
+    frontal: FrontalPattern | None = None  # 3D patterns only
+
+    @property
+    def is_3d(self) -> bool:
+        return self.frontal is not None
+
+    def check_robot(self, robot_name: str, robot_is_3d: bool) -> None:
+        """ValueError (one line) when a 3D pattern meets a planar robot or the reverse."""
+        if self.is_3d and not robot_is_3d:
+            raise ValueError(f"pattern {self.name} is 3D (24 genes, with a hip-roll TFS) but robot {robot_name} "
+                             "is planar: use a 3D robot (hoap1, nusbip3d) or a 19-gene pattern")
+        if robot_is_3d and not self.is_3d:
+            raise ValueError(f"pattern {self.name} is planar (19 genes) but robot {robot_name} is 3D: use a 3D "
+                             "pattern (24 genes, e.g. x_hoap)")
 
 
 def _finite(value: Any) -> bool:
@@ -58,9 +78,15 @@ def pattern_from_dict(data: Any, source: str) -> PatternFile:
         if key not in data:
             raise ConfigError(source, key, "missing")
     chrom = data["chromosome"]
-    if not isinstance(chrom, list) or len(chrom) != N_GENES:
-        raise ConfigError(source, "chromosome", f"must be a list of {N_GENES} numbers")
-    x = np.array([_number(v, source, f"chromosome[{i}]") for i, v in enumerate(chrom)])
+    n_3d = N_FRONTAL_GENES + N_GENES
+    if not isinstance(chrom, list) or len(chrom) not in (N_GENES, n_3d):
+        raise ConfigError(source, "chromosome", f"must be a list of {N_GENES} numbers (planar) or {n_3d} (3D, "
+                          "D1..D5 first)")
+    genes = np.array([_number(v, source, f"chromosome[{i}]") for i, v in enumerate(chrom)])
+    x = genes[-N_GENES:]
+    frontal = _frontal(data.get("frontal"), genes[:N_FRONTAL_GENES], source) if len(genes) == n_3d else None
+    if frontal is None and "frontal" in data:
+        raise ConfigError(source, "frontal", f"only a 3D pattern ({n_3d} genes) has a frontal part")
     omega = _number(data["omega_h_rad_s"], source, "omega_h_rad_s", positive=True)
     kw: dict[str, float | None] = {}
     for key in ("R_I", "R_II"):
@@ -72,8 +98,27 @@ def pattern_from_dict(data: Any, source: str) -> PatternFile:
         pattern = TfsPattern(x, omega, **kw)  # type: ignore[arg-type]
     except ValueError as exc:
         raise ConfigError(source, "chromosome", str(exc)) from exc
-    meta = {k: v for k, v in data.items() if k not in ("chromosome", "omega_h_rad_s", *kw, "slope_rad")}
-    return PatternFile(str(data.get("name", Path(source).stem)), pattern, slope, meta)
+    meta = {k: v for k, v in data.items() if k not in ("chromosome", "omega_h_rad_s", *kw, "slope_rad", "frontal")}
+    return PatternFile(str(data.get("name", Path(source).stem)), pattern, slope, meta, frontal)
+
+
+def _frontal(value: Any, d: np.ndarray, source: str) -> FrontalPattern:
+    data = {} if value is None else value
+    if not isinstance(data, dict):
+        raise ConfigError(source, "frontal", "must be a mapping (R, c, or c1, R1, c2)")
+    unknown = sorted(set(data) - {"R", "c", "c1", "R1", "c2"}, key=str)
+    if unknown:
+        raise ConfigError(source, f"frontal.{unknown[0]}", "unknown field (expected R, c, or c1, R1, c2)")
+    halves_given = [k for k in ("c1", "R1", "c2") if k in data]
+    if halves_given and len(halves_given) != 3:
+        missing = next(k for k in ("c1", "R1", "c2") if k not in data)
+        raise ConfigError(source, f"frontal.{missing}", "missing (eq 6.11 needs c1, R1 and c2 together)")
+    halves = tuple(_number(data[k], source, f"frontal.{k}") for k in ("c1", "R1", "c2")) if halves_given else None
+    try:
+        return FrontalPattern(tuple(float(v) for v in d), _number(data.get("R", 1.0), source, "frontal.R"),
+                              _number(data.get("c", 0.0), source, "frontal.c"), halves)  # type: ignore[arg-type]
+    except ValueError as exc:
+        raise ConfigError(source, "frontal", str(exc)) from exc
 
 
 def load_pattern(name_or_path: str | Path) -> PatternFile:
