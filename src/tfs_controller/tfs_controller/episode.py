@@ -55,6 +55,9 @@ from tfs_controller.core.step_length import LegGeometry
 from tfs_controller.core.supervisor import GaitEventDetector, Supervisor, apply_params
 from tfs_controller.core.support import RIGHT
 from tfs_controller.core.walking import WalkingController, leg_slice, touchdown_phase
+from tfs_controller.core.walking3d import WalkingController3D, frontal_gains_for_robot
+from tfs_controller.initial_state_3d import LateralStart, initial_state_3d
+from tfs_pattern_gen.core.frontal import FrontalPattern
 from tfs_pattern_gen.core.tfs import TfsPattern
 
 TRACE_TICKS = 10
@@ -133,6 +136,17 @@ def initial_state(
     return qpos, qvel
 
 
+def start_state(robot: RobotSpec, terrain: Terrain, pattern: TfsPattern, v0: float, slope_rad: float = 0.0,
+                lateral: LateralStart | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """(qpos, qvel) an episode (and a graph run) starts from: ``initial_state``, and on a 3D
+    robot the lateral state too (initial_state_3d; ``lateral`` None: the thesis's start)."""
+    qpos, qvel = initial_state(robot, terrain, pattern, v0, slope_rad)
+    if robot.is_3d:
+        ankle_z = terrain.height_at(0.0) + robot.foot.height_m * math.cos(terrain.slope_at(0.0))
+        qpos, qvel = initial_state_3d(robot, qpos, qvel, ankle_z, lateral or LateralStart())
+    return qpos, qvel
+
+
 ANKLE_BUDGET_FRACTION = 1.0  # of the static toe moment, on level ground
 ANKLE_BUDGET_SLOPE_PER_RAD = 2.3  # fraction lost per radian of slope (-10 deg: 0.6; 0.7 still runs away)
 ANKLE_BUDGET_MIN_FRACTION = 0.5
@@ -163,13 +177,12 @@ def make_controller(
     pattern: TfsPattern,
     gains: WalkingGains | None = None,
     slope_rad: float = 0.0,
+    frontal: FrontalPattern | None = None,
 ) -> WalkingController:
-    """The controller an episode (and the ROS node) uses for ``robot``."""
+    """The controller an episode (and the ROS node) uses for ``robot`` (3D: ``frontal`` required)."""
     leg = robot.thigh.length_m + robot.shank.length_m
     standing = StandingController(StandingGains.for_robot(robot.total_mass_kg(), leg))
-    return WalkingController(
-        pattern,
-        gains or gains_for_robot(robot),
+    common: dict[str, Any] = dict(
         stance=RIGHT,
         slope_rad=slope_rad,
         torque_limits_nm=robot.torque_limits(),
@@ -177,6 +190,14 @@ def make_controller(
         ankle_budget_nm=ankle_budget(robot, slope_rad),
         ankle_budget_for=lambda slope: ankle_budget(robot, slope),
     )
+    if robot.is_3d:
+        if frontal is None:
+            raise ValueError(f"robot {robot.name} is 3D: its controller needs a frontal (hip-roll) pattern")
+        roll_budget = robot.total_mass_kg() * 9.81 * 0.5 * robot.foot.width_m
+        return WalkingController3D(pattern, gains or gains_for_robot(robot), frontal=frontal,
+                                   frontal_gains=frontal_gains_for_robot(robot), ankle_roll_budget_nm=roll_budget,
+                                   **common)
+    return WalkingController(pattern, gains or gains_for_robot(robot), **common)
 
 
 def run_episode(
@@ -195,6 +216,8 @@ def run_episode(
     parameter_changes: list[ParameterChange] | tuple[ParameterChange, ...] = (),
     supervisor: Supervisor | None = None,
     tick_hook: Callable[[BipedSim, SensorReading, WalkingController], None] | None = None,
+    frontal: FrontalPattern | None = None,
+    lateral: LateralStart | None = None,
 ) -> EpisodeResult:
     """One walking episode. ``bag_dir`` None: nothing recorded (for searches).
 
@@ -207,7 +230,7 @@ def run_episode(
     """
     episode = Episode(robot, terrain, pattern, v0, duration_s, pushes, seed, bag_dir, gains=gains,
                       slope_rad=slope_rad, stop_on_fall=stop_on_fall, parameter_changes=parameter_changes,
-                      supervisor=supervisor, tick_hook=tick_hook)
+                      supervisor=supervisor, tick_hook=tick_hook, frontal=frontal, lateral=lateral)
     try:
         while episode.tick():
             pass
@@ -237,13 +260,14 @@ class Episode:
         parameter_changes: list[ParameterChange] | tuple[ParameterChange, ...] = (),
         supervisor: Supervisor | None = None,
         tick_hook: Callable[[BipedSim, SensorReading, WalkingController], None] | None = None,
+        frontal: FrontalPattern | None = None,
+        lateral: LateralStart | None = None,
     ) -> None:
         np.random.default_rng(seed)  # no stochastic element yet: a fixed seed documents that
         self.sim = sim = BipedSim(robot, terrain, SimConfig(control_rate_hz=1000.0, physics_timestep_s=0.0005),
                                   PushSchedule(pushes))
-        qpos, qvel = initial_state(robot, terrain, pattern, v0, slope_rad)
-        sim.reset(qpos, qvel)
-        self.ctrl = make_controller(robot, pattern, gains, slope_rad)
+        sim.reset(*start_state(robot, terrain, pattern, v0, slope_rad, lateral))
+        self.ctrl = make_controller(robot, pattern, gains, slope_rad, frontal)
         self.dt = 1.0 / sim.config.control_rate_hz
         self.n_ticks = round(duration_s / self.dt)
         self.stand_z = standing_hip_height(robot)
@@ -254,15 +278,14 @@ class Episode:
         if bag_dir is not None:
             from sensor_msgs.msg import JointState
 
-            from mujoco_bridge.core.robot import JOINT_NAMES
             from mujoco_bridge.inproc_recorder import InprocRecorder  # rclpy only when recording
             from mujoco_bridge.state_msgs import JOINT_COMMANDS, REFERENCE, StateMessages, doubles, to_time
 
             self._cmd_topics, self._doubles, self._to_time = (JOINT_COMMANDS, REFERENCE), doubles, to_time
             self.recorder = InprocRecorder(Path(bag_dir), robot=robot)  # + /robot_description, /tf
             self.msgs = StateMessages(sim)
-            self.cmd = JointState(name=list(JOINT_NAMES))
-            self.ref = JointState(name=list(JOINT_NAMES))
+            self.cmd = JointState(name=list(robot.joint_names))
+            self.ref = JointState(name=list(robot.joint_names))
         self.result = EpisodeResult(False, None, None, 0.0, 0, bag=None if bag_dir is None else str(bag_dir))
         self.x_start = float(sim.data.qpos[0])
         self.schedule = sorted(parameter_changes, key=lambda c: c.t_s)

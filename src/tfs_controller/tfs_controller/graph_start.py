@@ -5,7 +5,8 @@ from __future__ import annotations
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import Scenario
 from mujoco_bridge.core.terrain import parse_terrain
-from tfs_controller.episode import initial_state
+from tfs_controller.episode import start_state
+from tfs_controller.initial_state_3d import LateralStart
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
@@ -19,6 +20,7 @@ def start_args(sc: Scenario) -> dict[str, str]:
     if sc.v0_mps is None:
         return {}
     pf = load_pattern(sc.pattern or "x_sym")
-    qpos, qvel = initial_state(load_robot(sc.robot), parse_terrain(sc.terrain), pf.pattern, sc.v0_mps,
-                               pf.slope_rad)
+    lateral = None if sc.lateral is None else LateralStart(*sc.lateral)
+    qpos, qvel = start_state(load_robot(sc.robot), parse_terrain(sc.terrain), pf.pattern, sc.v0_mps,
+                             pf.slope_rad, lateral)
     return {"initial_qpos": _yaml_list(qpos), "initial_qvel": _yaml_list(qvel)}

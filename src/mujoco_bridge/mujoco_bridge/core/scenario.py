@@ -13,7 +13,7 @@ from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.pushes import Push, parse_push
 from mujoco_bridge.core.terrain import parse_terrain
 
-_FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
+_FIELDS = {"start_hip_roll_rad", "start_roll_rate_rad_s", "name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
            "parameter_changes", "supervisor"}
 NODES = ("/tfs_pattern_gen", "/tfs_supervisor")  # nodes whose parameters a scenario may change
 
@@ -53,6 +53,8 @@ class Scenario:
     v0_mps: float | None = None  # walking scenarios: start at a right touch-down at this speed
     parameter_changes: tuple[ParameterChange, ...] = field(default_factory=tuple)
     supervisor: bool = True  # walking scenarios: run the gait-event supervisor (thesis ch. 5)
+    # 3D walking scenarios: (stance hip roll rad, its rate rad/s) at the first touch-down; None: default
+    lateral: tuple[float, float] | None = None
 
     def launch_args(self) -> dict[str, str]:
         extra = {} if self.pattern is None else {"pattern": self.pattern}
@@ -121,6 +123,12 @@ def load_scenario(name_or_path: str) -> Scenario:
     supervisor = doc.get("supervisor", True)
     if not isinstance(supervisor, bool):
         raise ConfigError(source, "supervisor", f"must be true or false, got {supervisor!r}")
+    lateral = None
+    if "start_hip_roll_rad" in doc or "start_roll_rate_rad_s" in doc:
+        for key in ("start_hip_roll_rad", "start_roll_rate_rad_s"):
+            if key in doc and not _finite(doc[key]):
+                raise ConfigError(source, key, f"must be a finite number, got {_short(doc[key])}")
+        lateral = (float(doc.get("start_hip_roll_rad", 0.0)), float(doc.get("start_roll_rate_rad_s", 1.32)))
     launch = Path(str(doc.get("launch", "stand.launch.yaml")))
     if not launch.is_absolute():
         launch = workspace_dir() / "launch" / launch
@@ -136,6 +144,7 @@ def load_scenario(name_or_path: str) -> Scenario:
         v0_mps=None if v0 is None else float(v0),
         parameter_changes=changes,
         supervisor=supervisor,
+        lateral=lateral,
     )
 
 

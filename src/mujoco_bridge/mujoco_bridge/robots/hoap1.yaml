@@ -83,3 +83,20 @@ joints:
     torque_limit_nm: 9.0
     damping_nm_s_rad: 0.005
     armature_kg_m2: 0.001
+# Sagittal gains: those `tfs fit src/mujoco_bridge/mujoco_bridge/robots/examples/hoap_planar.yaml
+# --terrain flat --seed 0 --optimizer cmaes` found (gain search) for the planar HOAP-size robot, whose
+# sagittal numbers are hoap1's. The frontal gains (eqs 6.4-6.7) follow walking3d's rule.
+gains:
+  stance_pitch_kp_nm_rad: 33.572567
+  stance_pitch_kd_nm_s_rad: 7.618525
+  stance_knee_kp_nm_rad: 17.898149
+  stance_knee_kd_nm_s_rad: 1.101197
+  stance_ankle_kp_nm_rad: 64.432865
+  stance_ankle_kd_nm_s_rad: 6.635042
+  swing_hip_kp_nm_rad: 23.584799
+  swing_hip_kd_nm_s_rad: 0.617943
+  swing_knee_kp_nm_rad: 3.898258
+  swing_knee_kd_nm_s_rad: 0.682348
+  swing_ankle_kp_nm_rad: 2.091737
+  swing_ankle_kd_nm_s_rad: 0.020429
+gains_source: "tfs fit (search) of examples/hoap_planar.yaml"

@@ -32,6 +32,7 @@ from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.supervisor import SUPERVISOR_PARAMS
 from tfs_controller.episode import PATTERN_NODE, make_supervisor, run_episode
 from tfs_controller.gait_summary import GaitLog, summarize_arrays, summarize_bag
+from tfs_controller.initial_state_3d import LateralStart
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS
 
@@ -63,7 +64,8 @@ def default_bag_dir(kind: str = "walk") -> Path:
 
 def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
                push_specs: list[str], bag: Path, timeout_s: float | None = None,
-               supervisor: bool = True, changes: tuple[ParameterChange, ...] = ()) -> str | None:
+               supervisor: bool = True, changes: tuple[ParameterChange, ...] = (),
+               lateral: LateralStart | None = None) -> str | None:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
     Returns None, or why the graph failed (the bridge's own error line when it has one: a
@@ -76,7 +78,8 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
     sc = Scenario(name="walk", source=Path("tfs walk"), launch_file=workspace_dir() / "launch" / "walk.launch.yaml",
                   robot=robot_name, terrain=terrain_spec, duration_s=duration,
                   pushes=tuple(parse_push(s) for s in push_specs), pattern=pattern_name, v0_mps=v0,
-                  parameter_changes=changes)
+                  parameter_changes=changes,
+                  lateral=None if lateral is None else (lateral.hip_roll_rad, lateral.hip_roll_rate_rad_s))
     result, _ = launch_scenario(sc, bag, timeout_s, supervisor=supervisor)
     if result.exit_code == 0:
         return None
@@ -110,7 +113,8 @@ def check_changes(changes: tuple[ParameterChange, ...], source: str) -> None:
 def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
               push_specs: list[str], seed: int, bag: Path | None, mode: str = "inproc",
               changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
-              pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None) -> dict[str, Any]:
+              pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None,
+              lateral: LateralStart | None = None) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
 
     ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
@@ -120,6 +124,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     robot = load_robot(robot_name)
     terrain = parse_terrain(terrain_spec)
     pf = load_pattern(pattern_name)
+    pf.check_robot(robot.name, robot.is_3d)  # ValueError: a 3D pattern on a planar robot, or the reverse
     pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
     extra: dict[str, Any] = {}
     log = GaitLog(CONTACT_THRESHOLD_N) if bag is None else None  # no bag: summarised live
@@ -127,7 +132,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
         assert bag is not None  # refused above
         failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
-                             timeout_s, supervisor=supervisor, changes=tuple(changes))
+                             timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral)
         fall_reason = None
         try:  # a failed graph run (a node died) is still summarised up to where its bag ends
             extra = {"failure": failure, "recording": recording_losses(bag)}
@@ -139,7 +144,8 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
         sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name) if supervisor else None
         result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad,
                              parameter_changes=changes, supervisor=sup,
-                             tick_hook=None if log is None else log.on_tick)
+                             tick_hook=None if log is None else log.on_tick, frontal=pf.frontal,
+                             lateral=lateral)
         fall_reason = result.fall_reason
         extra = {"failure": result.diverged,"touchdown_step_lengths_m": result.touchdown_step_lengths_m,
                  "touchdown_times_s": result.touchdown_times_s,
@@ -202,10 +208,20 @@ def _walk(args: argparse.Namespace) -> int:
     v0 = pick(args.v0, sc and sc.v0_mps, 0.8)
     duration = pick(args.duration, sc and sc.duration_s, 30.0)
     supervisor = not args.no_supervisor and (sc is None or sc.supervisor)
+    start = LateralStart(*sc.lateral) if sc is not None and sc.lateral is not None else LateralStart()
+    try:
+        lateral = LateralStart(pick(args.start_hip_roll, None, start.hip_roll_rad),
+                               pick(args.start_roll_rate, None, start.hip_roll_rate_rad_s))
+    except ValueError as err:
+        print(f"tfs walk: {err}", file=sys.stderr)
+        return 2
     try:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
-                            timeout_s=args.timeout)
+                            timeout_s=args.timeout, lateral=lateral)
+    except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
+        print(f"tfs walk: {err}", file=sys.stderr)
+        return 2
     except RuntimeError as err:
         print(f"tfs walk: {err}; bag so far: {bag}", file=sys.stderr)
         return 1
@@ -234,6 +250,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("scenario", nargs="?", help="scenario name or YAML (ros2_ws/scenarios/); options override it")
     add_walk_options(p, defaults=False)
     p.add_argument("--v0", type=finite_float, default=None, help="initial forward trunk speed, m/s (default 0.8)")
+    p.add_argument("--start-hip-roll", type=finite_float, default=None, metavar="RAD",
+                   help="3D: stance hip roll at the first touch-down, trunk over the stance foot positive (default 0)")
+    p.add_argument("--start-roll-rate", type=finite_float, default=None, metavar="RAD_S",
+                   help="3D: its rate then (default 1.32, the thesis's HOAP-I start, 6.3.1)")
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")

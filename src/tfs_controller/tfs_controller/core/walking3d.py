@@ -1,0 +1,250 @@
+"""3D walking controller: the reaction-torque law in the sagittal and frontal planes (thesis 6.1).
+
+Joints in ``JOINT_NAMES_3D`` order: the six sagittal ones (hip pitch, knee, ankle pitch per
+leg, as the planar controller), then per leg hip yaw, hip roll, ankle roll.
+
+- Sagittal, eqs 6.2-6.3: the stance knee and ankle pitch and the swing leg's pitch joints are
+  the planar controller's (eqs 4.3-4.4), pattern, phase and support state included.
+- Trunk pitch and roll, eqs 6.1 and 6.4, solved together: the trunk feels minus the torque of
+  every hip joint about that joint's axis, the axes rotated by the hip's yaw and roll
+  (``R_p = R_hz R_hx R_hy`` for the pitch axis, ``R_r = R_hz R_hx`` for the roll axis, in the
+  trunk frame). The stance hip pitch and roll torques are the two unknowns that make the
+  trunk's roll and pitch torques equal the PD of each plane (the swing hips' reactions counted).
+- Stance ankle roll, eq 6.5: its reaction on the leg drives the stance hip roll to the frontal
+  reference (``FrontalPattern``, in the stance leg's sense: positive = trunk over the stance
+  foot; joint angle = that times -1 for the left leg, +1 for the right, because a positive hip
+  roll swings the foot to +y).
+- Swing hip roll and ankle roll, eq 6.6: PD, the swing leg parallel to the stance leg (its
+  hip roll follows the stance hip roll as sensed) and its sole level (ankle roll = minus the
+  hip roll minus the trunk roll).
+- Hip yaws, eq 6.7: PD to zero on both legs.
+
+Signs: a positive joint torque turns the child by +axis and the parent by -axis; roll is about
++x (a positive trunk roll lowers its right side). Only sensed inputs: joint encoders, the IMU's
+orientation and gyro, the contact switches.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tfs_controller.core.gains import scales
+from tfs_controller.core.support import LEFT, RIGHT
+from tfs_controller.core.walking import HIP, TOE_ONLY_FROM, WalkingController, leg_slice
+from tfs_pattern_gen.core.frontal import FrontalPattern
+
+N_SAGITTAL = 6
+# Indices of the frontal joints within a 12-vector (JOINT_NAMES_3D order).
+HIP_YAW, HIP_ROLL, ANKLE_ROLL = 0, 1, 2
+
+
+def frontal_index(leg: int, joint: int) -> int:
+    """Index in JOINT_NAMES_3D of a leg's frontal joint (HIP_YAW, HIP_ROLL or ANKLE_ROLL)."""
+    return N_SAGITTAL + 3 * leg + joint
+
+
+def stance_sign(leg: int) -> float:
+    """Joint hip roll per unit of stance-sense roll (trunk over the stance foot)."""
+    return -1.0 if leg == LEFT else 1.0
+
+
+@dataclass(frozen=True)
+class FrontalGains:
+    """Gains of eqs 6.4-6.7, SI units."""
+
+    trunk_roll_kp_nm_rad: float
+    trunk_roll_kd_nm_s_rad: float
+    stance_ankle_roll_kp_nm_rad: float
+    stance_ankle_roll_kd_nm_s_rad: float
+    swing_hip_roll_kp_nm_rad: float
+    swing_hip_roll_kd_nm_s_rad: float
+    swing_ankle_roll_kp_nm_rad: float
+    swing_ankle_roll_kd_nm_s_rad: float
+    hip_yaw_kp_nm_rad: float
+    hip_yaw_kd_nm_s_rad: float
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if not (isinstance(v, int | float) and math.isfinite(v) and v >= 0.0):
+                raise ValueError(f"gain {f.name} must be finite and >= 0, got {v!r}")
+
+    def to_dict(self) -> dict[str, float]:
+        return {k: float(v) for k, v in asdict(self).items()}
+
+
+# The frontal rule, in the sagittal rule's form (core.gains): kp = c x torque scale,
+# kd = d x kp x T. Chosen, then tried on hoap1 and nusbip3d (README, 3D walking): the thesis
+# asks for stiffer frontal gains than the sagittal ones ("higher and more stiff", 6.2.1).
+FRONTAL_COEFFICIENTS: dict[str, float] = {
+    "c_roll": 10.0, "d_roll": 0.3,
+    "c_st_ankle_roll": 2.0, "d_st_ankle_roll": 0.3,
+    "c_sw_hip_roll": 6.0, "d_sw_hip_roll": 0.2,
+    "c_sw_ankle_roll": 10.0, "d_sw_ankle_roll": 0.2,
+    "c_hip_yaw": 3.0, "d_hip_yaw": 0.2,
+}
+
+
+def frontal_gains_for_robot(robot: Any, coefficients: dict[str, float] | None = None) -> FrontalGains:
+    """The frontal rule applied to ``robot``; its file's ``gains:`` entries of these names win."""
+    c = {**FRONTAL_COEFFICIENTS, **(coefficients or {})}
+    s = scales(robot)
+    t = s["time"]
+
+    def pair(name: str, torque: float) -> tuple[float, float]:
+        kp = c[f"c_{name}"] * torque
+        return kp, c[f"d_{name}"] * kp * t
+
+    values = (*pair("roll", s["stance"]), *pair("st_ankle_roll", s["stance"]),
+              *pair("sw_hip_roll", s["swing_hip"]), *pair("sw_ankle_roll", s["swing_ankle"]),
+              *pair("hip_yaw", s["swing_hip"]))
+    derived = FrontalGains(*values).to_dict()
+    names = set(derived)
+    own = {k: float(v) for k, v in robot.gains.items() if k in names}
+    return FrontalGains(**{**derived, **own})
+
+
+def euler_from_quaternion(x: float, y: float, z: float, w: float) -> tuple[float, float]:
+    """(roll, pitch) of a unit quaternion, ZYX convention."""
+    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
+    return roll, pitch
+
+
+def hip_axes(yaw: float, roll: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Pitch and roll axes of a hip in the trunk frame: ``R_hz R_hx y`` and ``R_hz x`` (eqs 6.1, 6.4)."""
+    cy, sy, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(roll), math.sin(roll)
+    pitch_axis = np.array([-sy * cr, cy * cr, sr])
+    roll_axis = np.array([cy, sy, 0.0])
+    return pitch_axis, roll_axis
+
+
+def stance_hip_torques(trunk_torque_xy: NDArray[np.float64], stance_axes: tuple[NDArray, NDArray],
+                       swing_reaction_xy: NDArray[np.float64]) -> tuple[float, float]:
+    """Stance hip (pitch, roll) torques whose reactions, with the swing hip's, give the trunk
+    the torque ``trunk_torque_xy`` about its x (roll) and y (pitch) axes (eqs 6.1 and 6.4).
+
+    The trunk feels ``-(tau_p a_p + tau_r a_r)`` from each hip; ``swing_reaction_xy`` is the
+    swing hip's share, already with its sign.
+    """
+    a_p, a_r = stance_axes
+    m = np.array([[a_p[0], a_r[0]], [a_p[1], a_r[1]]])
+    rhs = -(trunk_torque_xy - swing_reaction_xy)
+    tau_p, tau_r = np.linalg.solve(m, rhs)
+    return float(tau_p), float(tau_r)
+
+
+class WalkingController3D(WalkingController):
+    """Torques for the twelve joints (JOINT_NAMES_3D order): the planar controller's sagittal
+    law with the 3D trunk coupling, plus the frontal and transverse joints (module docstring)."""
+
+    def __init__(self, *args: Any, frontal: FrontalPattern, frontal_gains: FrontalGains,
+                 ankle_roll_budget_nm: float | None = None, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.frontal = frontal
+        self.frontal_gains = frontal_gains
+        # What the sole can transmit about its long edge before it rolls onto it (m g w / 2).
+        self.ankle_roll_budget_nm = ankle_roll_budget_nm
+        self.roll_rad = 0.0
+        self.q_ref = np.zeros(12)
+        self.qd_ref = np.zeros(12)
+
+    def set_frontal(self, frontal: FrontalPattern) -> None:
+        """A changed frontal reference from the next tick (a balance learner's action)."""
+        self.frontal = frontal
+
+    def step_time_s(self) -> float:
+        """Time since the stance leg's planned touch-down, along the pattern's phase."""
+        return ((self.phase - self._td_phase[self.stance]) % 1.0) * self.pattern.cycle_period_s
+
+    def frontal_reference(self) -> tuple[float, float]:
+        """Stance hip roll reference and rate in the stance leg's sense (eq 6.8 or 6.11)."""
+        period = 0.5 * self.pattern.cycle_period_s
+        q, qd = self.frontal.sample(self.step_time_s(), period)
+        return float(q), float(qd)
+
+    def torques(
+        self,
+        joint_pos: ArrayLike,
+        joint_vel: ArrayLike,
+        imu_quat_xyzw: ArrayLike,
+        imu_gyro: ArrayLike,
+        contact_switches: ArrayLike,
+        dt: float,
+    ) -> NDArray[np.float64]:
+        """One control tick: joint torques (N m) in JOINT_NAMES_3D order."""
+        q = np.asarray(joint_pos, dtype=np.float64)
+        qd = np.asarray(joint_vel, dtype=np.float64)
+        x, y, z, w = (float(v) for v in np.asarray(imu_quat_xyzw))
+        roll, pitch = euler_from_quaternion(x, y, z, w)
+        self.roll_rad, self.pitch_rad = roll, pitch
+        gyro = np.asarray(imu_gyro, dtype=np.float64)
+        roll_rate, pitch_rate = float(gyro[0]), float(gyro[1])
+        if self.mode == "stand":
+            return self._stand(q, qd, roll, pitch, roll_rate, pitch_rate)
+        touched = self.support.update(contact_switches, dt, self.swing_progress() >= TOE_ONLY_FROM)
+        self._advance_phase(touched, dt)
+        self._read_landing_sole(touched, q[:N_SAGITTAL], pitch, contact_switches, dt)
+        q_sag, qd_sag = self.table.sample(self.phase)
+        tau = np.zeros(12)
+        stance, swing = self.stance, self.support.swing
+        tau[:N_SAGITTAL] = self.reaction_torques(q[:N_SAGITTAL], qd[:N_SAGITTAL], pitch, pitch_rate,
+                                                 q_sag, qd_sag, stance)
+        q_ref = np.zeros(12)
+        qd_ref = np.zeros(12)
+        q_ref[:N_SAGITTAL], qd_ref[:N_SAGITTAL] = q_sag, qd_sag
+        fg = self.frontal_gains
+        st_hr, sw_hr = frontal_index(stance, HIP_ROLL), frontal_index(swing, HIP_ROLL)
+        st_ar, sw_ar = frontal_index(stance, ANKLE_ROLL), frontal_index(swing, ANKLE_ROLL)
+        # eq 6.5: the stance ankle roll's reaction on the leg drives the stance hip roll.
+        ref, ref_rate = self.frontal_reference()
+        sign = stance_sign(stance)
+        q_ref[st_hr], qd_ref[st_hr] = sign * ref, sign * ref_rate
+        tau[st_ar] = -(fg.stance_ankle_roll_kp_nm_rad * (q_ref[st_hr] - q[st_hr])
+                       + fg.stance_ankle_roll_kd_nm_s_rad * (qd_ref[st_hr] - qd[st_hr]))
+        if self.ankle_roll_budget_nm is not None:
+            tau[st_ar] = min(max(tau[st_ar], -self.ankle_roll_budget_nm), self.ankle_roll_budget_nm)
+        q_ref[st_ar], qd_ref[st_ar] = -(q[st_hr] + roll), -(qd[st_hr] + roll_rate)  # sole level (recorded)
+        # eq 6.6: swing hip roll parallel to the stance leg, swing sole level.
+        q_ref[sw_hr], qd_ref[sw_hr] = q[st_hr], qd[st_hr]
+        q_ref[sw_ar], qd_ref[sw_ar] = -(q[sw_hr] + roll), -(qd[sw_hr] + roll_rate)
+        tau[sw_hr] = (fg.swing_hip_roll_kp_nm_rad * (q_ref[sw_hr] - q[sw_hr])
+                      + fg.swing_hip_roll_kd_nm_s_rad * (qd_ref[sw_hr] - qd[sw_hr]))
+        tau[sw_ar] = (fg.swing_ankle_roll_kp_nm_rad * (q_ref[sw_ar] - q[sw_ar])
+                      + fg.swing_ankle_roll_kd_nm_s_rad * (qd_ref[sw_ar] - qd[sw_ar]))
+        # eq 6.7: both hip yaws held at zero.
+        for leg in (LEFT, RIGHT):
+            i = frontal_index(leg, HIP_YAW)
+            tau[i] = fg.hip_yaw_kp_nm_rad * (0.0 - q[i]) - fg.hip_yaw_kd_nm_s_rad * qd[i]
+        if self.limits is not None:
+            tau[sw_hr] = float(np.clip(tau[sw_hr], -self.limits[sw_hr], self.limits[sw_hr]))
+        # eqs 6.1 and 6.4: the stance hip's pitch and roll torques hold the trunk upright in both planes.
+        trunk_xy = -np.array([fg.trunk_roll_kp_nm_rad * roll + fg.trunk_roll_kd_nm_s_rad * roll_rate,
+                              self.gains.stance_pitch_kp_nm_rad * (pitch - self.pitch_setpoint_rad)
+                              + self.gains.stance_pitch_kd_nm_s_rad * pitch_rate])
+        sw_axes = hip_axes(q[frontal_index(swing, HIP_YAW)], q[sw_hr])
+        sw_hp = leg_slice(swing).start + HIP
+        swing_reaction = -(tau[sw_hp] * sw_axes[0] + tau[sw_hr] * sw_axes[1])[:2]
+        st_axes = hip_axes(q[frontal_index(stance, HIP_YAW)], q[st_hr])
+        tau_p, tau_r = stance_hip_torques(trunk_xy, st_axes, swing_reaction)
+        tau[leg_slice(stance).start + HIP] = tau_p
+        tau[st_hr] = tau_r
+        self.q_ref, self.qd_ref = q_ref, qd_ref
+        return tau
+
+    def _stand(self, q: NDArray[np.float64], qd: NDArray[np.float64], roll: float, pitch: float,
+               roll_rate: float, pitch_rate: float) -> NDArray[np.float64]:
+        tau = np.zeros(12)
+        tau[:N_SAGITTAL] = self.standing.torques(q[:N_SAGITTAL], qd[:N_SAGITTAL], pitch, pitch_rate)
+        kp, kd = self.standing.gains.kp_nm_rad[0], self.standing.gains.kd_nm_s_rad[0]
+        tau[N_SAGITTAL:] = -kp * q[N_SAGITTAL:] - kd * qd[N_SAGITTAL:]
+        roll_term = self.standing.gains.kp_pitch_nm_rad * roll + self.standing.gains.kd_pitch_nm_s_rad * roll_rate
+        for leg in (LEFT, RIGHT):
+            tau[frontal_index(leg, HIP_ROLL)] += 0.5 * roll_term
+        return tau
+
