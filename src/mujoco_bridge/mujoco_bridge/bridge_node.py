@@ -29,7 +29,7 @@ from mujoco_bridge.core.commands import CommandValidator
 from mujoco_bridge.core.episode_end import FALL_CHECK_TICKS, SimulationDivergedError, fall_reason
 from mujoco_bridge.core.mjcf import standing_hip_height
 from mujoco_bridge.core.pushes import Push, PushSchedule, parse_push
-from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
+from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.sim import BipedSim, SimConfig
 from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.hot_path import take_one
@@ -66,8 +66,8 @@ class BridgeNode(Node):
         )
         self.start_state = self._declare_start_state()
         self.sim.reset(*self.start_state)
-        self.validator = CommandValidator(JOINT_NAMES)
-        self.efforts = np.zeros(len(JOINT_NAMES))
+        self.validator = CommandValidator(self.sim.joint_names)
+        self.efforts = np.zeros(len(self.sim.joint_names))
         self.paused = False
         self.finished = False
         self.late_commands = 0
@@ -112,12 +112,14 @@ class BridgeNode(Node):
 
     def _declare_start_state(self) -> tuple[np.ndarray | None, np.ndarray | None]:
         """``initial_qpos`` / ``initial_qvel``: the run's start (and reset) state; unset: standing."""
-        n = self.sim.model.nq
+        sizes = {"initial_qpos": self.sim.model.nq, "initial_qvel": self.sim.model.nv}
         out: list[np.ndarray | None] = []
         for name, what in (("initial_qpos", "positions"), ("initial_qvel", "velocities")):
+            n = sizes[name]
             desc = ParameterDescriptor(
-                description=f"start state {what} [root_x, root_z, root_pitch, {', '.join(JOINT_NAMES)}] "
-                            "(m, rad, m/s, rad/s); unset: the standing posture at rest",
+                description=f"start state {what}, MuJoCo qpos / qvel order (planar: root_x, root_z, root_pitch, "
+                            "then the joints; 3D: the free joint, then the joints in body-tree order, "
+                            "mujoco_bridge.core.mjcf) (m, rad, m/s, rad/s); unset: the standing posture at rest",
                 read_only=True,
             )
             self.declare_parameter(name, Parameter.Type.DOUBLE_ARRAY, desc)

@@ -28,7 +28,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64, Float64MultiArray
 
-from mujoco_bridge.core.robot import CONTACT_POINTS, JOINT_NAMES, load_robot
+from mujoco_bridge.core.robot import CONTACT_POINTS, load_robot
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_msgs import (
@@ -48,9 +48,11 @@ from tfs_controller.core.step_length import LegGeometry
 from tfs_controller.core.supervisor import GaitEventDetector
 from tfs_controller.core.tick_sync import TickSync
 from tfs_controller.core.walking import WalkingController
+from tfs_controller.core.walking3d import WalkingController3D
 from tfs_controller.episode import make_controller
+from tfs_pattern_gen.core.frontal import FrontalPattern
 from tfs_pattern_gen.core.pattern_file import load_pattern
-from tfs_pattern_gen.core.pattern_msg import pattern_from_array
+from tfs_pattern_gen.core.pattern_msg import frontal_from_array, pattern_from_array
 
 PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
 PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s goes alone
@@ -68,18 +70,22 @@ class ControllerNode(Node):
         self.walking = p["mode"] == "walk"
         # Until /tfs_pattern arrives (walk mode) the controller stands on x_sym's table; it
         # answers no tick meanwhile, so the lockstep bridge waits instead of starting to stand.
-        self.controller: WalkingController = make_controller(self.robot, load_pattern("x_sym").pattern, self.gains)
+        # (a 3D robot stands with a level hip-roll reference until its pattern comes)
+        still = FrontalPattern((0.0,)) if self.robot.is_3d else None
+        self.controller: WalkingController = make_controller(self.robot, load_pattern("x_sym").pattern, self.gains,
+                                                             frontal=still)
         self.controller.stand()
         self.have_pattern = False
         self.dt = 0.001
         self._last_stamp = -1
         self.ticks = 0
         self.sync = TickSync(("joints", "imu", "contacts"))
-        self.sensors = SensorValidator(JOINT_NAMES, CONTACT_POINTS)
+        joint_names = list(self.robot.joint_names)
+        self.sensors = SensorValidator(joint_names, CONTACT_POINTS)
         self.rejected_patterns = 0
-        self.msg_cmd = JointState(name=list(JOINT_NAMES))
+        self.msg_cmd = JointState(name=joint_names)
         self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
-        self.msg_ref = JointState(name=list(JOINT_NAMES))
+        self.msg_ref = JointState(name=joint_names)
         self.pub_ref = self.create_publisher(JointState, REFERENCE.name, REFERENCE.qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         self.hot_subscriptions = [
@@ -110,12 +116,19 @@ class ControllerNode(Node):
     def _on_pattern(self, msg: Float64MultiArray) -> None:
         try:
             pattern, slope = pattern_from_array(msg.data)
+            frontal = frontal_from_array(msg.data)
+            if (frontal is None) == self.robot.is_3d:
+                kind = "planar" if frontal is None else "3D"
+                raise ValueError(f"a {kind} pattern for {'3D' if self.robot.is_3d else 'planar'} robot "
+                                 f"{self.robot.name}")
         except ValueError as err:
             self.rejected_patterns += 1
             self.get_logger().error(f"/tfs_pattern dropped: {err}")
             return
         first = not self.have_pattern
         self.controller.set_pattern(pattern, slope)
+        if isinstance(self.controller, WalkingController3D) and frontal is not None:
+            self.controller.set_frontal(frontal)
         self.have_pattern = True
         self._apply_pending_shift()
         if first and self.walking:
@@ -197,7 +210,8 @@ class ControllerNode(Node):
             ref.position = array.array("d", c.q_ref.tobytes())
             ref.velocity = array.array("d", c.qd_ref.tobytes())
             self.pub_ref.publish(ref)
-            event = self.detector.update(stamp * 1e-9, c.stance, joints.position, c.pitch_rad, c.landing_sole_rad)
+            event = self.detector.update(stamp * 1e-9, c.stance, joints.position[:6], c.pitch_rad,
+                                         c.landing_sole_rad)
             if event is not None:
                 self.pub_events.publish(gait_event_msg.to_msg(event))
 

@@ -27,7 +27,8 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from tfs_pattern_gen.core.pattern_file import load_pattern
-from tfs_pattern_gen.core.pattern_msg import FIELDS, LAYOUT_LABEL, pattern_to_array
+from tfs_pattern_gen.core.frontal import FrontalPattern
+from tfs_pattern_gen.core.pattern_msg import FIELDS, FIELDS_3D, LAYOUT_LABEL, LAYOUT_LABEL_3D, pattern_to_array
 from tfs_pattern_gen.core.tfs import I_CH, I_CK, JOINT_NAMES, TfsPattern
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAMS, SLOPE_PARAM
 
@@ -45,6 +46,8 @@ class PatternGenNode(Node):
         x = base.chromosome
         from_file = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,
                      "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
+        if loaded.frontal is not None:
+            from_file.update(frontal_r=loaded.frontal.r, frontal_c_rad=loaded.frontal.c)
         specs = tuple(dataclasses.replace(s, default=from_file.get(s.name, s.default)) for s in ONLINE_PARAMS)
         # Start: the slope the pattern was made for, as in-process runs.
         slope = dataclasses.replace(SLOPE_PARAM, default=float(loaded.slope_rad))
@@ -52,6 +55,7 @@ class PatternGenNode(Node):
         self.slope_rad: float = p["slope_rad"]
         self.pattern = self._apply(base, p)
         self.frontal = {"frontal_r": p["frontal_r"], "frontal_c_rad": p["frontal_c_rad"]}
+        self.frontal_file = loaded.frontal  # None: a planar pattern (frontal_r / frontal_c_rad unused)
         self.pub_pattern = self.create_publisher(Float64MultiArray, "/tfs_pattern", LATCHED)
         self.pub_cycle = self.create_publisher(JointTrajectory, "/tfs_pattern/cycle", LATCHED)
         self.changes = 0
@@ -74,10 +78,19 @@ class PatternGenNode(Node):
         self.publish()
         self.get_logger().info(f"pattern changed: {changes}")
 
+    def frontal_pattern(self) -> FrontalPattern | None:
+        """The file's hip-roll reference with this node's frontal_r and frontal_c_rad (eq 6.8)."""
+        f = self.frontal_file
+        if f is None:
+            return None
+        return FrontalPattern(f.d, float(self.frontal["frontal_r"]), float(self.frontal["frontal_c_rad"]), f.halves)
+
     def publish(self) -> None:
         msg = Float64MultiArray()
-        msg.layout.dim = [MultiArrayDimension(label=LAYOUT_LABEL, size=len(FIELDS), stride=len(FIELDS))]
-        msg.data = pattern_to_array(self.pattern, self.slope_rad)
+        frontal = self.frontal_pattern()
+        label, fields = (LAYOUT_LABEL, FIELDS) if frontal is None else (LAYOUT_LABEL_3D, FIELDS_3D)
+        msg.layout.dim = [MultiArrayDimension(label=label, size=len(fields), stride=len(fields))]
+        msg.data = pattern_to_array(self.pattern, self.slope_rad, frontal)
         self.pub_pattern.publish(msg)
         self.pub_cycle.publish(self._cycle())
 

@@ -132,7 +132,7 @@ class GaitEventDetector:
                landing_sole_rad: float | None = None) -> GaitEvent | None:
         """A touch-down or X = 0 event at this tick, or None (``landing_sole_rad``: the controller's)."""
         q = np.asarray(joint_pos, float)
-        qt = tuple(float(v) for v in q)
+        qt = tuple(float(v) for v in q[:6])  # the sagittal joints (a 3D robot's come first)
         if self._stance is None:
             self._stance, self._td_time = stance, time_s
         if stance != self._stance:
