@@ -1,0 +1,95 @@
+"""``tfs frontal``: search a basic frontal pattern (thesis 6.3.1) and write it as a pattern file.
+
+The search (tfs_controller.frontal_search) fits eq 6.11's (c1, R1, c2) so that the first step
+ends in the lateral state it began with; the file it writes is the input pattern with
+``frontal: {c1, R1, c2}``, walkable with ``tfs walk --pattern FILE``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from mujoco_bridge.cli.argtypes import finite_float, positive_float
+from mujoco_bridge.core.errors import ConfigError
+from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.frontal_search import first_step, search_basic_frontal
+from tfs_controller.initial_state_3d import THESIS_ROLL_RATE_RAD_S, LateralStart
+from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
+
+
+def _run(args: argparse.Namespace) -> int:
+    try:
+        robot = load_robot(args.robot)
+        pf = load_pattern(args.pattern)
+        pf.check_robot(robot.name, robot.is_3d)
+        lateral = LateralStart(args.start_hip_roll, args.start_roll_rate)
+    except (ConfigError, ValueError) as err:
+        print(f"tfs frontal: {err}", file=sys.stderr)
+        return 2
+    assert pf.frontal is not None  # check_robot: a 3D robot has a 3D pattern
+    terrain = parse_terrain(args.terrain)
+    t0 = time.perf_counter()
+    result = search_basic_frontal(robot, terrain, pf.pattern, pf.frontal, args.v0, lateral, seed=args.seed,
+                                  generations=args.generations, start=args.start)
+    wall = time.perf_counter() - t0
+    c1, r1, c2 = result.halves
+    check = first_step(robot, terrain, pf.pattern, pf.frontal.with_halves(c1, r1, c2), args.v0, lateral,
+                       steps=args.check_steps)
+    o = result.outcome
+    e_pos, e_vel = o.relative_errors()
+    print(f"basic frontal pattern (eq 6.11): c1 {c1:.4f} rad, R1 {r1:.4f}, c2 {c2:.4f} rad "
+          f"(R2 {pf.frontal.with_halves(c1, r1, c2).r2:.4f})")
+    print(f"start:  offset {o.start.offset_m:.4f} m, velocity {o.start.velocity_m_s:.4f} m/s")
+    if o.end is not None:
+        print(f"end of step 1: offset {o.end.offset_m:.4f} m, velocity {o.end.velocity_m_s:.4f} m/s "
+              f"(errors {100 * e_pos:.1f} % and {100 * e_vel:.1f} %)")
+    else:
+        print("end of step 1: none (the first step failed)")
+    print(f"steps walked with it unadjusted (of {args.check_steps}): {check.steps_walked}")
+    print(f"{result.evaluations} one-step walks in {wall:.1f} s")
+    out: Path = args.out
+    record = {
+        "name": out.stem,
+        "source": f"tfs frontal --robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
+                  f"--start-roll-rate {args.start_roll_rate} --seed {args.seed} --generations {args.generations}",
+        "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
+        "frontal": {"c1": round(c1, 6), "R1": round(r1, 6), "c2": round(c2, 6)},
+        "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
+        "start_v0_mps": args.v0, "start_roll_rate_rad_s": args.start_roll_rate,
+    }
+    out.parent.mkdir(parents=True, exist_ok=True)
+    save_pattern(out, record)
+    print(f"pattern: {out}")
+    if args.json:
+        summary = {"c1": c1, "R1": r1, "c2": c2, "start": vars(o.start), "end": None if o.end is None else vars(o.end),
+                   "offset_error": e_pos, "velocity_error": e_vel, "evaluations": result.evaluations,
+                   "steps_walked": check.steps_walked, "wall_time_s": wall, "history": result.history}
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(summary, indent=2))
+    return 0 if max(e_pos, e_vel) <= args.tolerance else 1
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("frontal", help="search a basic frontal pattern (eq 6.11: c1, R1, c2) for a 3D robot")
+    p.add_argument("--robot", default="hoap1", help="a 3D robot (default hoap1)")
+    p.add_argument("--pattern", default="hoap1_fit", help="a 3D pattern: its D1 and sagittal part are kept")
+    p.add_argument("--terrain", default="flat")
+    p.add_argument("--v0", type=finite_float, default=0.3, help="initial forward speed, m/s (default 0.3)")
+    p.add_argument("--start-hip-roll", type=finite_float, default=0.0, metavar="RAD")
+    p.add_argument("--start-roll-rate", type=finite_float, default=THESIS_ROLL_RATE_RAD_S, metavar="RAD_S",
+                   help=f"lateral start (default {THESIS_ROLL_RATE_RAD_S}, the thesis's HOAP-I start)")
+    p.add_argument("--generations", type=int, default=25, help="CMA-ES generations of 8 (default 25)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--start", type=finite_float, nargs=3, metavar=("C1", "R1", "C2"),
+                   help="start the search here, with a smaller step (default: c1 0, R1 1, c2 0)")
+    p.add_argument("--check-steps", type=int, default=20, help="steps to try the result for (default 20)")
+    p.add_argument("--tolerance", type=positive_float, default=0.1,
+                   help="exit 1 unless both end errors are within this fraction (default 0.1)")
+    p.add_argument("--out", type=Path, required=True, help="pattern file to write")
+    p.add_argument("--json", type=Path, help="also write the search's figures as JSON")
+    p.set_defaults(func=_run)
