@@ -31,6 +31,7 @@ COMMAND_MODULES = (
     "tfs_controller.cli.bench_cmd",
     "tfs_controller.cli.fit_cmd",
     "tfs_controller.cli.zmp_cmd",
+    "tfs_controller.cli.frontal_cmd",
     "tfs_learning.cli.train_cmd",
 )
 

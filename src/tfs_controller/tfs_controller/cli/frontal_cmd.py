@@ -56,7 +56,8 @@ def _run(args: argparse.Namespace) -> int:
     record = {
         "name": out.stem,
         "source": f"tfs frontal --robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
-                  f"--start-roll-rate {args.start_roll_rate} --seed {args.seed} --generations {args.generations}",
+                  f"--start-roll-rate {args.start_roll_rate} --seed {args.seed} --generations {args.generations}"
+                  + ("" if args.start is None else " --start " + " ".join(f"{v:g}" for v in args.start)),
         "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
         "frontal": {"c1": round(c1, 6), "R1": round(r1, 6), "c2": round(c2, 6)},
         "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
