@@ -7,6 +7,7 @@ No DDS is involved: nothing here creates a node.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Self
@@ -57,6 +58,24 @@ class InprocRecorder:
             elif topic.name == ODOM_TOPIC:
                 p, q = msg.pose.pose.position, msg.pose.pose.orientation
                 self._pending += self.tf.base(stamp_ns, (p.x, p.y, p.z), (q.x, q.y, q.z, q.w))
+
+    def record_raw(self, stamp_ns: int, payloads: list[tuple[Topic, bytes]]) -> None:
+        """Queue payloads already in CDR (mujoco_bridge.state_cdr) for log time ``stamp_ns``."""
+        if stamp_ns != self._pending_stamp:
+            self._write_pending()
+            self._pending_stamp = stamp_ns
+        handle = self._handle
+        self._pending += [(handle[topic.name], data) for topic, data in payloads]
+
+    def record_tf_joints(self, stamp_ns: int, names: Sequence[str], positions: Sequence[float]) -> None:
+        """/tf of the legs, when due (as ``record`` does on /joint_states)."""
+        if self.tf is not None and self.tf.due(stamp_ns):
+            self._pending += self.tf.joints(stamp_ns, names, positions)
+
+    def record_tf_base(self, stamp_ns: int, position_m: Sequence[float], rotation_xyzw: Sequence[float]) -> None:
+        """/tf of the trunk, when due (as ``record`` does on the ground-truth odometry)."""
+        if self.tf is not None and self.tf.due(stamp_ns):
+            self._pending += self.tf.base(stamp_ns, position_m, rotation_xyzw)
 
     def _write_pending(self) -> None:
         if self._pending:

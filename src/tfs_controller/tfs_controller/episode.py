@@ -276,16 +276,16 @@ class Episode:
         self.tick_hook = tick_hook
         self.recorder: Any = None
         if bag_dir is not None:
-            from sensor_msgs.msg import JointState
-
             from mujoco_bridge.inproc_recorder import InprocRecorder  # rclpy only when recording
-            from mujoco_bridge.state_msgs import JOINT_COMMANDS, REFERENCE, StateMessages, doubles, to_time
+            from mujoco_bridge.state_cdr import JointStateCdr, StateCdr
+            from mujoco_bridge.state_msgs import JOINT_COMMANDS, REFERENCE
 
-            self._cmd_topics, self._doubles, self._to_time = (JOINT_COMMANDS, REFERENCE), doubles, to_time
+            self._cmd_topics = (JOINT_COMMANDS, REFERENCE)
             self.recorder = InprocRecorder(Path(bag_dir), robot=robot)  # + /robot_description, /tf
-            self.msgs = StateMessages(sim)
-            self.cmd = JointState(name=list(robot.joint_names))
-            self.ref = JointState(name=list(robot.joint_names))
+            # The bridge's messages, written straight from the simulation's arrays (state_cdr).
+            self.state_cdr = StateCdr(sim)
+            self.cmd_cdr = JointStateCdr(robot.joint_names, ("effort",))
+            self.ref_cdr = JointStateCdr(robot.joint_names, ("position", "velocity"))
         self.result = EpisodeResult(False, None, None, 0.0, 0, bag=None if bag_dir is None else str(bag_dir))
         self.x_start = float(sim.data.qpos[0])
         self.schedule = sorted(parameter_changes, key=lambda c: c.t_s)
@@ -314,11 +314,15 @@ class Episode:
         sim, ctrl, result, supervisor = self.sim, self.ctrl, self.result, self.supervisor
         dt = self.dt
         stamp = sim.clock_ns
+        s = sim.sense()
         if self.recorder is not None:
-            for topic, msg in self.msgs.state():
-                self.recorder.record(topic, msg, stamp)
-            for topic, msg in self.msgs.ground_truth():
-                self.recorder.record(topic, msg, stamp)
+            truth = sim.ground_truth()
+            rec = self.recorder
+            rec.record_raw(stamp, self.state_cdr.state(stamp, s))
+            rec.record_tf_joints(stamp, sim.joint_names, s.joint_position_rad)
+            rec.record_raw(stamp, self.state_cdr.ground_truth(stamp, truth))
+            w, x, y, z = truth.trunk_quat_wxyz
+            rec.record_tf_base(stamp, truth.trunk_position_m, (x, y, z, w))
         while self.schedule and self.schedule[0].t_s <= sim.episode_time_s + 1e-9:
             change = self.schedule.pop(0)
             if change.node == PATTERN_NODE:
@@ -327,7 +331,6 @@ class Episode:
                     supervisor.observe({change.name: float(change.value)})
             elif supervisor is not None:
                 supervisor.set(change.name, change.value)
-        s = sim.sense()
         before = ctrl.support.touchdowns
         tau = ctrl.torques(
             s.joint_position_rad,
@@ -359,14 +362,10 @@ class Episode:
                 if event.kind == "touchdown":
                     result.touchdown_slopes_rad.append(supervisor.state.slopes_rad[-1])
         if self.recorder is not None:
-            doubles = self._doubles
-            self.cmd.header.stamp = self._to_time(stamp)
-            self.cmd.effort = doubles(tau)
-            self.recorder.record(self._cmd_topics[0], self.cmd, stamp)
+            payloads = [(self._cmd_topics[0], self.cmd_cdr.encode(stamp, tau))]
             if ctrl.mode == "walk":
-                self.ref.header.stamp = self.cmd.header.stamp
-                self.ref.position, self.ref.velocity = doubles(ctrl.q_ref), doubles(ctrl.qd_ref)
-                self.recorder.record(self._cmd_topics[1], self.ref, stamp)
+                payloads.append((self._cmd_topics[1], self.ref_cdr.encode(stamp, ctrl.q_ref, ctrl.qd_ref)))
+            self.recorder.record_raw(stamp, payloads)
         tick = self.ticks_done
         if tick % TRACE_TICKS == 0:
             result.trace_t_s.append(sim.episode_time_s)

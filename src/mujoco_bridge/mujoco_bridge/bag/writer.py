@@ -54,6 +54,7 @@ class BagWriter:
         self._writer = Writer(self.bag_dir, version=ROSBAG2_VERSION, storage_plugin=StoragePlugin.MCAP)
         self._writer.open()
         self._connections: list[Connection] = []
+        self._cids: list[int] = []  # each handle's MCAP channel id
         self._last_flush_ns: int | None = None
         self._closed = False
 
@@ -94,6 +95,7 @@ class BagWriter:
             offered_qos_profiles=qos,
         )
         self._connections.append(conn)
+        self._cids.append(conn.id)
         return len(self._connections) - 1
 
     def write_raw(self, handle: int, timestamp_ns: int, cdr: bytes | memoryview) -> None:
@@ -111,13 +113,19 @@ class BagWriter:
         chunk = storage.chunk  # type: ignore[attr-defined]
         bio = chunk.bio
         counts = self._writer.counts
+        offset = bio.tell()
+        parts = []
+        stats = storage.channel_stats  # type: ignore[attr-defined]
         for handle, data in items:
-            cid = self._connections[handle].id
-            chunk.msgs[cid].append((ts, bio.tell()))
-            bio.write(_MESSAGE_HEAD.pack(0x05, _MESSAGE_FIXED + len(data), cid, 0, ts, ts))
-            bio.write(data)
-            storage.channel_stats[cid] += 1  # type: ignore[attr-defined]
+            cid = self._cids[handle]
+            chunk.msgs[cid].append((ts, offset))
+            head = _MESSAGE_HEAD.pack(0x05, _MESSAGE_FIXED + len(data), cid, 0, ts, ts)
+            parts.append(head)
+            parts.append(data)
+            offset += len(head) + len(data)
+            stats[cid] += 1
             counts[cid] += 1
+        bio.write(b"".join(parts))  # one write per tick
         w = self._writer
         w.min_timestamp = min(ts, w.min_timestamp)  # metadata.yaml's start and duration
         w.max_timestamp = max(ts, w.max_timestamp)

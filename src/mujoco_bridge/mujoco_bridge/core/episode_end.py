@@ -42,8 +42,12 @@ def fall_reason(sim: BipedSim, stand_z_m: float) -> str | None:
     return None
 
 
+_DIVERGENCE_INDEX = [int(w) for w in DIVERGENCE_WARNINGS]
+
+
 def warning_counts(data: mujoco.MjData) -> tuple[int, ...]:
-    return tuple(int(data.warning[int(w)].number) for w in DIVERGENCE_WARNINGS)
+    # one array read, not three struct reads (a tick's cost: this runs twice every tick)
+    return tuple(data.warning.number[_DIVERGENCE_INDEX].tolist())
 
 
 def check_divergence(data: mujoco.MjData, before: tuple[int, ...], time_s: float) -> None:

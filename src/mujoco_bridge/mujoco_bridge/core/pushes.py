@@ -65,3 +65,7 @@ class PushSchedule:
 
     def force_at(self, t_s: float) -> float:
         return sum(p.force_n for p in self._pushes if p.active(t_s))
+
+    def __bool__(self) -> bool:
+        """Any push at all (none: the simulation need not ask every physics step)."""
+        return bool(self._pushes)

@@ -169,11 +169,15 @@ class BipedSim:
             self._geom_foot[sid(mujoco.mjtObj.mjOBJ_GEOM, p)] = FEET.index(p.split("_", 1)[0])
         self._ankle_joint = {f: sid(mujoco.mjtObj.mjOBJ_JOINT, f"{f}_ankle") for f in FEET}
         self._foot_body = {f: sid(mujoco.mjtObj.mjOBJ_BODY, f"{f}_foot") for f in FEET}
+        self._ankle_joints = np.array([self._ankle_joint[f] for f in FEET])
+        self._foot_bodies = np.array([self._foot_body[f] for f in FEET])
         if not any(m.sensor_type[i] == mujoco.mjtSensor.mjSENS_ACCELEROMETER for i in range(m.nsensor)):
             raise ValueError("the model needs its accelerometer: it makes MuJoCo fill cfrc_ext (foot wrenches)")
         self._is_ground = np.array(
             [(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "").startswith("ground") for g in range(m.ngeom)]
         )
+        self._is_ground_list: list[bool] = self._is_ground.tolist()
+        self._geom_foot_list: list[int] = self._geom_foot.tolist()
 
     # --- time -----------------------------------------------------------------
 
@@ -210,14 +214,18 @@ class BipedSim:
 
     def step(self, torques_nm: NDArray[np.float64]) -> None:
         """Hold the (clamped) torques for one control period."""
-        self._applied[:] = self.clamp_torques(np.asarray(torques_nm, dtype=np.float64))
+        applied = self._applied
+        np.minimum(np.asarray(torques_nm, dtype=np.float64), self._torque_limit, out=applied)
+        np.maximum(applied, -self._torque_limit, out=applied)  # clamp_torques, in place
         d = self.data
-        d.ctrl[self._actuator] = self._applied
+        d.ctrl[self._actuator] = applied
         before = warning_counts(d)
+        model, trunk, pushes = self.model, self._trunk, self.pushes
         for _ in range(self.config.substeps):
-            t_clock = (self._clock_offset_ns + d.time * 1e9) * 1e-9
-            d.xfrc_applied[self._trunk, 0] = self.pushes.force_at(t_clock)
-            mujoco.mj_step(self.model, d)
+            if pushes:
+                t_clock = (self._clock_offset_ns + d.time * 1e9) * 1e-9
+                d.xfrc_applied[trunk, 0] = pushes.force_at(t_clock)
+            mujoco.mj_step(model, d)
         self._tick += 1
         # MuJoCo resets the state (and its clock) on a divergence: the time is the tick count's.
         check_divergence(d, before, self._tick * self.config.control_period_ns * 1e-9)
@@ -244,22 +252,25 @@ class BipedSim:
         n = d.ncon
         non_foot = False
         if n:
-            geoms = d.contact.geom[:n]
             # A robot geom touching the ground that is not one of the eight contact points: a fall.
-            robot_geom = np.where(self._is_ground[geoms[:, 0]], geoms[:, 1], geoms[:, 0])
-            non_foot = bool(np.any(self._geom_foot[robot_geom] < 0))
+            is_ground, geom_foot = self._is_ground_list, self._geom_foot_list
+            for g0, g1 in d.contact.geom[:n].tolist():
+                if geom_foot[g1 if is_ground[g0] else g0] < 0:
+                    non_foot = True
+                    break
         # cfrc_ext: the contact wrench on each body, MuJoCo's sum of the same contact forces as
         # mj_contactForce gives one by one, about the subtree CoM of the tree (the trunk).
         # Filled by mj_rnePostConstraint, which the accelerometer's presence makes every step run.
-        centre = d.subtree_com[self._trunk]
+        # Plain floats: numpy's per-call cost dominates arrays this small (a tick's budget).
+        wrenches = d.cfrc_ext[self._foot_bodies].tolist()  # FEET order: torque, then force
+        cx, cy, cz = d.subtree_com[self._trunk].tolist()
         forces, torques = {}, {}
-        for foot, body in self._foot_body.items():
-            wrench = d.cfrc_ext[body]
-            force = wrench[3:6].copy()
-            lx, ly, lz = centre - d.xanchor[self._ankle_joint[foot]]
-            fx, fy, fz = force
-            forces[foot] = force
-            torques[foot] = wrench[0:3] + np.array([ly * fz - lz * fy, lz * fx - lx * fz, lx * fy - ly * fx])
+        for foot, (tx, ty, tz, fx, fy, fz), (ax, ay, az) in zip(FEET, wrenches,
+                                                                d.xanchor[self._ankle_joints].tolist(), strict=True):
+            lx, ly, lz = cx - ax, cy - ay, cz - az
+            forces[foot] = np.array((fx, fy, fz))
+            # moved from the CoM to the ankle: + lever x force
+            torques[foot] = np.array((tx + ly * fz - lz * fy, ty + lz * fx - lx * fz, tz + lx * fy - ly * fx))
         if self.robot.is_3d:
             quat = d.qpos[3:7].copy()
             roll, pitch, _ = euler_from_quat_wxyz(quat)

@@ -63,10 +63,10 @@ class SupportTracker:
         ``toe_only_ok`` False: a swing-foot contact on the toe switches alone is no touch-down
         (it neither counts toward ``touch_ticks`` nor ends the airborne run).
         """
-        s = np.asarray(switches, dtype=float)
+        s = np.asarray(switches, dtype=float).tolist()  # plain floats: 8 of them, every tick
         self._since_switch_s += dt
-        touching = bool(np.any(s[list(FOOT_SWITCHES[self.swing])] > 0.5))
-        if touching and not toe_only_ok and not np.any(s[list(HEEL_SWITCHES[self.swing])] > 0.5):
+        touching = any(s[i] > 0.5 for i in FOOT_SWITCHES[self.swing])
+        if touching and not toe_only_ok and not any(s[i] > 0.5 for i in HEEL_SWITCHES[self.swing]):
             touching = False
         if touching:
             self._closed_run += 1

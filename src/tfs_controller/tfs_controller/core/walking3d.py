@@ -133,10 +133,21 @@ def stance_hip_torques(trunk_torque_xy: NDArray[np.float64], stance_axes: tuple[
     swing hip's share, already with its sign.
     """
     a_p, a_r = stance_axes
-    m = np.array([[a_p[0], a_r[0]], [a_p[1], a_r[1]]])
-    rhs = -(trunk_torque_xy - swing_reaction_xy)
-    tau_p, tau_r = np.linalg.solve(m, rhs)
-    return float(tau_p), float(tau_r)
+    return _solve_2x2(float(a_p[0]), float(a_r[0]), float(a_p[1]), float(a_r[1]),
+                      -(float(trunk_torque_xy[0]) - float(swing_reaction_xy[0])),
+                      -(float(trunk_torque_xy[1]) - float(swing_reaction_xy[1])))
+
+
+def _solve_2x2(a: float, b: float, c: float, d: float, e: float, f: float) -> tuple[float, float]:
+    """``[[a, b], [c, d]] [x, y] = [e, f]`` by Cramer's rule (per tick: numpy's solve costs 20x more)."""
+    det = a * d - b * c
+    return (e * d - b * f) / det, (a * f - e * c) / det
+
+
+def _axes_xy(yaw: float, roll: float) -> tuple[float, float, float, float]:
+    """x, y components of the hip pitch and roll axes (hip_axes), as floats."""
+    cy, sy, cr = math.cos(yaw), math.sin(yaw), math.cos(roll)
+    return -sy * cr, cy * cr, cy, sy
 
 
 class WalkingController3D(WalkingController):
@@ -199,39 +210,46 @@ class WalkingController3D(WalkingController):
         qd_ref = np.zeros(12)
         q_ref[:N_SAGITTAL], qd_ref[:N_SAGITTAL] = q_sag, qd_sag
         fg = self.frontal_gains
+        qs, qds = q.tolist(), qd.tolist()
         st_hr, sw_hr = frontal_index(stance, HIP_ROLL), frontal_index(swing, HIP_ROLL)
         st_ar, sw_ar = frontal_index(stance, ANKLE_ROLL), frontal_index(swing, ANKLE_ROLL)
         # eq 6.5: the stance ankle roll's reaction on the leg drives the stance hip roll.
-        ref, ref_rate = self.frontal_reference()
+        ref, ref_rate = self.frontal.sample_at(self.step_time_s(), 0.5 * self.pattern.cycle_period_s)
         sign = stance_sign(stance)
-        q_ref[st_hr], qd_ref[st_hr] = sign * ref, sign * ref_rate
-        tau[st_ar] = -(fg.stance_ankle_roll_kp_nm_rad * (q_ref[st_hr] - q[st_hr])
-                       + fg.stance_ankle_roll_kd_nm_s_rad * (qd_ref[st_hr] - qd[st_hr]))
+        ref, ref_rate = sign * ref, sign * ref_rate
+        q_ref[st_hr], qd_ref[st_hr] = ref, ref_rate
+        t_ar = -(fg.stance_ankle_roll_kp_nm_rad * (ref - qs[st_hr])
+                 + fg.stance_ankle_roll_kd_nm_s_rad * (ref_rate - qds[st_hr]))
         if self.ankle_roll_budget_nm is not None:
-            tau[st_ar] = min(max(tau[st_ar], -self.ankle_roll_budget_nm), self.ankle_roll_budget_nm)
-        q_ref[st_ar], qd_ref[st_ar] = -(q[st_hr] + roll), -(qd[st_hr] + roll_rate)  # sole level (recorded)
+            t_ar = min(max(t_ar, -self.ankle_roll_budget_nm), self.ankle_roll_budget_nm)
+        tau[st_ar] = t_ar
+        q_ref[st_ar], qd_ref[st_ar] = -(qs[st_hr] + roll), -(qds[st_hr] + roll_rate)  # sole level (recorded)
         # eq 6.6: swing hip roll parallel to the stance leg, swing sole level.
-        q_ref[sw_hr], qd_ref[sw_hr] = q[st_hr], qd[st_hr]
-        q_ref[sw_ar], qd_ref[sw_ar] = -(q[sw_hr] + roll), -(qd[sw_hr] + roll_rate)
-        tau[sw_hr] = (fg.swing_hip_roll_kp_nm_rad * (q_ref[sw_hr] - q[sw_hr])
-                      + fg.swing_hip_roll_kd_nm_s_rad * (qd_ref[sw_hr] - qd[sw_hr]))
-        tau[sw_ar] = (fg.swing_ankle_roll_kp_nm_rad * (q_ref[sw_ar] - q[sw_ar])
-                      + fg.swing_ankle_roll_kd_nm_s_rad * (qd_ref[sw_ar] - qd[sw_ar]))
+        q_ref[sw_hr], qd_ref[sw_hr] = qs[st_hr], qds[st_hr]
+        ar_ref, ar_rate = -(qs[sw_hr] + roll), -(qds[sw_hr] + roll_rate)
+        q_ref[sw_ar], qd_ref[sw_ar] = ar_ref, ar_rate
+        t_sw_hr = (fg.swing_hip_roll_kp_nm_rad * (qs[st_hr] - qs[sw_hr])
+                   + fg.swing_hip_roll_kd_nm_s_rad * (qds[st_hr] - qds[sw_hr]))
+        tau[sw_ar] = (fg.swing_ankle_roll_kp_nm_rad * (ar_ref - qs[sw_ar])
+                      + fg.swing_ankle_roll_kd_nm_s_rad * (ar_rate - qds[sw_ar]))
         # eq 6.7: both hip yaws held at zero.
         for leg in (LEFT, RIGHT):
             i = frontal_index(leg, HIP_YAW)
-            tau[i] = fg.hip_yaw_kp_nm_rad * (0.0 - q[i]) - fg.hip_yaw_kd_nm_s_rad * qd[i]
+            tau[i] = -fg.hip_yaw_kp_nm_rad * qs[i] - fg.hip_yaw_kd_nm_s_rad * qds[i]
         if self.limits is not None:
-            tau[sw_hr] = float(np.clip(tau[sw_hr], -self.limits[sw_hr], self.limits[sw_hr]))
+            lim = float(self.limits[sw_hr])
+            t_sw_hr = min(max(t_sw_hr, -lim), lim)  # the reaction below must be the torque really applied
+        tau[sw_hr] = t_sw_hr
         # eqs 6.1 and 6.4: the stance hip's pitch and roll torques hold the trunk upright in both planes.
-        trunk_xy = -np.array([fg.trunk_roll_kp_nm_rad * roll + fg.trunk_roll_kd_nm_s_rad * roll_rate,
-                              self.gains.stance_pitch_kp_nm_rad * (pitch - self.pitch_setpoint_rad)
-                              + self.gains.stance_pitch_kd_nm_s_rad * pitch_rate])
-        sw_axes = hip_axes(q[frontal_index(swing, HIP_YAW)], q[sw_hr])
+        trunk_x = -(fg.trunk_roll_kp_nm_rad * roll + fg.trunk_roll_kd_nm_s_rad * roll_rate)
+        trunk_y = -(self.gains.stance_pitch_kp_nm_rad * (pitch - self.pitch_setpoint_rad)
+                    + self.gains.stance_pitch_kd_nm_s_rad * pitch_rate)
         sw_hp = leg_slice(swing).start + HIP
-        swing_reaction = -(tau[sw_hp] * sw_axes[0] + tau[sw_hr] * sw_axes[1])[:2]
-        st_axes = hip_axes(q[frontal_index(stance, HIP_YAW)], q[st_hr])
-        tau_p, tau_r = stance_hip_torques(trunk_xy, st_axes, swing_reaction)
+        px, py, rx, ry = _axes_xy(qs[frontal_index(swing, HIP_YAW)], qs[sw_hr])
+        t_sw_hp = float(tau[sw_hp])
+        swing_x, swing_y = -(t_sw_hp * px + t_sw_hr * rx), -(t_sw_hp * py + t_sw_hr * ry)
+        px, py, rx, ry = _axes_xy(qs[frontal_index(stance, HIP_YAW)], qs[st_hr])
+        tau_p, tau_r = _solve_2x2(px, rx, py, ry, -(trunk_x - swing_x), -(trunk_y - swing_y))
         tau[leg_slice(stance).start + HIP] = tau_p
         tau[st_hr] = tau_r
         self.q_ref, self.qd_ref = q_ref, qd_ref

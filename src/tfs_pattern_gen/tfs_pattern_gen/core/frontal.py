@@ -148,6 +148,22 @@ class FrontalPattern:
     def with_halves(self, c1: float, r1: float, c2: float) -> FrontalPattern:
         return FrontalPattern(self.d, self.r, self.c, (float(c1), float(r1), float(c2)))
 
+    def sample_at(self, t_s: float, step_period_s: float) -> tuple[float, float]:
+        """``sample`` at one time, in plain floats (the controller's per-tick call)."""
+        period = float(step_period_s)
+        t = min(max(float(t_s), 0.0), period)
+        w = math.pi / period
+        if self.halves is None:
+            q, qd = self.c, 0.0
+            for i, d in enumerate(self.d, start=1):
+                q += self.r * d * math.sin(i * w * t)
+                qd += self.r * d * i * w * math.cos(i * w * t)
+            return q, qd
+        c1, r1, c2 = self.halves
+        c, r = (c1, r1) if t <= 0.5 * period else (c2, self.r2)
+        d1 = self.d[0]
+        return c + r * d1 * math.sin(w * t), r * d1 * w * math.cos(w * t)
+
     def sample(self, t_s: ArrayLike, step_period_s: float) -> tuple[NDArray, NDArray]:
         """Reference and its rate at ``t_s`` seconds since the touch-down (clipped to [0, T])."""
         period = float(step_period_s)
