@@ -20,6 +20,17 @@ from tfs_pattern_gen.core.fitness import (
     evaluate,
     objective_names,
 )
+from tfs_pattern_gen.core.fitness_3d import (
+    FRONTAL_FEASIBILITY_NAMES,
+    OBJECTIVE_NAMES_3D,
+    OBJECTIVES_3D,
+    Fitness3dConfig,
+    Fitness3dResult,
+    evaluate_3d,
+    is_3d_objective,
+    objective_3d,
+    plan_3d,
+)
 from tfs_pattern_gen.core.ga import OptimResult
 from tfs_pattern_gen.core.natural_frequency import estimate_natural_frequency
 from tfs_pattern_gen.core.optimise import OPTIMIZERS, PatternProblem, optimise_pattern, pattern_record
@@ -35,11 +46,15 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser("optimize", help="GAOFSF pattern optimisation (GA or CMA-ES), or --evaluate one")
     p.add_argument("--evaluate", default=None, metavar="PATTERN",
                    help="print f_i, s_i and the fitness of a pattern (name or YAML) instead of optimising; "
-                        "robot, terrain, omega_h and targets default to the pattern file's")
+                        "robot, terrain, omega_h and targets default to the pattern file's (a 3D pattern "
+                        "without targets, e.g. x_hoap: its own planned step length and mean speed)")
     p.add_argument("--robot", default=None, help="robot name or YAML path (e.g. nusbip); required to optimise")
     p.add_argument("--terrain", default=None, help="flat, slope:DEG or profile:... (slope at x = 0 used)")
-    p.add_argument("--objective", default=None, choices=OBJECTIVES,
-                   help="op1 / op2: the thesis's fitness; *_walkable: the project's variant (README)")
+    p.add_argument("--objective", default=None, choices=OBJECTIVES + OBJECTIVES_3D,
+                   help="op1 / op2: the thesis's fitness; *_walkable: the project's variant (README). On a 3D "
+                        "robot (model: 3d, e.g. hoap1, nusbip3d) op2 is the 3D problem of thesis 6.2, op2_3d: 24 "
+                        "genes [D1..D5, A, B, C, c_h, c_k, t1, t2] (eq 6.9), f1-f4 with table 6.1's weights "
+                        "(core/fitness_3d.py); op1 is refused there, and op2_3d on a planar robot")
     p.add_argument("--step-length", type=positive_float, default=None, metavar="M", help="desired step length L0 (m)")
     p.add_argument("--speed", type=positive_float, default=None, metavar="M_S", help="desired average speed (m/s)")
     p.add_argument("--speed-after", type=positive_float, default=None, metavar="M_S",
@@ -53,7 +68,8 @@ def register(subparsers: Any) -> None:
     p.add_argument("--pop", type=int, default=None, help="population size (default 150, table 4.2)")
     p.add_argument("--gens", type=int, default=None, help="generations (default 250, table 4.2)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--weights", default=None, help="weights section of config/gaofsf.yaml (e.g. op2_down)")
+    p.add_argument("--weights", default=None, help="weights section of config/gaofsf.yaml (e.g. op2_down; on a 3D "
+                   "robot a section with a frontal block, default op2_3d, table 6.1)")
     p.add_argument("--out", default=None, type=Path, metavar="PATTERN.yaml", help="required to optimise")
     p.add_argument("--json", type=Path, default=None, metavar="RUN.json")
     p.set_defaults(func=run)
@@ -115,6 +131,81 @@ def _print_terms(res: FitnessResult, cfg: FitnessConfig) -> dict[str, Any]:
     return out
 
 
+def _resolve_objective(objective: str, robot_name: str, robot_is_3d: bool, source: str = "--objective",
+                       field: str = "value") -> str:
+    """The objective run on the robot: a 3D robot's op2 is op2_3d (f4, 24 genes); a planar objective
+    on a 3D robot, or a 3D one on a planar robot, is a ConfigError (one line, exit 2)."""
+    from mujoco_bridge.core.errors import ConfigError
+
+    if robot_is_3d:
+        try:
+            return objective_3d(objective)
+        except ValueError as exc:
+            raise ConfigError(source, field, f"robot {robot_name} is 3D: {exc}") from exc
+    if is_3d_objective(objective):
+        raise ConfigError(source, field, f"{objective} is a 3D objective (f4, 24 genes) but robot "
+                          f"{robot_name} is planar: use op2 (or a 3D robot: hoap1, nusbip3d)")
+    return objective
+
+
+def _print_terms_3d(res: Fitness3dResult, cfg: Fitness3dConfig) -> dict[str, Any]:
+    """`_print_terms` of a 3D fitness: f1-f4 (f4 eq 3.19), s1-s5, the feasibility terms weighted."""
+    rows: dict[str, Any] = {}
+    print(f"{'term':<13}{'value':>12}{'weight':>9}{'cost':>10}")
+    groups = [(OBJECTIVE_NAMES_3D, res.f[0], cfg.w), (tuple(f"s{i + 1}" for i in range(res.s.shape[1])), res.s[0],
+                                                      cfg.p)]
+    if any(cfg.sagittal.p_feasibility):
+        groups.append((FEASIBILITY_NAMES, res.feasibility[0], cfg.sagittal.p_feasibility))
+    if any(cfg.frontal.p_frontal):
+        groups.append((FRONTAL_FEASIBILITY_NAMES, res.frontal_feasibility[0], cfg.frontal.p_frontal))
+    for names, values, weights in groups:
+        for name, v, w in zip(names, values, weights, strict=False):
+            rows[name] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
+            print(f"{name:<13}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
+    out = {"terms": rows, "objective_value": float(res.objective[0]), "penalty": float(res.penalty[0]),
+           "fitness": float(res.fitness[0]), "c_max": cfg.c_max, "step_length_m": float(res.step_length_m[0]),
+           "touchdown_error_s": float(res.touchdown_error_s[0])}
+    print(f"f = sum w_i f_i = {out['objective_value']:.2f}   P = sum p_i s_i = {out['penalty']:.2f}   "
+          f"fitness = C_max - f - P = {cfg.c_max:g} - {out['objective_value']:.2f} - {out['penalty']:.2f} "
+          f"= {out['fitness']:.2f}")
+    print(f"planned step {out['step_length_m']:.4f} m, touch-down {out['touchdown_error_s']:+.4f} s from t2")
+    return out
+
+
+def _frontal_summary(x: np.ndarray, omega: float, robot: Any, slope: float, cfg: Fitness3dConfig,
+                     pf: Any) -> dict[str, float]:
+    """The planned lateral motion of a 3D pattern in a few numbers (printed and returned)."""
+    fp = pf.frontal
+    plan, fr = plan_3d(x, omega, robot, slope, cfg.sagittal.n_samples, cfg.sagittal.extend, fp.r, fp.c, fp.halves)
+    st = plan.in_step
+    ts = plan.step_period_s
+    inner = st & (plan.s > cfg.sagittal.switch_window * ts) & (plan.s < (1 - cfg.sagittal.switch_window) * ts)
+    tau = fr.ankle_roll_torque[0, st]
+    out = {
+        "roll_max_rad": float(fr.roll[0, st].max()),
+        "cg_y_min_m": float(fr.cg_y[0, st].min()), "cg_y_max_m": float(fr.cg_y[0, st].max()),
+        "midline_y_m": -0.5 * fr.hip_spacing_m,
+        "zmp_y_inner_min_m": float(fr.zmp_y[0, inner].min()), "zmp_y_inner_max_m": float(fr.zmp_y[0, inner].max()),
+        "sole_half_width_m": fr.sole_half_width_m,
+        "tau_ar_min_nm": float(tau.min()), "tau_ar_max_nm": float(tau.max()),
+        "int_abs_tau_ar_nms": float(np.abs(tau).sum() * plan.dt), "int_tau_ar_nms": float(tau.sum() * plan.dt),
+    }
+    print(f"frontal: roll peak {out['roll_max_rad']:.4f} rad; lateral CG {out['cg_y_min_m']:+.4f} to "
+          f"{out['cg_y_max_m']:+.4f} m from the stance ankle (midline {out['midline_y_m']:+.4f}); frontal ZMP "
+          f"{out['zmp_y_inner_min_m']:+.4f} to {out['zmp_y_inner_max_m']:+.4f} m over the inner step (sole "
+          f"+-{out['sole_half_width_m']:.4f}); tau_ar {out['tau_ar_min_nm']:+.3f} to {out['tau_ar_max_nm']:+.3f} N m, "
+          f"int |tau_ar| dt {out['int_abs_tau_ar_nms']:.4f}, int tau_ar dt {out['int_tau_ar_nms']:+.4f} N m s")
+    return out
+
+
+def _planned_targets(x: np.ndarray, omega: float, robot: Any, slope: float) -> tuple[float, float]:
+    """A 3D pattern's own planned step length and mean trunk speed over the step (targets it does not state)."""
+    from tfs_pattern_gen.core.planned_motion import plan_step
+
+    plan = plan_step(x[5:], omega, robot, slope)
+    return float(plan.step_length_m[0]), float(plan.trunk_vel_x[0, plan.in_step].mean())
+
+
 def _evaluate(args: argparse.Namespace) -> int:
     """``tfs optimize --evaluate PATTERN``: the fitness terms of one pattern."""
     from mujoco_bridge.core.errors import ConfigError
@@ -135,8 +226,12 @@ def _evaluate(args: argparse.Namespace) -> int:
     terrain = str(pick(args.terrain, "terrain", "flat"))
     slope = parse_terrain(terrain).slope_at(0.0)
     objective = str(pick(args.objective, "objective", "op1"))
-    if objective not in OBJECTIVES:
-        raise ConfigError(args.evaluate, "objective", f"must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
+    if objective not in OBJECTIVES + OBJECTIVES_3D:
+        raise ConfigError(args.evaluate, "objective", f"must be one of {', '.join(OBJECTIVES + OBJECTIVES_3D)}, "
+                          f"got {objective!r}")
+    if robot.is_3d or pf.is_3d:
+        return _evaluate_3d(args, pf, robot, terrain, slope, objective)
+    _resolve_objective(objective, robot.name, False)  # a 3D objective on a planar robot: refused
     omega = float(args.omega_h if args.omega_h is not None else pf.pattern.omega_h_rad_s)
     after = args.speed_after if args.speed_after is not None else meta.get("target_speed_after_m_s")
     problem = PatternProblem(objective, float(pick(args.step_length, "target_step_length_m", option="--step-length")),
@@ -146,6 +241,43 @@ def _evaluate(args: argparse.Namespace) -> int:
     print(f"pattern {pf.name} on {robot.name}, {terrain}, objective {objective}, omega_h {omega:g} rad/s, "
           f"target {cfg.step_length_m:g} m at {cfg.speed_m_s:g} m/s")
     out = _print_terms(evaluate(pf.pattern.chromosome, omega, robot, slope, cfg), cfg)
+    if args.json is not None:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps({"pattern": pf.name, "objective": objective, **out}, indent=2),
+                             encoding="utf-8")
+    return 0
+
+
+def _evaluate_3d(args: argparse.Namespace, pf: Any, robot: Any, terrain: str, slope: float, objective: str) -> int:
+    """`_evaluate` of a 3D pattern on a 3D robot: f1-f4 (thesis 6.2, table 6.1) and the frontal plan."""
+    from mujoco_bridge.core.errors import ConfigError
+
+    try:
+        pf.check_robot(robot.name, robot.is_3d)
+    except ValueError as exc:
+        raise ConfigError(args.evaluate, "robot", str(exc)) from exc
+    objective = _resolve_objective(objective, robot.name, True, *((args.evaluate, "objective") if args.objective
+                                                                  is None else ("--objective", "value")))
+    omega = float(args.omega_h if args.omega_h is not None else pf.pattern.omega_h_rad_s)
+    x = np.concatenate([np.asarray(pf.frontal.d, dtype=float), pf.pattern.chromosome])
+    own_length, own_speed = _planned_targets(x, omega, robot, slope)
+    length = args.step_length if args.step_length is not None else pf.meta.get("target_step_length_m")
+    speed = args.speed if args.speed is not None else pf.meta.get("target_speed_m_s")
+    note = ""
+    if length is None or speed is None:  # x_HOAP: eq 6.9 comes with no targets
+        note = " (not in the pattern file: its own planned " + " and ".join(
+            n for n, v in (("step length", length), ("mean speed", speed)) if v is None) + ")"
+        length = own_length if length is None else length
+        speed = own_speed if speed is None else speed
+    problem = PatternProblem(objective, float(length), float(speed), omega, slope,
+                             args.weights or pf.meta.get("weights"))
+    cfg = problem.config_3d(robot)
+    fp = pf.frontal
+    print(f"pattern {pf.name} on {robot.name}, {terrain}, objective {objective}, omega_h {omega:g} rad/s, "
+          f"target {cfg.step_length_m:.4g} m at {cfg.speed_m_s:.4g} m/s{note}")
+    res = evaluate_3d(x, omega, robot, slope, cfg, fp.r, fp.c, fp.halves)
+    out = _print_terms_3d(res, cfg)
+    out["frontal"] = _frontal_summary(x, omega, robot, slope, cfg, pf)
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps({"pattern": pf.name, "objective": objective, **out}, indent=2),
@@ -165,6 +297,7 @@ def run(args: argparse.Namespace) -> int:
         if getattr(args, key) is None:
             raise ConfigError(f"--{key.replace('_', '-')}", "value", "required to optimise (or give --evaluate)")
     robot = load_robot(args.robot)
+    objective = _resolve_objective(args.objective, robot.name, robot.is_3d)
     terrain = parse_terrain(args.terrain)
     slope = terrain.slope_at(0.0)
     if not args.step_length > 0:
@@ -186,7 +319,7 @@ def run(args: argparse.Namespace) -> int:
         f"using omega_h {omega:.4f} rad/s ({omega_source}), pattern speed {args.step_length * omega / math.pi:.3f} m/s",
         file=sys.stderr,
     )
-    problem = PatternProblem(args.objective, args.step_length, args.speed, omega, slope, args.weights,
+    problem = PatternProblem(objective, args.step_length, args.speed, omega, slope, args.weights,
                              args.speed_after)
 
     from mujoco_bridge.progress import Progress

@@ -78,9 +78,26 @@ fitness:
   op2_down:                # table 4.6 (down-slope)
     w: [50, 20, 30]
     p: [15, 80, 20, 30, 800]
-  op2_3d:                  # table 6.1 (f4 of the frontal plane not in this sagittal model)
-    w: [50, 5, 10]
+  op2_3d:                  # table 6.1 (3D, HOAP-I): w = [50, 5, 10, 100], p = [15, 80, 20, 30, 800]
+    w: [50, 5, 10]         # f1-f3; on a planar robot (--weights op2_3d) these alone
     p: [15, 80, 20, 30, 800]
+    # A 3D robot's (model: 3d) frontal terms, core/fitness_3d.py; a planar robot ignores them.
+    frontal:
+      w4: 100              # table 6.1: f4, int |tau_ar| dt over the single-support step (N m s)
+      f4_unit: 1.0
+      # Table 6.1's weights are HOAP-I's: another robot's f4 is counted in HOAP-I's terms, times
+      # (6 kg x 0.078 m) / (its mass x its hip spacing), the ratio of the ankle torques that hold
+      # each CG on its midline (core/fitness_3d.py, scaled_to_robot_3d; nusbip3d: 0.065).
+      f4_reference_mass_kg: 6.0
+      f4_reference_hip_spacing_m: 0.078
+      f4_signed: false     # true: |int tau_ar dt|, eq 3.19 as printed (core/fitness_3d.py docstring)
+      # Ours (core/fitness_3d.py docstring): f_zmp_y, frontal ZMP off the stance sole (mm, mean over
+      # the inner step), and f_lat_switch, lateral CG velocity jump at the support switch (cm/s
+      # beyond lat_switch_tol_m_s). x_HOAP scores 0 on both; 10 points a mm or a cm/s is what
+      # 0.1 N m s of f4 costs.
+      zmp_y_margin_m: 0.0
+      lat_switch_tol_m_s: 0.01
+      p_frontal: [10, 10]
   op1_walkable:
     w: [10, 10, 10]
     p: [60, 20, 20, 20, 70]
@@ -120,9 +137,18 @@ fitness:
     # onto its toes and ran away (1.2-2 m/s). Not for op2 (up-slope): its best plans keep the
     # ZMP behind the heel early in the step (f_zmp > 0 always).
     p_feasibility: [20, 20, 100]
-  op2_3d_walkable:
+  op2_3d_walkable:          # table 6.1 with the walkable units and feasibility terms (3D: + f4, as op2_3d)
     w: [50, 5, 10]
     p: [15, 80, 20, 30, 800]
+    frontal:
+      w4: 100
+      f4_unit: 1.0
+      f4_reference_mass_kg: 6.0
+      f4_reference_hip_spacing_m: 0.078
+      f4_signed: false
+      zmp_y_margin_m: 0.0
+      lat_switch_tol_m_s: 0.01
+      p_frontal: [10, 10]
 
 # Gene bounds; t1, t2 as fractions of Ts. Chosen around the printed patterns
 # (eqs 4.5, 4.23, 4.24): A1 > 0 (thigh back), B1 < 0 (thigh forward), C1 > 0.
@@ -149,6 +175,15 @@ bounds:
     t2: [0.4, 0.9]
   op1:
     c_k: [0.0, 0.0]        # section 4.2: "c_k = 0" for the symmetric pattern
+  # 3D (core/fitness_3d.py): the hip-roll TFS D1..D5 of eq 6.8, around eq 6.9's x_HOAP
+  # (D1 = 0.2298, D2..D5 within 0.005): D1 >= 0 moves the trunk over the stance foot; 0.45 rad
+  # is three quarters of the robots' +-0.6 rad hip-roll range.
+  frontal:
+    D1: [0.0, 0.45]
+    D2: [-0.05, 0.05]
+    D3: [-0.05, 0.05]
+    D4: [-0.03, 0.03]
+    D5: [-0.03, 0.03]
   op1_walkable:            # on top of op1's
     # t2 >= Ts / 2 on flat ground (x_sym 0.61): with f_land_rate on, the plans touching down at
     # 0.44-0.47 Ts were the ones left that walked poorly (README "Bring your own robot"). The
@@ -176,6 +211,13 @@ ga:
   elitism: 1               # the best k of a generation replace the worst k of the next
   counts_pop: 150
   counts:                  # table 4.2 (op1): crossovers in pairs, 2 x (15 + 10 + 10) + 80 = 150
+    heuristic_crossover: 15
+    simple_crossover: 10
+    arithmetic_crossover: 10
+    multi_nonuniform_mutation: 50
+    uniform_mutation: 20
+    boundary_mutation: 10
+  counts_op2_3d:           # table 6.1 (3D op2): table 4.2's six operators, boundary mutation included
     heuristic_crossover: 15
     simple_crossover: 10
     arithmetic_crossover: 10

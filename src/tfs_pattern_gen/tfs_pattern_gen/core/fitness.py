@@ -78,6 +78,10 @@ backwards. So:
   (a fourth weight in ``w``, section ``asym2``; ``f5_unit``).
 * s3 uses its own, smaller window ``s3_window`` (the swing foot must not
   dart backward right after lift-off either: it is still at the ground).
+
+3D robots (thesis 6.2, table 6.1): core/fitness_3d.py scores the 19 sagittal genes of a 24-gene
+chromosome with `evaluate_plan` on the same planned step and adds f4 (eq 3.19) and its frontal
+feasibility terms; a 3D section's ``frontal`` block is its, `load_config` leaves it out.
 """
 
 from __future__ import annotations
@@ -211,6 +215,7 @@ def load_config(
     if walkable:
         values.update(data["fitness"]["walkable"])
     values.update(data["fitness"][name])
+    values.pop("frontal", None)  # a 3D section's frontal block (core/fitness_3d.py reads it)
     values.update({k: v for k, v in overrides.items() if v is not None})
     for key in ("w", "p", "p_feasibility"):
         if key not in values:
@@ -344,7 +349,15 @@ def evaluate(
 ) -> FitnessResult:
     """Fitness eq 3.27 for a population (P, 19): ``C_max - f - P``, or 0 for a standing-still pattern."""
     x = np.atleast_2d(np.asarray(x, dtype=float))
-    plan = plan_step(x, omega_h, robot, slope_rad, cfg.n_samples, cfg.extend)
+    return evaluate_plan(plan_step(x, omega_h, robot, slope_rad, cfg.n_samples, cfg.extend), x, omega_h,
+                         slope_rad, cfg)
+
+
+def evaluate_plan(
+    plan: PlannedStep, x: Array, omega_h: float, slope_rad: float, cfg: FitnessConfig
+) -> FitnessResult:
+    """`evaluate` on a planned step already computed (``plan_step(x, ...)`` with cfg's n_samples and
+    extend); the 3D fitness (core/fitness_3d.py) adds its frontal terms to the same plan."""
     f = objectives(plan, cfg)
     s = penalties(plan, f, cfg)
     obj = f @ np.asarray(cfg.w, dtype=float)  # eq 3.12

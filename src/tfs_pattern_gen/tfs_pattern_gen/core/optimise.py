@@ -2,12 +2,14 @@
 
 Shared by ``tfs optimize`` (one run, written to a pattern file) and ``tfs fit``
 (several seeds screened by walking). Plain Python and numpy: no MuJoCo, no ROS.
+A 3D objective (core.fitness_3d.OBJECTIVES_3D; a 3D robot's op2) optimises the 24 genes of
+eq 6.9 (thesis 6.2, table 6.1).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -22,7 +24,20 @@ from tfs_pattern_gen.core.fitness import (
     objective_names,
     scaled_to_leg,
 )
+from tfs_pattern_gen.core.fitness_3d import (
+    FRONTAL_FEASIBILITY_NAMES,
+    GENE_NAMES_3D,
+    OBJECTIVE_NAMES_3D,
+    Fitness3dConfig,
+    Fitness3dResult,
+    evaluate_3d,
+    is_3d_objective,
+    load_bounds_3d,
+    load_config_3d,
+    scaled_to_robot_3d,
+)
 from tfs_pattern_gen.core.ga import OptimResult, ProgressFn, ga_config_from_yaml, run_cmaes, run_ga
+from tfs_pattern_gen.core.planned_frontal import Robot3dLike
 from tfs_pattern_gen.core.planned_motion import RobotLike
 
 OPTIMIZERS = ("cmaes", "ga")
@@ -46,14 +61,27 @@ class PatternProblem:
                           speed_m_s=self.speed_m_s, speed_after_m_s=self.speed_after_m_s)
         return scaled_to_leg(cfg, robot.thigh.length_m + robot.shank.length_m)
 
+    @property
+    def is_3d(self) -> bool:
+        """A 3D objective: 24 genes, f4 (core.fitness_3d)."""
+        return is_3d_objective(self.objective)
+
+    def config_3d(self, robot: RobotLike) -> Fitness3dConfig:
+        """`config` of a 3D objective: table 6.1's section (or ``weights``) with its frontal block."""
+        cfg = load_config_3d(self.objective, section=self.weights, step_length_m=self.step_length_m,
+                             speed_m_s=self.speed_m_s, speed_after_m_s=self.speed_after_m_s)
+        if getattr(robot, "frontal", None) is None:
+            raise ValueError(f"objective {self.objective} needs a 3D robot (model: 3d)")
+        return scaled_to_robot_3d(cfg, cast(Robot3dLike, robot))
+
 
 @dataclass(frozen=True)
 class PatternRun:
     """A finished run: the optimiser's history and the best chromosome's fitness terms."""
 
     result: OptimResult
-    best: FitnessResult
-    config: FitnessConfig
+    best: FitnessResult | Fitness3dResult
+    config: FitnessConfig | Fitness3dConfig
     pop_size: int
     generations: int
 
@@ -68,6 +96,8 @@ def optimise_pattern(robot: RobotLike, problem: PatternProblem, optimizer: str =
     """Run the GA (the thesis's) or CMA-ES on ``problem``; deterministic for a seed."""
     if optimizer not in OPTIMIZERS:
         raise ValueError(f"optimizer must be one of {OPTIMIZERS}, got {optimizer!r}")
+    if problem.is_3d:
+        return _optimise_3d(robot, problem, optimizer, pop_size, generations, seed, progress)
     ga_cfg = ga_config_from_yaml(objective_code=objective_code(problem.objective), pop_size=pop_size,
                                  generations=generations)
     cfg = problem.config(robot)
@@ -87,10 +117,40 @@ def optimise_pattern(robot: RobotLike, problem: PatternProblem, optimizer: str =
     return PatternRun(result, best, cfg, ga_cfg.pop_size, ga_cfg.generations)
 
 
+def _optimise_3d(robot: RobotLike, problem: PatternProblem, optimizer: str, pop_size: int | None,
+                 generations: int | None, seed: int, progress: ProgressFn | None) -> PatternRun:
+    """`optimise_pattern` for a 3D objective: table 6.1's GA set-up on the 24 genes."""
+    if getattr(robot, "frontal", None) is None:
+        raise ValueError(f"objective {problem.objective} needs a 3D robot (model: 3d)")
+    robot3 = cast(Robot3dLike, robot)
+    ga_cfg = ga_config_from_yaml(objective_code="op2_3d", pop_size=pop_size, generations=generations)
+    cfg = problem.config_3d(robot)
+    bounds = load_bounds_3d(problem.objective, problem.omega_h_rad_s)
+    omega, slope = problem.omega_h_rad_s, problem.slope_rad
+
+    def fitness_fn(pop: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        res = evaluate_3d(pop, omega, robot3, slope, cfg)
+        return res.fitness, res.penalty
+
+    if optimizer == "ga":
+        result = run_ga(fitness_fn, bounds.lower, bounds.upper, ga_cfg, np.random.default_rng(seed), progress)
+    else:
+        result = run_cmaes(fitness_fn, bounds.lower, bounds.upper, ga_cfg.pop_size, ga_cfg.generations,
+                           seed, progress)
+    best = evaluate_3d(result.best_x, omega, robot3, slope, cfg)
+    return PatternRun(result, best, cfg, ga_cfg.pop_size, ga_cfg.generations)
+
+
 def pattern_record(run: PatternRun, problem: PatternProblem, name: str, robot_name: str, terrain: str,
                    source: str, command: str) -> dict[str, Any]:
     """The pattern file's fields (core.pattern_file) for a run."""
     best, cfg = run.best, run.config
+    is_3d = isinstance(best, Fitness3dResult)
+    f_names = OBJECTIVE_NAMES_3D if is_3d else objective_names(best.f.shape[1])
+    extra: dict[str, Any] = {}
+    if isinstance(best, Fitness3dResult):  # the frontal feasibility terms (core.fitness_3d)
+        extra["frontal_terms"] = dict(zip(FRONTAL_FEASIBILITY_NAMES, (float(v) for v in best.frontal_feasibility[0]),
+                                          strict=True))
     return {
         "name": name,
         "source": source,
@@ -102,15 +162,16 @@ def pattern_record(run: PatternRun, problem: PatternProblem, name: str, robot_na
         "weights": problem.weights,
         "omega_h_rad_s": float(problem.omega_h_rad_s),
         "chromosome": [round(float(v), 6) for v in run.chromosome],
-        "genes": list(GENE_NAMES),
+        "genes": list(GENE_NAMES_3D if is_3d else GENE_NAMES),
         "target_step_length_m": problem.step_length_m,
         "target_speed_m_s": problem.speed_m_s,
         **({} if problem.speed_after_m_s is None else {"target_speed_after_m_s": problem.speed_after_m_s}),
         "fitness": float(best.fitness[0]),
         "objective_value": float(best.objective[0]),
         "penalty": float(best.penalty[0]),
-        "f": dict(zip(objective_names(best.f.shape[1]), (float(v) for v in best.f[0]), strict=True)),
+        "f": dict(zip(f_names, (float(v) for v in best.f[0]), strict=True)),
         "s": {f"s{i + 1}": float(v) for i, v in enumerate(best.s[0])},
+        **extra,
         "weights_w": list(cfg.w),
         "weights_p": list(cfg.p),
         "c_max": cfg.c_max,

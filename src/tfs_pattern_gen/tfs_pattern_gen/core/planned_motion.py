@@ -101,6 +101,7 @@ class PlannedStep:
     cg_cross_s: Array  # (P,) step time the CG crosses X = 0 (over the stance ankle); nan: never
     foot_center_x: float  # horizontal position of the stance foot-print centre
     foot_length_x: float  # horizontal length of the stance foot-print
+    com_vel: Array | None = None  # (P, 7, 2, N), as com_pos (the frontal plan, core/planned_frontal.py, needs it)
 
 
 def _segment(phi: Array, phid: Array, phidd: Array, length: float) -> Array:
@@ -247,7 +248,7 @@ def plan_step(
         ankle_torque=ankle_torque, zmp_x=zmp_x, swing_height=swing_height, swing_vel_t=swing_vel_t,
         swing_vel_n=swing_vel_n, swing_along=swing_along, touchdown_s=td, touchdown_error_s=td - ts,
         step_length_m=step_length, cg_cross_s=cg_cross, foot_center_x=float(foot_center_x),
-        foot_length_x=float((f.toe_length_m + f.heel_length_m) * u[0]),
+        foot_length_x=float((f.toe_length_m + f.heel_length_m) * u[0]), com_vel=com_vel,
     )
 
 
