@@ -56,7 +56,7 @@ from tfs_controller.core.supervisor import GaitEventDetector, Supervisor, apply_
 from tfs_controller.core.support import RIGHT
 from tfs_controller.core.walking import WalkingController, leg_slice, touchdown_phase
 from tfs_controller.core.walking3d import WalkingController3D, frontal_gains_for_robot
-from tfs_controller.initial_state_3d import LateralStart, initial_state_3d
+from tfs_controller.initial_state_3d import LateralStart, initial_state_3d, natural_roll_rate_rad_s
 from tfs_pattern_gen.core.frontal import FrontalPattern
 from tfs_pattern_gen.core.tfs import TfsPattern
 
@@ -139,11 +139,14 @@ def initial_state(
 def start_state(robot: RobotSpec, terrain: Terrain, pattern: TfsPattern, v0: float, slope_rad: float = 0.0,
                 lateral: LateralStart | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """(qpos, qvel) an episode (and a graph run) starts from: ``initial_state``, and on a 3D
-    robot the lateral state too (initial_state_3d; ``lateral`` None: the thesis's start)."""
+    robot the lateral state too (initial_state_3d; ``lateral`` None: hip roll 0 at the robot's
+    natural roll rate for the pattern's step period, ``natural_roll_rate_rad_s``)."""
     qpos, qvel = initial_state(robot, terrain, pattern, v0, slope_rad)
     if robot.is_3d:
         ankle_z = terrain.height_at(0.0) + robot.foot.height_m * math.cos(terrain.slope_at(0.0))
-        qpos, qvel = initial_state_3d(robot, qpos, qvel, ankle_z, lateral or LateralStart())
+        if lateral is None:
+            lateral = LateralStart(0.0, natural_roll_rate_rad_s(robot, 0.5 * pattern.cycle_period_s))
+        qpos, qvel = initial_state_3d(robot, qpos, qvel, ankle_z, lateral)
     return qpos, qvel
 
 

@@ -20,8 +20,32 @@ from numpy.typing import NDArray
 from mujoco_bridge.core.mjcf import joint_qpos_order, root_size
 from mujoco_bridge.core.robot import FEET, RobotSpec
 
-# HOAP-I's start in the thesis (6.3.1); the default of every 3D run.
+# HOAP-I's start in the thesis (6.3.1).
 THESIS_ROLL_RATE_RAD_S = 1.32
+G = 9.81
+
+
+def com_height_m(robot: RobotSpec) -> float:
+    """Whole-body CoM height standing (legs straight, soles flat)."""
+    foot, shank, thigh, trunk = robot.foot, robot.shank, robot.thigh, robot.trunk
+    ankle = foot.height_m
+    knee = ankle + shank.length_m
+    hip = knee + thigh.length_m
+    legs = (foot.mass_kg * foot.com_height_m + shank.mass_kg * (knee - shank.com_offset_m)
+            + thigh.mass_kg * (hip - thigh.com_offset_m))
+    return (2.0 * legs + trunk.mass_kg * (hip + trunk.com_offset_m)) / robot.total_mass_kg()
+
+
+def natural_roll_rate_rad_s(robot: RobotSpec, step_period_s: float) -> float:
+    """The start roll rate with which a linear inverted pendulum on the stance foot, starting at the
+    midline (half the hip spacing from the ankle), comes to rest over the ankle at mid-step:
+    ``v = w0 d / tanh(w0 T / 2)``, ``w0 = sqrt(g / z_com)``, as a hip roll rate ``v / h``.
+    For hoap1 this is 1.31 rad/s at hoap1_fit's 7.0 rad/s (the thesis: 1.32, 6.3.1), 1.13 at x_hoap's 3.2."""
+    z = com_height_m(robot)
+    w0 = math.sqrt(G / z)
+    d = 0.5 * robot.hip_spacing_m
+    h = robot.foot.height_m + robot.shank.length_m + robot.thigh.length_m
+    return w0 * d / math.tanh(0.5 * w0 * step_period_s) / (h - robot.foot.height_m)
 
 
 @dataclass(frozen=True)

@@ -128,7 +128,9 @@ def load_scenario(name_or_path: str) -> Scenario:
         for key in ("start_hip_roll_rad", "start_roll_rate_rad_s"):
             if key in doc and not _finite(doc[key]):
                 raise ConfigError(source, key, f"must be a finite number, got {_short(doc[key])}")
-        lateral = (float(doc.get("start_hip_roll_rad", 0.0)), float(doc.get("start_roll_rate_rad_s", 1.32)))
+        if "start_roll_rate_rad_s" not in doc:
+            raise ConfigError(source, "start_roll_rate_rad_s", "missing (a lateral start gives both fields)")
+        lateral = (float(doc.get("start_hip_roll_rad", 0.0)), float(doc["start_roll_rate_rad_s"]))
     launch = Path(str(doc.get("launch", "stand.launch.yaml")))
     if not launch.is_absolute():
         launch = workspace_dir() / "launch" / launch

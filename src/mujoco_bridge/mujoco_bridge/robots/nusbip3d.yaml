@@ -54,9 +54,11 @@ foot:
   # Radius of the 4 contact spheres: chosen, small against the foot size.
   contact_radius_m: 0.01
 
-# Lateral distance between the two hip axes. Chosen: the feet (0.10 m wide) 0.10 m apart,
-# as in the planar file. In 3D it sets the lateral sway: the CoM crosses half of it each step.
-hip_spacing_m: 0.20
+# Lateral distance between the two hip axes. Chosen. In 3D it sets the lateral sway: the CoM
+# crosses half of it each step, over a sole 0.10 m wide. With the planar file's 0.20 m the GA's
+# nusbip3d_op2 fell after 5 steps (tfs walk --robot nusbip3d --pattern nusbip3d_op2 --v0 0.8,
+# 30 s); with 0.16 m it walks the 30 s (41 steps, a one-step limit cycle).
+hip_spacing_m: 0.16
 frontal:
   trunk_width_m: 0.30      # chosen: hip spacing plus 0.1 m
   inertia:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -18,7 +19,7 @@ from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.frontal_search import first_step, search_basic_frontal
-from tfs_controller.initial_state_3d import THESIS_ROLL_RATE_RAD_S, LateralStart
+from tfs_controller.initial_state_3d import THESIS_ROLL_RATE_RAD_S, LateralStart, natural_roll_rate_rad_s
 from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
 
 
@@ -27,7 +28,10 @@ def _run(args: argparse.Namespace) -> int:
         robot = load_robot(args.robot)
         pf = load_pattern(args.pattern)
         pf.check_robot(robot.name, robot.is_3d)
-        lateral = LateralStart(args.start_hip_roll, args.start_roll_rate)
+        rate = args.start_roll_rate
+        if rate is None:
+            rate = natural_roll_rate_rad_s(robot, math.pi / pf.pattern.omega_h_rad_s)
+        lateral = LateralStart(args.start_hip_roll, rate)
     except (ConfigError, ValueError) as err:
         print(f"tfs frontal: {err}", file=sys.stderr)
         return 2
@@ -56,12 +60,12 @@ def _run(args: argparse.Namespace) -> int:
     record = {
         "name": out.stem,
         "source": f"tfs frontal --robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
-                  f"--start-roll-rate {args.start_roll_rate} --seed {args.seed} --generations {args.generations}"
+                  f"--start-roll-rate {lateral.hip_roll_rate_rad_s:.4f} --seed {args.seed} --generations {args.generations}"
                   + ("" if args.start is None else " --start " + " ".join(f"{v:g}" for v in args.start)),
         "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
         "frontal": {"c1": round(c1, 6), "R1": round(r1, 6), "c2": round(c2, 6)},
         "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
-        "start_v0_mps": args.v0, "start_roll_rate_rad_s": args.start_roll_rate,
+        "start_v0_mps": args.v0, "start_roll_rate_rad_s": lateral.hip_roll_rate_rad_s,
     }
     out.parent.mkdir(parents=True, exist_ok=True)
     save_pattern(out, record)
@@ -82,8 +86,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--terrain", default="flat")
     p.add_argument("--v0", type=finite_float, default=0.3, help="initial forward speed, m/s (default 0.3)")
     p.add_argument("--start-hip-roll", type=finite_float, default=0.0, metavar="RAD")
-    p.add_argument("--start-roll-rate", type=finite_float, default=THESIS_ROLL_RATE_RAD_S, metavar="RAD_S",
-                   help=f"lateral start (default {THESIS_ROLL_RATE_RAD_S}, the thesis's HOAP-I start)")
+    p.add_argument("--start-roll-rate", type=finite_float, default=None, metavar="RAD_S",
+                   help="lateral start (default: the robot's natural rate, initial_state_3d; the thesis's "
+                        f"HOAP-I start is {THESIS_ROLL_RATE_RAD_S})")
     p.add_argument("--generations", type=int, default=25, help="CMA-ES generations of 8 (default 25)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--start", type=finite_float, nargs=3, metavar=("C1", "R1", "C2"),

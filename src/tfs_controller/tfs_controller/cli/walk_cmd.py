@@ -32,7 +32,7 @@ from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.supervisor import SUPERVISOR_PARAMS
 from tfs_controller.episode import PATTERN_NODE, make_supervisor, run_episode
 from tfs_controller.gait_summary import GaitLog, summarize_arrays, summarize_bag
-from tfs_controller.initial_state_3d import LateralStart
+from tfs_controller.initial_state_3d import LateralStart, natural_roll_rate_rad_s
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS
 
@@ -193,6 +193,16 @@ def print_gait(summary: dict[str, Any]) -> None:
     print(f"{'touchdown_speeds_mps':26s} {rounded(summary['touchdown_speeds_mps'][-10:], 3)} (last 10)")
 
 
+def start_from(hip_roll: float | None, roll_rate: float | None, scenario: tuple[float, float] | None,
+               robot_name: str, pattern_name: str) -> LateralStart:
+    """The lateral start from the options, else the scenario's, else hip roll 0 and the natural rate."""
+    if roll_rate is None and scenario is None:
+        robot, pf = load_robot(robot_name), load_pattern(pattern_name)
+        roll_rate = natural_roll_rate_rad_s(robot, 0.5 * pf.pattern.cycle_period_s)
+    base = scenario or (0.0, 0.0)
+    return LateralStart(base[0] if hip_roll is None else hip_roll, base[1] if roll_rate is None else roll_rate)
+
+
 def _walk(args: argparse.Namespace) -> int:
     bag = args.bag or default_bag_dir()
     sc: Scenario | None = load_scenario(args.scenario) if args.scenario else None
@@ -208,13 +218,14 @@ def _walk(args: argparse.Namespace) -> int:
     v0 = pick(args.v0, sc and sc.v0_mps, 0.8)
     duration = pick(args.duration, sc and sc.duration_s, 30.0)
     supervisor = not args.no_supervisor and (sc is None or sc.supervisor)
-    start = LateralStart(*sc.lateral) if sc is not None and sc.lateral is not None else LateralStart()
-    try:
-        lateral = LateralStart(pick(args.start_hip_roll, None, start.hip_roll_rad),
-                               pick(args.start_roll_rate, None, start.hip_roll_rate_rad_s))
-    except ValueError as err:
-        print(f"tfs walk: {err}", file=sys.stderr)
-        return 2
+    scenario_start = sc.lateral if sc is not None else None
+    lateral = None  # the robot's natural roll rate (episode.start_state)
+    if args.start_hip_roll is not None or args.start_roll_rate is not None or scenario_start is not None:
+        try:
+            lateral = start_from(args.start_hip_roll, args.start_roll_rate, scenario_start, robot, pattern)
+        except (ValueError, ConfigError) as err:
+            print(f"tfs walk: {err}", file=sys.stderr)
+            return 2
     try:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
@@ -253,7 +264,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--start-hip-roll", type=finite_float, default=None, metavar="RAD",
                    help="3D: stance hip roll at the first touch-down, trunk over the stance foot positive (default 0)")
     p.add_argument("--start-roll-rate", type=finite_float, default=None, metavar="RAD_S",
-                   help="3D: its rate then (default 1.32, the thesis's HOAP-I start, 6.3.1)")
+                   help="3D: its rate then (default: the robot's natural rate for the pattern, "
+                        "initial_state_3d; the thesis's HOAP-I start is 1.32, 6.3.1)")
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
