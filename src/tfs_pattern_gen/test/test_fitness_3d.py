@@ -147,7 +147,8 @@ def test_f4_readings_and_its_scaling_to_the_robot() -> None:
     assert 0 < signed < absolute  # |int tau dt| <= int |tau| dt; x_HOAP's torque changes sign
     assert scaled_to_robot_3d(cfg, HOAP).frontal.f4_unit == 1.0  # table 6.1 is HOAP-I's
     nusbip3d = load_robot("nusbip3d")
-    assert scaled_to_robot_3d(cfg, nusbip3d).frontal.f4_unit == pytest.approx(6.0 * 0.078 / (36.0 * 0.2))
+    k = 6.0 * 0.078 / (nusbip3d.total_mass_kg() * nusbip3d.hip_spacing_m)  # 36 kg, 0.16-0.2 m: 0.065-0.08
+    assert scaled_to_robot_3d(cfg, nusbip3d).frontal.f4_unit == pytest.approx(k)
 
 
 def test_objective_mapping() -> None:
@@ -209,3 +210,22 @@ def test_cli_optimises_and_evaluates_a_3d_pattern(tmp_path: Path) -> None:
     data = json.loads(js.read_text())
     assert data["fitness"] == pytest.approx(1400.0 - data["objective_value"] - data["penalty"])
     assert data["terms"]["f4"]["weight"] == 100.0 and data["terms"]["f4"]["value"] > 0
+
+
+@pytest.mark.parametrize(("name", "robot", "objective", "fitness"), [
+    ("hoap1_op2", "hoap1", "op2", 1358.51),
+    ("hoap1_op2_walkable", "hoap1", "op2_walkable", 1221.30),
+    ("nusbip3d_op2", "nusbip3d", "op2", 1360.56),  # with hip_spacing_m 0.2, as optimised
+])
+def test_shipped_3d_patterns_meet_their_targets(name: str, robot: str, objective: str, fitness: float) -> None:
+    """Penalty 0 (targets met, every s_i and feasibility term 0); the fitness within 30 points of the
+    figure in the file's comment (robot files get retuned: nusbip3d's hip spacing 0.2 -> 0.16 m costs
+    nusbip3d_op2 22 points of f4)."""
+    pf = load_pattern(name)
+    assert pf.is_3d and pf.frontal is not None and pf.meta["robot"] == robot
+    spec = load_robot(robot)
+    problem = PatternProblem(objective_3d(objective), pf.meta["target_step_length_m"], pf.meta["target_speed_m_s"],
+                             pf.pattern.omega_h_rad_s)
+    res = evaluate_3d(np.concatenate([pf.frontal.d, pf.pattern.chromosome]), pf.pattern.omega_h_rad_s, spec, 0.0,
+                      problem.config_3d(spec))
+    assert res.penalty[0] == 0.0 and res.fitness[0] == pytest.approx(fitness, abs=30.0)

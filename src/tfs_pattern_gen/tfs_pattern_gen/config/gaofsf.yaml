@@ -87,7 +87,8 @@ fitness:
       f4_unit: 1.0
       # Table 6.1's weights are HOAP-I's: another robot's f4 is counted in HOAP-I's terms, times
       # (6 kg x 0.078 m) / (its mass x its hip spacing), the ratio of the ankle torques that hold
-      # each CG on its midline (core/fitness_3d.py, scaled_to_robot_3d; nusbip3d: 0.065).
+      # each CG on its midline (core/fitness_3d.py, scaled_to_robot_3d; nusbip3d, 36 kg: 0.065 at
+      # 0.2 m, 0.081 at 0.16 m).
       f4_reference_mass_kg: 6.0
       f4_reference_hip_spacing_m: 0.078
       f4_signed: false     # true: |int tau_ar dt|, eq 3.19 as printed (core/fitness_3d.py docstring)

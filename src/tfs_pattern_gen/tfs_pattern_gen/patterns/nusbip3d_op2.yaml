@@ -1,6 +1,7 @@
 # nusbip3d's GAOFSF 3D pattern (thesis 6.2, table 6.1: Op2 with f1-f4, GA 150 x 250, w = [50, 5, 10, 100],
 # p = [15, 80, 20, 30, 800]; f4 counted in HOAP-I's terms, x 0.065, core/fitness_3d.py
-# scaled_to_robot_3d), sagittal and frontal genes optimised together. Made by
+# scaled_to_robot_3d), sagittal and frontal genes optimised together, with nusbip3d's hip spacing
+# then 0.2 m (0.16 m scores it 1338.95: f4 0.51). Made by
 #   tfs optimize --robot nusbip3d --terrain flat --objective op2 --step-length 0.33 --speed 0.45
 #     --omega-h 4.36 --optimizer ga --pop 150 --gens 250 --seed 2
 #     --out src/tfs_pattern_gen/tfs_pattern_gen/patterns/nusbip3d_op2.yaml
