@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -16,9 +17,9 @@ from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 
 from mujoco_bridge.bag.reader import open_messages
-from mujoco_bridge.core.mjcf import build_model
+from mujoco_bridge.core.mjcf import build_model, joint_qpos_order
 from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
-from mujoco_bridge.core.robot_description import link_names
+from mujoco_bridge.core.robot_description import body_names, link_names
 from mujoco_bridge.core.terrain import parse_terrain
 
 BIN = Path(sys.executable).parent
@@ -56,6 +57,20 @@ def test_render_the_latest_bag_with_no_gl_variable_set(run_dir: Path) -> None:
     frames = [np.frombuffer(f, np.uint8) for f in reader]  # decoding it is what "playable" means
     assert tuple(meta["size"]) == (640, 360) and len(frames) == 31
     assert max(float(f.std()) for f in frames) > 5.0  # a picture, not a blank frame
+
+
+def _compose(tree: Any) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Every frame of a TFMessage in world: position, quaternion w x y z (parents come first)."""
+    world = {"world": (np.zeros(3), np.array([1.0, 0, 0, 0]))}
+    for t in tree.transforms:
+        p0, q0 = world[t.header.frame_id]
+        tr, rot = t.transform.translation, t.transform.rotation
+        v = np.zeros(3)
+        mujoco.mju_rotVecQuat(v, np.array([tr.x, tr.y, tr.z]), q0)
+        q = np.zeros(4)
+        mujoco.mju_mulQuat(q, q0, np.array([rot.w, rot.x, rot.y, rot.z]))
+        world[t.child_frame_id] = (p0 + v, q)
+    return world
 
 
 def test_the_bag_holds_the_robot_description_and_a_tf_tree_per_recorded_tick(run_dir: Path) -> None:
@@ -104,15 +119,7 @@ def test_the_bag_holds_the_robot_description_and_a_tf_tree_per_recorded_tick(run
         pitch = 2.0 * np.arctan2(o.orientation.y, o.orientation.w)
         data.qpos[:] = [o.position.x, o.position.z, pitch, *js.position]
         mujoco.mj_kinematics(mjcf, data)
-        world = {"world": (np.zeros(3), np.array([1.0, 0, 0, 0]))}  # position, quaternion w x y z
-        for t in tree.transforms:  # parents come first
-            p0, q0 = world[t.header.frame_id]
-            tr, rot = t.transform.translation, t.transform.rotation
-            v = np.zeros(3)
-            mujoco.mju_rotVecQuat(v, np.array([tr.x, tr.y, tr.z]), q0)
-            q = np.zeros(4)
-            mujoco.mju_mulQuat(q, q0, np.array([rot.w, rot.x, rot.y, rot.z]))
-            world[t.child_frame_id] = (p0 + v, q)
+        world = _compose(tree)
         for name in link_names(robot):
             assert np.allclose(world[name][0], data.body(name).xpos, atol=1e-9), (stamp, name)
             assert np.allclose(world[name][1], data.body(name).xquat, atol=1e-9), (stamp, name)
@@ -129,3 +136,46 @@ def test_an_in_process_walk_bag_holds_the_same_robot_topics(tmp_path: Path) -> N
     ticks = {(m.header.stamp.sec * 10**9 + m.header.stamp.nanosec) // 10_000_000
              for *_, m in open_messages(bag, ["/joint_states"])}
     assert topics.count("/robot_description") == 1 and topics.count("/tf") == len(ticks) == 100  # 1 s at 100 Hz
+
+
+def test_a_3d_walk_bag_holds_its_floating_robot(tmp_path: Path) -> None:
+    """The 3D robot for Foxglove / RViz: the URDF of its twelve hinges, and /tf trees that compose to
+    MuJoCo's body poses at the recorded floating-base pose and joints."""
+    bag = tmp_path / "walk3d"
+    r = subprocess.run([str(BIN / "tfs"), "walk", "--robot", "hoap1", "--pattern", "x_hoap", "--duration", "0.5",
+                        "--bag", str(bag)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    robot = load_robot("hoap1")
+    with next(bag.glob("*.mcap")).open("rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        descriptions, trees = [], []
+        for _s, channel, _m, msg in reader.iter_decoded_messages(topics=["/robot_description", "/tf"]):
+            (descriptions if channel.topic == "/robot_description" else trees).append(msg)
+    assert len(descriptions) == 1
+    urdf = mujoco.MjModel.from_xml_string(descriptions[0].data)
+    mjcf = build_model(robot, parse_terrain("flat"))
+    assert [urdf.body(i).name for i in range(1, urdf.nbody)] == list(link_names(robot))
+    assert [mjcf.body(i).name for i in range(1, mjcf.nbody)] == list(body_names(robot))
+    assert [urdf.joint(i).name for i in range(urdf.njnt)] == list(joint_qpos_order(robot))  # 12 hinges
+    assert [mjcf.joint(i).name for i in range(mjcf.njnt)] == ["root", *joint_qpos_order(robot)]  # + floating base
+
+    joints = {m.header.stamp.sec * 10**9 + m.header.stamp.nanosec: m
+              for *_, m in open_messages(bag, ["/joint_states"])}
+    odom = {m.header.stamp.sec * 10**9 + m.header.stamp.nanosec: m
+            for *_, m in open_messages(bag, ["/ground_truth/odom"])}
+    assert len(trees) == len({s // 10_000_000 for s in joints})  # one tree per 10 ms of the run
+    data = mujoco.MjData(mjcf)
+    for tree in trees[::10]:
+        stamp = tree.transforms[0].header.stamp.sec * 10**9 + tree.transforms[0].header.stamp.nanosec
+        o, js = odom[stamp].pose.pose, joints[stamp]
+        assert len(js.name) == 12
+        position = dict(zip(js.name, js.position, strict=True))
+        q = o.orientation
+        data.qpos[:] = [o.position.x, o.position.y, o.position.z, q.w, q.x, q.y, q.z,
+                        *(position[n] for n in joint_qpos_order(robot))]
+        mujoco.mj_kinematics(mjcf, data)
+        world = _compose(tree)
+        assert sorted(world) == sorted(["world", *link_names(robot)])
+        for name in body_names(robot):
+            assert np.allclose(world[name][0], data.body(name).xpos, atol=1e-9), (stamp, name)
+            assert np.allclose(world[name][1], data.body(name).xquat, atol=1e-9), (stamp, name)

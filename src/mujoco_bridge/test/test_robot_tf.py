@@ -50,3 +50,20 @@ def test_messages_without_a_partner_are_not_kept(tmp_path: Path) -> None:
         assert tf.joints(t * MS, JOINT_NAMES, ZERO) == []
     assert len(tf._joints) <= 11
     writer.close()
+
+
+def test_a_3d_robot_tree_has_every_hinge_frame(tmp_path: Path) -> None:
+    from rosbags.typesys import Stores, get_typestore
+
+    from mujoco_bridge.core.robot import JOINT_NAMES_3D
+    from mujoco_bridge.core.robot_description import link_names
+
+    writer = BagWriter(tmp_path / "bag")
+    robot = load_robot("hoap1")
+    tf = BagTf(writer, robot)
+    out = tf.joints(0, JOINT_NAMES_3D, [0.1] * 12) + tf.base(0, (0.0, 0.0, 0.25), (0.0, 0.0, 0.0, 1.0))
+    assert len(out) == 2  # the description, then the first tree
+    msg = get_typestore(Stores.ROS2_JAZZY).deserialize_cdr(out[1][1], "tf2_msgs/msg/TFMessage")
+    assert [t.child_frame_id for t in msg.transforms] == list(link_names(robot))
+    assert len(msg.transforms) == 1 + 12  # the trunk in world, then a frame per hinge
+    writer.close()

@@ -2,7 +2,9 @@
 
 Everything is computed from what the bag holds: foot contact switches
 (/foot_contacts), joint angles and trunk pose (for the ankle positions), the
-whole-body CoM and the trunk velocity (ground truth).
+whole-body CoM and the trunk velocity (ground truth). A 3D robot's run is the
+same sagittal run (its points projected on x-z) plus ``Run.frontal``: the
+lateral CoM, the trunk's lateral velocity, roll and yaw, and the 3D points.
 """
 
 from __future__ import annotations
@@ -16,17 +18,31 @@ import numpy as np
 from numpy.typing import NDArray
 
 from mujoco_bridge.analysis.kinematics import Skeleton, skeleton, trunk_pitch
+from mujoco_bridge.analysis.kinematics3d import Skeleton3D, euler_zyx, sagittal, skeleton_3d
 from mujoco_bridge.analysis.series import BagSeries, TopicSeries
 from mujoco_bridge.bag.reader import BagError
 from mujoco_bridge.core.episode_end import FALL_HIP_HEIGHT_FRACTION, FALL_PITCH_RAD
 from mujoco_bridge.core.mjcf import standing_hip_height
-from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, JOINT_NAMES, RobotSpec
+from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, FRONTAL_JOINT_NAMES, RobotSpec
 
 Array = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
 MIN_SWING_S = 0.05  # a foot must be off this long before a new contact counts as a touch-down (chatter)
 MIN_FZ_N = 5.0  # below this the centre of pressure is undefined
+
+
+@dataclass
+class Frontal:
+    """What a 3D run adds, on the run's time base: the frontal plane (and the heading)."""
+
+    com_y: Array  # whole-body CoM, world y (lateral, + = left)
+    com_vy: Array  # its rate (the CoM topic differentiated on its own stamps)
+    trunk_y: Array  # the hip centre's world y
+    trunk_vy: Array  # the trunk's lateral velocity (odometry)
+    roll: Array  # trunk roll (intrinsic z-y-x), + = a turn about +x: the left side up
+    yaw: Array  # trunk heading
+    skel: Skeleton3D
 
 
 @dataclass
@@ -48,6 +64,7 @@ class Run:
     skel: Skeleton
     reference: dict[str, Array] = field(default_factory=dict)  # joint -> reference angle, when recorded
     reference_topic: str | None = None
+    frontal: Frontal | None = None  # 3D robots only
 
 
 def _on(t: Array, ts: TopicSeries, values: Array) -> Array:
@@ -77,23 +94,46 @@ def find_reference_topic(bs: BagSeries) -> str | None:
     return next((n for n, typ in sorted(bs.types.items()) if is_reference_topic(n, typ)), None)
 
 
+def is_3d_joint_names(names: list[str]) -> bool:
+    """Whether a /joint_states name list is a 3D robot's (it has the frontal joints)."""
+    return all(n in names for n in FRONTAL_JOINT_NAMES)
+
+
 def build_run(bs: BagSeries, robot: RobotSpec, reference_topic: str | None = None) -> Run:
     """Align the topics the analysis needs; BagError names the first one missing."""
     js = _unique_times(bs.require("/joint_states"))
     if len(js) < 2:
         raise BagError(bs.path, "fewer than 2 /joint_states messages: nothing to analyse")
     t = js.t
-    missing = [n for n in JOINT_NAMES if n not in js.names]
+    if not robot.is_3d and is_3d_joint_names(js.names):
+        raise BagError(bs.path, f"a 3D run ({len(js.names)} joints in /joint_states) but robot {robot.name} is "
+                       "planar: pass --robot with the 3D robot the run used")
+    missing = [n for n in robot.joint_names if n not in js.names]
     if missing:
         raise BagError(bs.path, f"/joint_states lacks joints {missing}")
-    joints = {n: js.column("position", n) for n in JOINT_NAMES}
+    joints = {n: js.column("position", n) for n in robot.joint_names}
     odom = _unique_times(bs.require("/ground_truth/odom"))
     hip = _on(t, odom, odom["position"][:, [0, 2]])
-    pitch = _on(t, odom, trunk_pitch(odom["orientation"]))
+    frontal = None
+    if robot.is_3d:
+        position = _on(t, odom, odom["position"])
+        quat_wxyz = _on(t, odom, odom["orientation"][:, [3, 0, 1, 2]])
+        roll, pitch, yaw = euler_zyx(quat_wxyz)
+        sk3 = skeleton_3d(robot, position, quat_wxyz, joints)
+    else:
+        pitch = _on(t, odom, trunk_pitch(odom["orientation"]))
     vx = _on(t, odom, odom["linear"][:, 0])
     com_ts = bs.get("/ground_truth/com")
     com_ts = None if com_ts is None else _unique_times(com_ts)
     com = _on(t, com_ts, com_ts["point"][:, [0, 2]]) if com_ts is not None else hip.copy()
+    if robot.is_3d:
+        trunk_vy = _on(t, odom, odom["linear"][:, 1])
+        if com_ts is not None and len(com_ts) > 1:
+            com_y = _on(t, com_ts, com_ts["point"][:, 1])
+            com_vy = _on(t, com_ts, np.gradient(com_ts["point"][:, 1], com_ts.t))
+        else:  # no CoM recorded: the trunk stands in, as for the sagittal CoM
+            com_y, com_vy = position[:, 1].copy(), trunk_vy.copy()
+        frontal = Frontal(com_y, com_vy, position[:, 1], trunk_vy, roll, yaw, sk3)
     fc = _unique_times(bs.require("/foot_contacts"))
     switches = _on(t, fc, fc["position"]) > 0.5
     forces = _on(t, fc, fc["effort"])
@@ -110,13 +150,14 @@ def build_run(bs: BagSeries, robot: RobotSpec, reference_topic: str | None = Non
             w = _unique_times(w)
             force[f], torque[f] = _on(t, w, w["force"]), _on(t, w, w["torque"])
     ordered = np.stack([switches[:, idx[p]] for p in CONTACT_POINTS], axis=1)
-    run = Run(robot, t, joints, hip, pitch, vx, com, contact, ordered, point_force, force, torque,
-              skeleton(robot, hip, pitch, joints))
+    skel = sagittal(sk3) if robot.is_3d else skeleton(robot, hip, pitch, joints)
+    run = Run(robot, t, joints, hip, pitch, vx, com, contact, ordered, point_force, force, torque, skel,
+              frontal=frontal)
     ref_name = reference_topic or find_reference_topic(bs)
     ref = bs.get(ref_name) if ref_name else None
     if ref is not None and ref["position"].shape[1]:
         ref = _unique_times(ref)
-        run.reference = {n: _on(t, ref, ref.column("position", n)) for n in JOINT_NAMES if n in ref.names}
+        run.reference = {n: _on(t, ref, ref.column("position", n)) for n in robot.joint_names if n in ref.names}
         run.reference_topic = ref_name
     return run
 
@@ -162,6 +203,12 @@ def _edge_touchdowns(run: Run) -> list[tuple[int, str]]:
     return sorted(out)
 
 
+def initial_stance(run: Run) -> str:
+    """The stance foot at the start: the one ahead (an episode starts at its touch-down)."""
+    ahead = run.skel.legs["right"].ankle[0, 0] >= run.skel.legs["left"].ankle[0, 0]
+    return "right" if ahead else "left"
+
+
 def touchdowns(run: Run) -> list[tuple[int, str]]:
     """Touch-downs (sample index, foot), detected as the walking controller detects them.
 
@@ -174,8 +221,7 @@ def touchdowns(run: Run) -> list[tuple[int, str]]:
         from tfs_controller.core.support import SupportTracker
     except ImportError:
         return _edge_touchdowns(run)
-    ahead = run.skel.legs["right"].ankle[0, 0] >= run.skel.legs["left"].ankle[0, 0]
-    tracker = SupportTracker(stance=FEET.index("right" if ahead else "left"))
+    tracker = SupportTracker(stance=FEET.index(initial_stance(run)))
     idx = {f: [i for i, p in enumerate(CONTACT_POINTS) if p.startswith(f + "_")] for f in FEET}
     switches = np.zeros((run.t.size, len(CONTACT_POINTS)))
     for f in FEET:
@@ -192,12 +238,14 @@ def fall_index(run: Run) -> int | None:
     """First sample where the hip is too low above the lowest sole corner or the trunk too tilted.
 
     The thresholds are the walking episode's (hip below 0.6 of its standing
-    height, |pitch| > 0.8 rad); the bag has no terrain, so the ground is
-    taken at the lowest sole corner.
+    height, |pitch| > 0.8 rad, and for a 3D robot |roll| > 0.8 rad); the bag
+    has no terrain, so the ground is taken at the lowest sole corner.
     """
     ground = np.min([np.minimum(leg.heel[:, 1], leg.toe[:, 1]) for leg in run.skel.legs.values()], axis=0)
     low = run.hip[:, 1] - ground < FALL_HIP_HEIGHT_FRACTION * standing_hip_height(run.robot)
     bad = low | (np.abs(run.pitch) > FALL_PITCH_RAD)
+    if run.frontal is not None:  # the episode's roll limit is its pitch limit (core.episode_end)
+        bad |= np.abs(run.frontal.roll) > FALL_PITCH_RAD
     hits = np.flatnonzero(bad)
     return int(hits[0]) if hits.size else None
 

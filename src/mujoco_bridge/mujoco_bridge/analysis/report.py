@@ -11,7 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from mujoco_bridge.analysis import plots
+from mujoco_bridge.analysis import frontal_plots, plots
+from mujoco_bridge.analysis.bag_robot import resolve_robot
 from mujoco_bridge.analysis.events import (
     Gait,
     ReturnMap,
@@ -22,9 +23,10 @@ from mujoco_bridge.analysis.events import (
     is_reference_topic,
     return_map,
 )
+from mujoco_bridge.analysis.frontal import frontal_summary
 from mujoco_bridge.analysis.series import load_bag
 from mujoco_bridge.core.figures import rounded
-from mujoco_bridge.core.robot import JOINT_NAMES, load_robot
+from mujoco_bridge.core.robot import JOINT_NAMES
 
 ANALYSIS_TOPICS = ("/joint_states", "/foot_contacts", "/ground_truth/odom", "/ground_truth/com",
                    "/left_foot/wrench", "/right_foot/wrench")
@@ -91,34 +93,42 @@ class Analysis:
     notes: list[str] = field(default_factory=list)
     report: Path | None = None
     timings_s: dict[str, float] = field(default_factory=dict)
+    joint_names: tuple[str, ...] = JOINT_NAMES  # the run's robot's
 
 
-def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str = "nusbip",
+def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str | None = None,
             reference_topic: str | None = None, make_plots: bool = True,
             window_s: tuple[float, float] | None = None) -> Analysis:
     """Load, find the gait events, summarise; with ``out_dir``, also write the plots and report.md.
 
+    ``robot``: the robot file the run used; None: nusbip for a planar bag, the robot a 3D bag
+    names (``analysis.bag_robot``). A 3D run also gets the frontal plots and summary fields.
     ``window_s``: (t0, t1) run time for the stick diagram and joint plot (default: the whole run
-    and the last 4 steps). Figures are rounded (core.figures), the same for JSON and report.
+    and the last 4 steps), and the frontal plots. Figures are rounded (core.figures), the same
+    for JSON and report.
 
     Raises BagError (one line) for a bag that cannot be read or is no robot run.
     """
     t0 = time.perf_counter()
-    spec = load_robot(robot)
 
     def wanted(topic: str, msgtype: str) -> bool:
         return topic in ANALYSIS_TOPICS or topic == reference_topic or is_reference_topic(topic, msgtype)
 
     bs = load_bag(bag, wanted)
+    spec, robot_note = resolve_robot(bs, robot)
     t1 = time.perf_counter()
     run = build_run(bs, spec, reference_topic)
     gait = gait_events(run)
     rm = return_map(gait.steps)
     summary = {"bag": str(bs.path), "robot": spec.name, **gait_summary(run, gait, rm)}
     summary.update(_episode_fields(bag, spec.total_mass_kg()))
+    if run.frontal is not None:
+        summary.update(frontal_summary(run, gait))
     summary = rounded(summary)
     t2 = time.perf_counter()
-    result = Analysis(summary, timings_s={"load": t1 - t0, "events": t2 - t1})
+    result = Analysis(summary, timings_s={"load": t1 - t0, "events": t2 - t1}, joint_names=spec.joint_names)
+    if robot_note:
+        result.notes.append(robot_note)
     if not gait.steps:
         result.notes.append("no steps: the run has fewer than two touch-downs (standing, or fell at once)")
     if out_dir is not None and make_plots:
@@ -132,6 +142,12 @@ def analyze(bag: Path | str, out_dir: Path | str | None = None, robot: str = "nu
             "zmp": lambda p: plots.plot_zmp(run, gait, p),
             "grf": lambda p: plots.plot_grf(run, gait, p),
         }
+        if run.frontal is not None:
+            makers.update({
+                "lateral": lambda p: frontal_plots.plot_lateral(run, gait, p, window_s),
+                "hip_roll": lambda p: frontal_plots.plot_hip_roll(run, gait, p, window_s),
+                "frontal_stick": lambda p: frontal_plots.plot_frontal_stick(run, gait, p, window_s),
+            })
         for name, make in makers.items():
             res = make(out / f"{name}.png")
             if isinstance(res, Path):
@@ -165,6 +181,11 @@ _CAPTIONS = {
                   "has 5 pairs and R^2 >= 0.8.",
     "zmp": "Centre of pressure (ZMP) under the stance foot, relative to the ankle; dashed: the sole.",
     "grf": "Ground reaction force vectors over one stance and the friction coefficient it needs.",
+    "lateral": "Lateral CoM position and velocity (ground truth) with the touch-downs by foot and the "
+               "left-support state; the thesis's lateral speed is largest at touch-down, zero mid-step.",
+    "hip_roll": "Stance and swing hip roll (solid) against the reference (dashed), by leg; the trunk roll.",
+    "frontal_stick": "The legs and trunk on the y-z plane, seen from the front, over the last gait cycle "
+                     "(or --window); the dot is the CoM.",
 }
 
 
@@ -189,13 +210,20 @@ def write_report(path: Path, a: Analysis) -> Path:
             ("ZMP outside the sole (share of stance)", f"{s['zmp_outside_support_share']}"),
             ("max required friction |Fx|/Fz", f"{s['max_required_friction']}"),
             ("reference topic", f"{s['reference_topic']}")]
+    if s.get("model") == "3d":
+        rows += [("lateral sway amplitude (CoM, median cycle)", f"{s['lateral_sway_amplitude_m']} m"),
+                 ("max lateral speed (CoM)", f"{s['max_lateral_speed_mps']} m/s"),
+                 ("lateral speed changes sign at (median step phase)", f"{s['lateral_zero_speed_phase']}"),
+                 ("lateral drift / heading change", f"{s['lateral_drift_m']} m / {s['heading_change_rad']} rad"),
+                 ("max trunk roll", f"{s['trunk_roll_max_abs_rad']} rad"),
+                 ("hip roll RMS error (vs reference)", f"{s['hip_roll_rms_error_rad']} rad")]
     lines = [f"# Run report: {Path(s['bag']).name}", "", "| quantity | value |", "|---|---|"]
     lines += [f"| {k} | {v} |" for k, v in rows]
     if a.notes:
         lines += ["", "Notes:", ""] + [f"- {n}" for n in a.notes]
     for name, p in a.plots.items():
         lines += ["", f"![{name}]({p.name})", "", f"*{_CAPTIONS[name]}*"]
-    lines += ["", f"Joints: {', '.join(JOINT_NAMES)}. Summary JSON fields as `tfs analyze --json`.", ""]
+    lines += ["", f"Joints: {', '.join(a.joint_names)}. Summary JSON fields as `tfs analyze --json`.", ""]
     path.write_text("\n".join(lines), encoding="utf-8")
     return path
 

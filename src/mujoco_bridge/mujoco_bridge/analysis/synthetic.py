@@ -6,6 +6,8 @@ kinematics, and the contact forces are made up to match (weight on the
 stance foot, centre of pressure rolling heel to toe). Its touch-downs,
 touch-down speeds (converging geometrically to a fixed point with a known
 multiplier) and X = 0 instants are therefore known exactly.
+The 3D scripted walk (``synthetic3d``) is this sagittal walk (``sagittal_tick``)
+with a lateral sway.
 """
 
 from __future__ import annotations
@@ -13,6 +15,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import SimpleNamespace
+from typing import Any, cast
 
 import numpy as np
 from sensor_msgs.msg import JointState
@@ -38,6 +42,11 @@ from mujoco_bridge.state_msgs import (
 
 REFERENCE = Topic("/pattern/reference", JointState, "sensor_msgs/msg/JointState", True, RELIABLE_QOS)
 G = 9.81
+
+
+def _messages(joint_names: tuple[str, ...]) -> StateMessages:
+    """The bridge's message objects without a simulation (StateMessages reads only its joint names)."""
+    return StateMessages(cast(Any, SimpleNamespace(joint_names=joint_names)))
 
 
 @dataclass
@@ -71,34 +80,58 @@ def _ik(robot: RobotSpec, dx: float, dz: float) -> tuple[float, float]:
     return psi - math.atan2(l2 * math.sin(k), l1 + l2 * math.cos(k)), k
 
 
+@dataclass(frozen=True)
+class SagittalTick:
+    """The scripted walk's sagittal state at one tick."""
+
+    t: float
+    k: int  # step number (the first stance foot is the left)
+    s: float  # time since the step's touch-down
+    stance: str
+    swing: str
+    a_x: float  # stance ankle x
+    x: float  # hip x
+    v: float  # hip forward velocity
+    acc: float
+    starts_step: bool  # a touch-down (or the start)
+
+
+def sagittal_tick(w: ScriptedWalk, tick: int) -> SagittalTick:
+    """The "U" velocity profile over a straight stance leg, its touch-down speeds converging geometrically."""
+    ts, big_l = w.step_period_s, w.step_length_m
+    vm, amp = w.mean_speed, 0.25
+    stance_ankle_x = big_l / 2.0  # the first stance foot (left) is ahead of the hip by L/2
+    t = tick / w.rate_hz
+    k, s = divmod(t, ts)
+    k = int(k)
+    a_x = stance_ankle_x + k * big_l
+    d = w.v_offset0 * w.multiplier ** k
+    ph = 2 * math.pi * s / ts
+    wave = ts / (2 * math.pi) * math.sin(ph)  # integral of cos(ph) over the step so far
+    x = a_x - big_l / 2 + vm * (s + amp * wave) + d * wave
+    v = vm * (1 + amp * math.cos(ph)) + d * math.cos(ph)
+    acc = -(vm * amp + d) * math.sin(ph) * 2 * math.pi / ts
+    starts = (s < 0.5 / w.rate_hz and k > 0) or tick == 0
+    return SagittalTick(t, k, s, FEET[k % 2], FEET[(k + 1) % 2], a_x, x, v, acc, starts)
+
+
 def record_scripted_walk(bag_dir: Path, robot: RobotSpec, walk: ScriptedWalk | None = None) -> ScriptedWalk:
     """Write a scripted walk in the bridge's topics (plus a reference topic) to ``bag_dir``."""
     w = walk or ScriptedWalk()
-    msgs = StateMessages(None)  # type: ignore[arg-type]  # only its message objects: there is no sim
+    msgs = _messages(JOINT_NAMES)  # only its message objects: there is no sim
     ref = JointState(name=list(JOINT_NAMES))
     cmd = JointState(name=list(JOINT_NAMES), effort=doubles(np.zeros(len(JOINT_NAMES))))
     mass = robot.total_mass_kg()
     ft = robot.foot
     leg = robot.thigh.length_m + robot.shank.length_m
     ts, big_l = w.step_period_s, w.step_length_m
-    vm, amp = w.mean_speed, 0.25
     n = round(w.duration_s * w.rate_hz) + 1
     period_ns = round(1e9 / w.rate_hz)
-    stance_ankle_x = big_l / 2.0  # the first stance foot (left) is ahead of the hip by L/2
     with InprocRecorder(bag_dir, extra_topics=(REFERENCE,)) as rec:
         for tick in range(n):
-            t = tick / w.rate_hz
-            k, s = divmod(t, ts)
-            k = int(k)
-            stance, swing = FEET[k % 2], FEET[(k + 1) % 2]
-            a_x = stance_ankle_x + k * big_l
-            d = w.v_offset0 * w.multiplier ** k
-            ph = 2 * math.pi * s / ts
-            wave = ts / (2 * math.pi) * math.sin(ph)  # integral of cos(ph) over the step so far
-            x = a_x - big_l / 2 + vm * (s + amp * wave) + d * wave
-            v = vm * (1 + amp * math.cos(ph)) + d * math.cos(ph)
-            acc = -(vm * amp + d) * math.sin(ph) * 2 * math.pi / ts
-            if (s < 0.5 / w.rate_hz and k > 0) or tick == 0:
+            st = sagittal_tick(w, tick)
+            t, s, stance, swing, a_x, x, v, acc = st.t, st.s, st.stance, st.swing, st.a_x, st.x, st.v, st.acc
+            if st.starts_step:
                 w.touchdowns_s.append(t)
                 w.touchdown_speeds.append(v)
             h_st = math.asin((x - a_x) / leg)

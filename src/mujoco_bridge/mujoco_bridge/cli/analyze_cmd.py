@@ -55,9 +55,10 @@ def register(subparsers: Any) -> None:
     p.add_argument("bag", help="bag directory")
     p.add_argument("--out", help="output directory (default: <bag>_analysis next to the bag)")
     p.add_argument("--json", help="write the summary JSON here")
-    p.add_argument("--robot", default="nusbip", help="robot name or YAML the run used (default nusbip)")
+    p.add_argument("--robot", help="robot name or YAML the run used (default: nusbip for a planar bag; for a 3D "
+                   "bag the robot its /robot_description names, else hoap1)")
     p.add_argument("--window", type=time_window, metavar="T0:T1",
-                   help="stick diagram and joint plot over this run time span, s (default: the stick diagram "
-                        "over the whole run, the joints over the last 4 steps)")
+                   help="stick diagram and joint plot (and a 3D run's frontal plots) over this run time span, s "
+                        "(default: the stick diagram over the whole run, the joints over the last 4 steps)")
     p.add_argument("--reference", help="reference JointState topic (default: one named *reference*/*pattern*)")
     p.set_defaults(func=_run)

@@ -46,12 +46,15 @@ def _run(args: argparse.Namespace) -> int:
     status = _gl_ready()
     if status is not None:
         return status
+    notes: list[str] = []
     try:
         video, strip, n = render.render_bag(args.bag, Path(args.out), args.robot, args.camera, args.fps,
-                                            args.start, args.duration)
+                                            args.start, args.duration, notes)
     except (BagError, ConfigError, render.RenderError) as err:
         print(f"tfs render: error: {err}", file=sys.stderr)
         return 2
+    for note in notes:
+        print(f"note: {note}")
     print(f"{video}: {n} frames at {args.fps:g} fps ({render.WIDTH}x{render.HEIGHT}, {os.environ['MUJOCO_GL']}); "
           f"strip {strip}")
     return 0
@@ -62,8 +65,12 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser("render", help="video of a recorded run (model posed from the bag)")
     p.add_argument("bag", help="bag directory")
     p.add_argument("--out", required=True, help="video file (.mp4)")
-    p.add_argument("--camera", choices=("side", "track"), default="side")
-    p.add_argument("--robot", default="nusbip", help="robot name or YAML the run used (default nusbip)")
+    p.add_argument("--camera", choices=("side", "front", "track"),
+                   help="side, front (3D models): the model's cameras, following the CoM; track: a free camera "
+                        "following the trunk, from the side (planar) or the front-right (3D) (default: side for "
+                        "a planar run, track for a 3D one)")
+    p.add_argument("--robot", help="robot name or YAML the run used (default: nusbip for a planar bag; for a 3D "
+                   "bag the robot its /robot_description names, else hoap1)")
     p.add_argument("--fps", type=positive_float, default=30.0)
     p.add_argument("--start", type=nonnegative_float, help="first frame at this sim time [s]")
     p.add_argument("--duration", type=positive_float, help="render this many seconds")
