@@ -36,7 +36,7 @@ from mujoco_bridge.state_msgs import (
 )
 
 _STAMP = struct.Struct("<iI")
-Fill = Callable[[Any], NDArray[np.float64]]  # the values of one float64 field, from a reading or truth
+Fill = Callable[[Any], Any]  # the values of one float64 field (array-like), from a reading or truth
 
 
 class PayloadTemplate:
@@ -130,9 +130,13 @@ class JointStateCdr:
         for f in fields:
             setattr(msg, f, [0.0] * n)
         self.fields = tuple(fields)
-        self.template = PayloadTemplate("sensor_msgs/msg/JointState", serialize_message(msg),
-                                        {f: (lambda v, k=k: v[k]) for k, f in enumerate(fields)})
+        fills: dict[str, Fill] = {f: _item(k) for k, f in enumerate(fields)}
+        self.template = PayloadTemplate("sensor_msgs/msg/JointState", serialize_message(msg), fills)
 
     def encode(self, stamp_ns: int, *values: Any) -> bytes:
         """``values`` in ``fields`` order, each one float per joint."""
         return self.template.encode(stamp_ns, values)
+
+
+def _item(k: int) -> Fill:
+    return lambda values: values[k]

@@ -27,6 +27,7 @@ from mujoco_bridge.core.terrain import parse_terrain
 
 GOALS: dict[str, tuple[str, float]] = {
     "inproc_rtf": (">=", 10.0),
+    "inproc_rtf_3d": (">=", 5.0),  # issue #12: a 3D in-process recorded walk
     "inproc_overhead_ratio": ("<=", 3.0),
     "graph_rtf": (">=", 1.0),
     "graph_late_commands": ("<=", 0.0),
@@ -64,9 +65,9 @@ def machine() -> dict[str, Any]:
             "mujoco": mujoco.__version__, "load_average_1min": os.getloadavg()[0]}
 
 
-def mujoco_steps_per_s(n_steps: int) -> float:
-    """Raw ``mj_step`` rate of nusbip on flat ground with zero torques, from standing."""
-    robot, terrain = load_robot("nusbip"), parse_terrain("flat")
+def mujoco_steps_per_s(n_steps: int, robot_name: str = "nusbip") -> float:
+    """Raw ``mj_step`` rate of the robot on flat ground with zero torques, from standing."""
+    robot, terrain = load_robot(robot_name), parse_terrain("flat")
     model = build_model(robot, terrain)
     data = mujoco.MjData(model)
     data.qpos[:] = home_qpos(robot, terrain)
@@ -76,25 +77,30 @@ def mujoco_steps_per_s(n_steps: int) -> float:
     return n_steps / (time.perf_counter() - t0)
 
 
-def inproc_walk(sim_s: float, steps_per_s: float, work: Path) -> dict[str, float]:
-    """The flat x_sym walk in one process, as ``tfs walk`` runs it (recorded), and unrecorded."""
+def inproc_walk(sim_s: float, steps_per_s: float, work: Path, robot_name: str = "nusbip",
+                pattern_name: str = "x_sym", v0: float = 0.8, suffix: str = "") -> dict[str, float]:
+    """A flat walk in one process, as ``tfs walk`` runs it (recorded), and unrecorded
+    (nusbip's x_sym; with ``suffix`` "_3d", hoap1's hoap1_fit)."""
     from tfs_controller.episode import run_episode
     from tfs_pattern_gen.core.pattern_file import load_pattern
 
-    robot, terrain, pf = load_robot("nusbip"), parse_terrain("flat"), load_pattern("x_sym")
+    robot, terrain, pf = load_robot(robot_name), parse_terrain("flat"), load_pattern(pattern_name)
     physics_steps = round(sim_s / 0.0005)  # the episode's 2 kHz physics
     t0 = time.perf_counter()
-    res = run_episode(robot, terrain, pf.pattern, 0.8, sim_s, bag_dir=work / "inproc_bag")
+    res = run_episode(robot, terrain, pf.pattern, v0, sim_s, bag_dir=work / f"inproc_bag{suffix}",
+                      frontal=pf.frontal)
     recorded = time.perf_counter() - t0
+    if res.fell:
+        raise RuntimeError(f"the bench walk of {robot_name} fell at {res.fall_time_s} s")
     t0 = time.perf_counter()
-    run_episode(robot, terrain, pf.pattern, 0.8, sim_s, bag_dir=None)
+    run_episode(robot, terrain, pf.pattern, v0, sim_s, bag_dir=None, frontal=pf.frontal)
     unrecorded = time.perf_counter() - t0
     raw = physics_steps / steps_per_s
     return {
-        "inproc_rtf": res.sim_time_s / recorded,
-        "inproc_overhead_ratio": recorded / raw,
-        "inproc_rtf_unrecorded": res.sim_time_s / unrecorded,
-        "inproc_overhead_ratio_unrecorded": unrecorded / raw,
+        f"inproc_rtf{suffix}": res.sim_time_s / recorded,
+        f"inproc_overhead_ratio{suffix}": recorded / raw,
+        f"inproc_rtf_unrecorded{suffix}": res.sim_time_s / unrecorded,
+        f"inproc_overhead_ratio_unrecorded{suffix}": unrecorded / raw,
     }
 
 
@@ -107,28 +113,32 @@ def _bridge_rtf(lines: list[str]) -> tuple[float, int]:
     raise RuntimeError("the bridge did not report its real-time factor")
 
 
-def graph_walk(sim_s: float, work: Path) -> dict[str, float]:
-    """The lockstep walking graph (bridge, pattern generator, controller, recorder), with and
-    without the recorder; the bridge measures its real-time factor from tick 0 to the end."""
+def graph_walk(sim_s: float, work: Path, scenario: str = "walk", suffix: str = "",
+               unrecorded: bool = True) -> dict[str, float]:
+    """The lockstep walking graph (bridge, pattern generator, controller, supervisor, recorder),
+    with and without the recorder; the bridge measures its real-time factor from tick 0 to the
+    end. ``suffix`` "_3d": the walk_hoap1 scenario, recorded only."""
     from mujoco_bridge.cli.launch_cmd import launch_scenario
     from mujoco_bridge.core.scenario import load_scenario
     from mujoco_bridge.run_summary import bridge_report
 
-    sc = load_scenario("walk")
+    sc = load_scenario(scenario)
     sc = type(sc)(**{**sc.__dict__, "duration_s": sim_s})
     out: dict[str, float] = {}
-    for record in (True, False):
-        result, bag = launch_scenario(sc, work / f"graph_bag_{record}", timeout_s=600, record=record)
+    for record in (True, False) if unrecorded else (True,):
+        result, bag = launch_scenario(sc, work / f"graph_bag{suffix}_{record}", timeout_s=600, record=record)
         if result.exit_code != 0:
             raise RuntimeError(f"graph run failed (exit {result.exit_code})")
         rtf, late = _bridge_rtf(result.lines["mujoco_bridge"])
         if record:
-            out["graph_rtf"] = rtf
-            out["graph_late_commands"] = late
-            out["graph_control_hz"] = float(bridge_report(bag).get("control_rate_hz", "nan"))
+            out[f"graph_rtf{suffix}"] = rtf
+            out[f"graph_late_commands{suffix}"] = late
+            if not suffix:
+                out["graph_control_hz"] = float(bridge_report(bag).get("control_rate_hz", "nan"))
         else:
-            out["graph_rtf_unrecorded"] = rtf
-    out["recorder_overhead_ratio"] = out["graph_rtf_unrecorded"] / out["graph_rtf"]
+            out[f"graph_rtf_unrecorded{suffix}"] = rtf
+    if unrecorded:
+        out[f"recorder_overhead_ratio{suffix}"] = out[f"graph_rtf_unrecorded{suffix}"] / out[f"graph_rtf{suffix}"]
     return out
 
 
@@ -202,8 +212,14 @@ def run_bench(quick: bool, progress: Callable[[str], None] = print) -> dict[str,
         out["mujoco_steps_per_s"] = mujoco_steps_per_s(plan.mujoco_steps)
         progress("in-process walk ...")
         out.update(inproc_walk(plan.inproc_sim_s, out["mujoco_steps_per_s"], work))
+        progress("in-process 3D walk (hoap1) ...")
+        out["mujoco_steps_per_s_3d"] = mujoco_steps_per_s(plan.mujoco_steps, "hoap1")
+        out.update(inproc_walk(plan.inproc_sim_s, out["mujoco_steps_per_s_3d"], work, "hoap1", "hoap1_fit", 0.3,
+                               "_3d"))
         progress("lockstep graph ...")
         out.update(graph_walk(plan.graph_sim_s, work))
+        progress("lockstep 3D graph (hoap1) ...")
+        out.update(graph_walk(plan.graph_sim_s, work, "walk_hoap1", "_3d", unrecorded=False))
         progress("GA ...")
         out.update(ga_figures(plan))
         progress("analysis ...")

@@ -109,10 +109,13 @@ def search_basic_frontal(robot: RobotSpec, terrain: Terrain, pattern: TfsPattern
             return FAILED_COST
         e_pos, e_vel = first_step(robot, terrain, pattern, candidate, v0, lateral, gains).relative_errors()
         # the worse of the two errors leads (the acceptance bound is on each), the other breaks ties
-        return FAILED_COST if not math.isfinite(e_pos + e_vel) else max(e_pos, e_vel) ** 2 + 0.1 * (e_pos ** 2 + e_vel ** 2)
+        if not math.isfinite(e_pos + e_vel):
+            return FAILED_COST
+        return max(e_pos, e_vel) ** 2 + 0.1 * (e_pos ** 2 + e_vel ** 2)
 
-    es = cma.CMAEvolutionStrategy(x0, 0.1 if start is None else 0.03, {"seed": seed, "popsize": popsize, "maxiter": generations,
-                                            "verbose": -9, "bounds": [[-0.5, 0.0, -0.5], [0.5, 3.0, 0.5]]})
+    options = {"seed": seed, "popsize": popsize, "maxiter": generations, "verbose": -9,
+               "bounds": [[-0.5, 0.0, -0.5], [0.5, 3.0, 0.5]]}
+    es = cma.CMAEvolutionStrategy(x0, 0.1 if start is None else 0.03, options)
     history: list[float] = []
     evaluations = 0
     while not es.stop():

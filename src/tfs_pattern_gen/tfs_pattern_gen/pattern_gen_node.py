@@ -26,8 +26,8 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.frontal import FrontalPattern
+from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.pattern_msg import FIELDS, FIELDS_3D, LAYOUT_LABEL, LAYOUT_LABEL_3D, pattern_to_array
 from tfs_pattern_gen.core.tfs import I_CH, I_CK, JOINT_NAMES, TfsPattern
 from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAMS, SLOPE_PARAM

@@ -114,7 +114,7 @@ class BagWriter:
         bio = chunk.bio
         counts = self._writer.counts
         offset = bio.tell()
-        parts = []
+        parts: list[bytes | memoryview] = []
         stats = storage.channel_stats  # type: ignore[attr-defined]
         for handle, data in items:
             cid = self._cids[handle]

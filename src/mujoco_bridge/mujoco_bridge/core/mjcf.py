@@ -268,16 +268,11 @@ def _inertial(parent: ET.Element, robot: RobotSpec, link: str, mass: float, pos:
 def _joint(parent: ET.Element, robot: RobotSpec, name: str) -> None:
     spec = robot.joint(name)
     kind = name.partition("_")[2]
-    extra = {"axis": FRONTAL_AXES[kind]} if kind in FRONTAL_AXES else {}
-    ET.SubElement(
-        parent,
-        "joint",
-        name=name,
-        range=_f(*spec.range_rad),
-        damping=_f(spec.damping_nm_s_rad),
-        armature=_f(spec.armature_kg_m2),
-        **extra,
-    )
+    attrib = {"name": name, "range": _f(*spec.range_rad), "damping": _f(spec.damping_nm_s_rad),
+              "armature": _f(spec.armature_kg_m2)}
+    if kind in FRONTAL_AXES:
+        attrib["axis"] = FRONTAL_AXES[kind]
+    ET.SubElement(parent, "joint", attrib)
 
 
 def _link_radius(robot: RobotSpec) -> float:

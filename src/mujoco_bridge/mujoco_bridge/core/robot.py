@@ -166,7 +166,9 @@ def robot_from_dict(data: Any, source: str) -> RobotSpec:
     if model not in MODELS:
         raise ConfigError(source, "model", f"must be one of {list(MODELS)}, got {model!r:.40}")
     is_3d = model == "3d"
-    required = {"name", "trunk", "thigh", "shank", "foot", "joints", "hip_spacing_m"} | ({"frontal"} if is_3d else set())
+    required = {"name", "trunk", "thigh", "shank", "foot", "joints", "hip_spacing_m"}
+    if is_3d:
+        required.add("frontal")
     _check_keys(top, required, {"gains", "gains_source", "model"}, source, "")
     name = top["name"]
     if not isinstance(name, str) or not name.strip():

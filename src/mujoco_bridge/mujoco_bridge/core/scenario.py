@@ -13,8 +13,8 @@ from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.pushes import Push, parse_push
 from mujoco_bridge.core.terrain import parse_terrain
 
-_FIELDS = {"start_hip_roll_rad", "start_roll_rate_rad_s", "name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
-           "parameter_changes", "supervisor"}
+_FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
+           "parameter_changes", "supervisor", "start_hip_roll_rad", "start_roll_rate_rad_s"}
 NODES = ("/tfs_pattern_gen", "/tfs_supervisor")  # nodes whose parameters a scenario may change
 
 

@@ -60,7 +60,8 @@ def _run(args: argparse.Namespace) -> int:
     record = {
         "name": out.stem,
         "source": f"tfs frontal --robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
-                  f"--start-roll-rate {lateral.hip_roll_rate_rad_s:.4f} --seed {args.seed} --generations {args.generations}"
+                  f"--start-roll-rate {lateral.hip_roll_rate_rad_s:.4f} --seed {args.seed} "
+                  f"--generations {args.generations}"
                   + ("" if args.start is None else " --start " + " ".join(f"{v:g}" for v in args.start)),
         "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
         "frontal": {"c1": round(c1, 6), "R1": round(r1, 6), "c2": round(c2, 6)},

@@ -1,13 +1,13 @@
 name: hoap1_basic
-source: tfs frontal --robot hoap1 --pattern hoap1_fit --v0 0.3 --start-roll-rate 1.32
-  --seed 1 --generations 30 --start -0.1385 1.0371 0.139
+source: tfs frontal --robot hoap1 --pattern hoap1_fit --v0 0.3 --start-roll-rate 1.3072
+  --seed 1 --generations 40
 robot: hoap1
 terrain: flat
 omega_h_rad_s: 7.015879
 frontal:
-  c1: -0.137505
-  R1: 1.063547
-  c2: 0.137914
+  c1: -0.022935
+  R1: 0.478829
+  c2: 0.220616
 chromosome:
 - 0.2298
 - -0.0002
@@ -34,4 +34,4 @@ chromosome:
 - 0.111923
 - 0.260452
 start_v0_mps: 0.3
-start_roll_rate_rad_s: 1.32
+start_roll_rate_rad_s: 1.307238595535965

@@ -1,3 +1,7 @@
+# Made when nusbip3d's hips were 0.20 m apart; they are now 0.16 m (robots/nusbip3d.yaml says why),
+# where this pattern walks 30 s from 0.8 m/s (41 steps, a one-step cycle; scenario walk_nusbip3d).
+# Re-optimised at 0.16 m (the command below, seeds 1-5) the GA's patterns fell within 2-8 steps
+# (fitness 1351-1362, penalty 0 but seed 4): the 3D fitness does not yet tell which will walk.
 # nusbip3d's GAOFSF 3D pattern (thesis 6.2, table 6.1: Op2 with f1-f4, GA 150 x 250, w = [50, 5, 10, 100],
 # p = [15, 80, 20, 30, 800]; f4 counted in HOAP-I's terms, x 0.065, core/fitness_3d.py
 # scaled_to_robot_3d), sagittal and frontal genes optimised together, with nusbip3d's hip spacing
