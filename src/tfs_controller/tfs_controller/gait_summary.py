@@ -37,8 +37,20 @@ class GaitArrays:
     trunk_z_m: NDArray[np.float64]
     trunk_vx_mps: NDArray[np.float64]
     trunk_pitch_rad: NDArray[np.float64]
-    joint_velocity: NDArray[np.float64]  # (N, 6)
-    joint_effort: NDArray[np.float64]  # (N, 6) applied torques
+    joint_velocity: NDArray[np.float64]  # (N, joints)
+    joint_effort: NDArray[np.float64]  # (N, joints) applied torques
+    trunk_roll_rad: NDArray[np.float64] | None = None  # 3D robots (None: planar, no roll)
+
+
+def roll_pitch(quat_xyzw: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Trunk roll and pitch (ZYX) of (N, 4) quaternions. A planar trunk's (x = z = 0) pitch is
+    ``2 atan2(y, w)``, exact beyond +-90 degrees too, as planar summaries have always read it."""
+    q = np.asarray(quat_xyzw, dtype=float).reshape(-1, 4)
+    x, y, z, w = q.T
+    planar = (x == 0.0) & (z == 0.0)
+    roll = np.where(planar, 0.0, np.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y)))
+    euler_pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
+    return roll, np.where(planar, 2.0 * np.arctan2(y, w), euler_pitch)
 
 
 def touchdowns(t_s: ArrayLike, switches: ArrayLike, stance: int = RIGHT,
@@ -103,6 +115,8 @@ def summarize_arrays(a: GaitArrays, *, mass_kg: float, duration_s: float | None 
     td, _legs = touchdowns(a.t_s, a.switches)
     fall_time = None
     bad = np.abs(a.trunk_pitch_rad) > fall_pitch_rad
+    if a.trunk_roll_rad is not None:  # 3D: the episode's roll limit is its pitch limit (core.episode_end)
+        bad |= np.abs(a.trunk_roll_rad) > fall_pitch_rad
     if fall_height_m is not None:
         bad |= a.trunk_z_m < fall_height_m
     if np.any(bad):
@@ -131,6 +145,8 @@ def summarize_arrays(a: GaitArrays, *, mass_kg: float, duration_s: float | None 
         "trunk_pitch_max_abs_rad": float(np.max(np.abs(a.trunk_pitch_rad))) if n else 0.0,
         "velocity_min_phase": velocity_min_phase(a.trunk_vx_mps, td),
         "cost_of_transport": cost_of_transport(a.joint_effort, a.joint_velocity, np.full(n, dt), mass_kg, distance),
+        **({} if a.trunk_roll_rad is None else
+           {"trunk_roll_max_abs_rad": float(np.max(np.abs(a.trunk_roll_rad))) if n else 0.0}),
     }
 
 
@@ -143,26 +159,28 @@ class GaitLog:
     def __init__(self, contact_threshold_n: float) -> None:
         self.contact_threshold_n = contact_threshold_n
         self._rows: list[tuple[Any, ...]] = []
+        self._is_3d = False
 
     def on_tick(self, sim: Any, sensed: Any, _controller: Any) -> None:
         """Episode tick hook: the tick's state, before it is stepped (as the bag stamps it)."""
         g = sim.ground_truth()
-        half = 0.5 * g.trunk_pitch_rad
+        self._is_3d = bool(sim.robot.is_3d)
         self._rows.append((sim.clock_ns, sensed.contact_normal_force_n > self.contact_threshold_n,
                            float(g.trunk_position_m[0]), float(g.trunk_position_m[2]),
                            float(g.trunk_linear_velocity_m_s[0]),
-                           2.0 * np.arctan2(np.sin(half), np.cos(half)),  # as read back from the odom quaternion
+                           g.trunk_quat_wxyz[[1, 2, 3, 0]],  # the odom quaternion, read as the bag's is
                            sensed.joint_velocity_rad_s.copy(), sensed.joint_effort_nm.copy()))
 
     def arrays(self) -> GaitArrays:
         if not self._rows:
             raise ValueError("no tick was logged")
-        ns, sw, x, z, vx, pitch, qd, tau = zip(*self._rows, strict=True)
+        ns, sw, x, z, vx, quat, qd, tau = zip(*self._rows, strict=True)
         stamps = np.asarray(ns, dtype=np.int64)
+        roll, pitch = roll_pitch(np.asarray(quat))
         return GaitArrays(t_s=(stamps - stamps[0]) * 1e-9, switches=np.asarray(sw, dtype=float),
                           trunk_x_m=np.asarray(x), trunk_z_m=np.asarray(z), trunk_vx_mps=np.asarray(vx),
-                          trunk_pitch_rad=np.asarray(pitch, dtype=float), joint_velocity=np.asarray(qd),
-                          joint_effort=np.asarray(tau))
+                          trunk_pitch_rad=pitch, joint_velocity=np.asarray(qd),
+                          joint_effort=np.asarray(tau), trunk_roll_rad=roll if self._is_3d else None)
 
 
 def load_gait_arrays(bag: Path | str) -> GaitArrays:
@@ -188,13 +206,15 @@ def load_gait_arrays(bag: Path | str) -> GaitArrays:
         return first[np.searchsorted(ns[first], stamps)]
 
     c, o, j = rows(contacts), rows(odom), rows(joints)
-    quat = odom["orientation"][o]
+    roll, pitch = roll_pitch(odom["orientation"][o])
+    is_3d = joints["position"].shape[1] > 6
     return GaitArrays(
         t_s=(stamps - stamps[0]) * 1e-9,
         switches=contacts["position"][c],
         trunk_x_m=odom["position"][o, 0], trunk_z_m=odom["position"][o, 2], trunk_vx_mps=odom["linear"][o, 0],
-        trunk_pitch_rad=2.0 * np.arctan2(quat[:, 1], quat[:, 3]),
+        trunk_pitch_rad=pitch,
         joint_velocity=joints["velocity"][j], joint_effort=joints["effort"][j],
+        trunk_roll_rad=roll if is_3d else None,
     )
 
 

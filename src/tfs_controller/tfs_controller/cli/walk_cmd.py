@@ -190,6 +190,8 @@ def print_gait(summary: dict[str, Any]) -> None:
     """The summary figures, rounded as the JSON and ``tfs analyze`` round them (core.figures)."""
     for key in SUMMARY_KEYS:
         print(f"{key:26s} {rounded(summary[key])}")
+        if key == "trunk_pitch_max_abs_rad" and "trunk_roll_max_abs_rad" in summary:  # a 3D robot
+            print(f"{'trunk_roll_max_abs_rad':26s} {rounded(summary['trunk_roll_max_abs_rad'])}")
     print(f"{'touchdown_speeds_mps':26s} {rounded(summary['touchdown_speeds_mps'][-10:], 3)} (last 10)")
 
 

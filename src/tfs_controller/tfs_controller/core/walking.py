@@ -91,15 +91,16 @@ class PatternTable:
         # Append phase 1 = phase 0 so interpolation wraps.
         self._q = np.concatenate([traj.q, traj.q[:, :1]], axis=1)
         self._qd = np.concatenate([traj.qd, traj.qd[:, :1]], axis=1)
+        # One row per sample, q then qd: a tick interpolates one 12-vector (the same arithmetic).
+        self._rows = np.ascontiguousarray(np.concatenate([self._q, self._qd]).T)
         self._n = samples
 
     def sample(self, phase: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         x = (phase % 1.0) * self._n
         i = min(int(x), self._n - 1)
         f = x - i
-        q = self._q[:, i] * (1.0 - f) + self._q[:, i + 1] * f
-        qd = self._qd[:, i] * (1.0 - f) + self._qd[:, i + 1] * f
-        return q, qd
+        row = self._rows[i] * (1.0 - f) + self._rows[i + 1] * f
+        return row[:6], row[6:]
 
 
 class WalkingController:
@@ -271,14 +272,16 @@ class WalkingController:
         tau_sw = self._kp_sw * (q_ref[sw] - q[sw]) + self._kd_sw * (qd_ref[sw] - qd[sw])
         if self.limits is not None:
             lim = self.limits[sw]
-            tau_sw = np.clip(tau_sw, -lim, lim)  # the reaction below must be the torque really applied
+            # the reaction below must be the torque really applied (np.clip's cost, in place)
+            np.minimum(tau_sw, lim, out=tau_sw)
+            np.maximum(tau_sw, -lim, out=tau_sw)
         tau[sw] = tau_sw
-        qs, qds, qrs, qdrs = q[st], qd[st], q_ref[st], qd_ref[st]
+        qs, qds, qrs, qdrs = q[st].tolist(), qd[st].tolist(), q_ref[st].tolist(), qd_ref[st].tolist()
         # eq 4.3 line 1: trunk pitch (world) through the stance hip, minus the swing hip's reaction.
         tau[st.start + HIP] = (
             g.stance_pitch_kp_nm_rad * (pitch - self.pitch_setpoint_rad)
             + g.stance_pitch_kd_nm_s_rad * pitch_rate
-            - tau_sw[HIP]
+            - float(tau_sw[HIP])
         )
         # eq 4.3 line 2: the stance knee's reaction on the thigh drives the hip angle.
         tau[st.start + KNEE] = -(
