@@ -385,9 +385,11 @@ def build_mjcf(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -
     trunk_l = robot.trunk
     bot = ET.SubElement(world, "body", {"childclass": "robot"}, name="trunk", pos=_f(0.0, 0.0, hip_z))
     ET.SubElement(bot, "light", name="spotlight", mode="trackcom", pos="0 -3 3", dir="0 1 -1")
-    ET.SubElement(bot, "camera", name="side", mode="trackcom", pos=_f(0, -3.0, 0.0), xyaxes="1 0 0 0 0 1")
+    # 3D robots: the cameras at four robot heights (HOAP-I is 0.48 m tall), planar ones as measured.
+    cam = min(3.0, 4.0 * (hip_z + trunk_l.length_m)) if robot.is_3d else 3.0
+    ET.SubElement(bot, "camera", name="side", mode="trackcom", pos=_f(0, -cam, 0.0), xyaxes="1 0 0 0 0 1")
     if robot.is_3d:
-        ET.SubElement(bot, "camera", name="front", mode="trackcom", pos=_f(3.0, 0.0, 0.0), xyaxes="0 1 0 0 0 1")
+        ET.SubElement(bot, "camera", name="front", mode="trackcom", pos=_f(cam, 0.0, 0.0), xyaxes="0 1 0 0 0 1")
     _inertial(bot, robot, "trunk", trunk_l.mass_kg, (0.0, 0.0, trunk_l.com_offset_m), trunk_l.inertia_kg_m2)
     half_size = TRUNK_HALF_SIZE_M
     if robot.is_3d:
