@@ -97,4 +97,4 @@ def initial_state_3d(robot: RobotSpec, planar_qpos: NDArray[np.float64], planar_
     return qpos, qvel
 
 
-__all__ = ["LateralStart", "THESIS_ROLL_RATE_RAD_S", "initial_state_3d"]
+__all__ = ["THESIS_ROLL_RATE_RAD_S", "LateralStart", "initial_state_3d"]
