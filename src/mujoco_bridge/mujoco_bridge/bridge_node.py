@@ -10,6 +10,7 @@ valid command instead.
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 from collections.abc import Callable
@@ -35,6 +36,7 @@ from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.hot_path import take_one
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
+from mujoco_bridge.state_cdr import StateCdr
 from mujoco_bridge.state_msgs import (
     GROUND_TRUTH_TOPICS,
     JOINT_COMMANDS,
@@ -85,6 +87,7 @@ class BridgeNode(Node):
         self._clock_start_ns = 0
 
         self.messages = StateMessages(self.sim)
+        self.cdr = StateCdr(self.sim)
         self.pub = {
             t.name: self.create_publisher(t.msg_type, t.name, t.qos)
             for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS)
@@ -253,12 +256,16 @@ class BridgeNode(Node):
     # --- messages -------------------------------------------------------------
 
     def publish_state(self) -> None:
+        """The tick's state, /joint_states last (the controller's trigger), then ground truth:
+        pre-serialized from the simulation's arrays (state_cdr), no message objects."""
         self._published_at = time.monotonic()
-        for topic, msg in self.messages.state():
-            self.pub[topic.name].publish(msg)
-        if self.sim.tick % self.gt_decimation == 0:
-            for topic, msg in self.messages.ground_truth():
-                self.pub[topic.name].publish(msg)
+        sim, pub = self.sim, self.pub
+        stamp = sim.clock_ns
+        for topic, data in self.cdr.state(stamp, sim.sense()):
+            pub[topic.name].publish(data)
+        if sim.tick % self.gt_decimation == 0:
+            for topic, data in self.cdr.ground_truth(stamp, sim.ground_truth()):
+                pub[topic.name].publish(data)
 
     # --- pushes, services, diagnostics ----------------------------------------
 
@@ -268,6 +275,8 @@ class BridgeNode(Node):
             if len(msg.data) != 3:
                 raise ValueError(f"expected [start_s, end_s, force_n], got {len(msg.data)} values")
             start, end, force = (float(v) for v in msg.data)
+            if not all(math.isfinite(v) for v in (start, end, force)):  # -inf is no "start in the past"
+                raise ValueError(f"values must be finite, got {[start, end, force]}")
             now = self.sim.clock_ns * 1e-9
             push = Push(max(start, now), end, force)
         except ValueError as err:
