@@ -110,8 +110,9 @@ def check_set(node: Node, changes: Sequence[tuple[str, Any]], atomically: bool =
         result = node.set_parameters_atomically(params)
         after = values_of(node)
         if result.successful:
+            final = dict(changes)  # a name set twice in one call ends at its last value
             for name, value in changes:
-                assert same(after[name], value), (name, value, after[name])
+                assert same(after[name], final[name]), (name, final[name], after[name])
                 if valid is not None:
                     assert valid(name, value) is None, (name, value, "accepted but invalid")
         else:

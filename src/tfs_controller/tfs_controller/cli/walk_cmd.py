@@ -65,7 +65,7 @@ def default_bag_dir(kind: str = "walk") -> Path:
 def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
                push_specs: list[str], bag: Path, timeout_s: float | None = None,
                supervisor: bool = True, changes: tuple[ParameterChange, ...] = (),
-               lateral: LateralStart | None = None) -> str | None:
+               lateral: LateralStart | None = None, composed: bool = False) -> str | None:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
     Returns None, or why the graph failed (the bridge's own error line when it has one: a
@@ -80,7 +80,7 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                   pushes=tuple(parse_push(s) for s in push_specs), pattern=pattern_name, v0_mps=v0,
                   parameter_changes=changes,
                   lateral=None if lateral is None else (lateral.hip_roll_rad, lateral.hip_roll_rate_rad_s))
-    result, _ = launch_scenario(sc, bag, timeout_s, supervisor=supervisor)
+    result, _ = launch_scenario(sc, bag, timeout_s, supervisor=supervisor, composed=composed)
     if result.exit_code == 0:
         return None
     said = [ln.rsplit("]: ", 1)[-1].removesuffix("; stopping") for ln in result.lines.get("mujoco_bridge", [])
@@ -114,7 +114,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
               push_specs: list[str], seed: int, bag: Path | None, mode: str = "inproc",
               changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
               pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None,
-              lateral: LateralStart | None = None) -> dict[str, Any]:
+              lateral: LateralStart | None = None, composed: bool = False) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
 
     ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
@@ -132,7 +132,8 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
         assert bag is not None  # refused above
         failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
-                             timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral)
+                             timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral,
+                             composed=composed)
         fall_reason = None
         try:  # a failed graph run (a node died) is still summarised up to where its bag ends
             extra = {"failure": failure, "recording": recording_losses(bag)}
@@ -225,14 +226,18 @@ def _walk(args: argparse.Namespace) -> int:
     if args.start_hip_roll is not None or args.start_roll_rate is not None or scenario_start is not None:
         try:
             lateral = start_from(args.start_hip_roll, args.start_roll_rate, scenario_start, robot, pattern)
-        except (ValueError, ConfigError) as err:
+        except ValueError as err:
+            if isinstance(err, ConfigError):
+                raise
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
     try:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
-                            timeout_s=args.timeout, lateral=lateral)
+                            timeout_s=args.timeout, lateral=lateral, composed=args.compose)
     except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
+        if isinstance(err, ConfigError):
+            raise  # tfs's own one-line "tfs: error: FILE: FIELD: ..." (cli.main)
         print(f"tfs walk: {err}", file=sys.stderr)
         return 2
     except RuntimeError as err:
@@ -271,6 +276,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
+    p.add_argument("--compose", action="store_true",
+                   help="--mode graph: bridge and controller as two nodes in one process, the tick handed "
+                        "over by a function call (every topic still published and recorded)")
     p.add_argument("--timeout", type=positive_float, metavar="S",
                    help="--mode graph: give up after this much wall time (s), exit 1")
     p.set_defaults(func=_walk)
