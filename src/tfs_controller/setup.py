@@ -20,7 +20,8 @@ setup(
     entry_points={
         "console_scripts": [
             "tfs_controller = tfs_controller.controller_node:main",
-            "tfs_supervisor = tfs_controller.supervisor_node:main"
+            "tfs_supervisor = tfs_controller.supervisor_node:main",
+            "tfs_composed = tfs_controller.composed_node:main",
         ],
     },
 )

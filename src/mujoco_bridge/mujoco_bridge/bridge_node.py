@@ -51,8 +51,12 @@ START_SETTLE_S = 1.0
 
 
 class BridgeNode(Node):
-    def __init__(self) -> None:
-        super().__init__("mujoco_bridge")
+    def __init__(self, composed: bool = False, **node_kwargs: Any) -> None:
+        """``composed``: the controller runs in this process and hands each command over by a
+        function call (``direct_command``; tfs_controller.composed_node), not on /joint_commands.
+        ``node_kwargs`` go to rclpy's Node (a composed process gives each node its own cli_args)."""
+        super().__init__("mujoco_bridge", **node_kwargs)
+        self.composed = composed
         p = declare_params(self, BRIDGE_PARAMS, self._on_params)
         self.duration_s: float = p["duration_s"]
         self.deadline_s: float = p["lockstep_deadline_s"]
@@ -93,7 +97,8 @@ class BridgeNode(Node):
             for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS)
         }
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
-        self.sub_commands = self.create_subscription(
+        # Composed: the commands come by function call; /joint_commands is then only recorded.
+        self.sub_commands = None if composed else self.create_subscription(
             JointState, JOINT_COMMANDS.name, self._on_command, JOINT_COMMANDS.qos
         )
         self.create_subscription(Float64MultiArray, "/push", self._on_push, RELIABLE_QOS)
@@ -186,7 +191,7 @@ class BridgeNode(Node):
         """Serve commands already in the queue; whether one of them stepped the simulation."""
         tick = self.sim.tick
         while self.sim.tick == tick and not self.finished:
-            if not take_one(self.sub_commands):
+            if self.sub_commands is None or not take_one(self.sub_commands):
                 return False
         return self.sim.tick != tick
 
@@ -194,7 +199,8 @@ class BridgeNode(Node):
         """Before tick 0 (within ``start_wait_s``): every state topic has a subscriber, in lockstep a
         controller publishes commands, and the ``wait_for_node`` recorder subscribes to every topic
         that has a publisher, so nothing of the run goes unrecorded."""
-        if not all(pub.get_subscription_count() > 0 for pub in self.pub.values()):
+        # (composed: the controller reads the state by function call, only a recorder subscribes)
+        if not self.composed and not all(pub.get_subscription_count() > 0 for pub in self.pub.values()):
             return False
         if self.mode == "lockstep" and self.count_publishers(JOINT_COMMANDS.name) == 0:
             return False
@@ -227,6 +233,18 @@ class BridgeNode(Node):
         if self.paused:
             return
         self._advance(self.efforts)
+
+    def awaiting_command(self) -> bool:
+        """Composed lockstep: the state of this tick is out and no command has stepped it yet."""
+        return self._started and not self.finished and not self.paused and self.mode == "lockstep"
+
+    def direct_command(self, efforts: np.ndarray) -> None:
+        """A composed controller's command for the current tick: step it (as ``_on_command``)."""
+        if self._ever_commanded:
+            self.slowest_round_trip_s = max(self.slowest_round_trip_s, time.monotonic() - self._published_at)
+        self._ever_commanded = True
+        self.efforts = efforts
+        self._advance(efforts)
 
     def _advance(self, efforts: np.ndarray) -> None:
         try:
@@ -346,7 +364,7 @@ class BridgeNode(Node):
         self.pub_diag.publish(msg)
 
 
-def _report_and_drain(node: BridgeNode, spin: Callable[[float], None]) -> None:
+def report_and_drain(node: BridgeNode, spin: Callable[[float], None]) -> None:
     node.get_logger().info(
         f"done: {node.sim.clock_ns * 1e-9:.3f} s simulated, real-time factor "
         f"{node.real_time_factor():.3f}, late commands {node.late_commands} "
@@ -358,7 +376,8 @@ def _report_and_drain(node: BridgeNode, spin: Callable[[float], None]) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     return run_node(
-        "mujoco_bridge", BridgeNode, lambda n: [n.sub_commands], lambda n: n.finished, _report_and_drain, argv,
+        "mujoco_bridge", BridgeNode, lambda n: [s for s in (n.sub_commands,) if s is not None], lambda n: n.finished,
+        report_and_drain, argv,
         exit_status=lambda n: n.exit_status,
     )
 

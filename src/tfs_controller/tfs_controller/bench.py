@@ -26,6 +26,7 @@ from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
 
 GOALS: dict[str, tuple[str, float]] = {
+    "graph_composed_rtf": (">=", 3.0),  # issue #15
     "inproc_rtf": (">=", 10.0),
     "inproc_rtf_3d": (">=", 5.0),  # issue #12: a 3D in-process recorded walk
     "inproc_overhead_ratio": ("<=", 3.0),
@@ -142,6 +143,25 @@ def graph_walk(sim_s: float, work: Path, scenario: str = "walk", suffix: str = "
     return out
 
 
+def composed_walk(sim_s: float, work: Path) -> dict[str, float]:
+    """The walking graph with bridge and controller composed in one process (``--compose``),
+    recorded: its real-time factor and the share of per-tick messages the recorder kept."""
+    from mujoco_bridge.cli.launch_cmd import launch_scenario
+    from mujoco_bridge.core.scenario import load_scenario
+    from mujoco_bridge.run_summary import summarize
+
+    sc = load_scenario("walk")
+    sc = type(sc)(**{**sc.__dict__, "duration_s": sim_s})
+    result, bag = launch_scenario(sc, work / "graph_bag_composed", timeout_s=600, composed=True)
+    if result.exit_code != 0:
+        raise RuntimeError(f"composed graph run failed (exit {result.exit_code})")
+    rtf, late = _bridge_rtf(result.lines["mujoco_bridge"])
+    topics = summarize(bag, None)["topics"]
+    kept = [t["count"] / t["expected"] for t in topics.values() if t["expected"]]
+    return {"graph_composed_rtf": rtf, "graph_composed_late_commands": late,
+            "graph_composed_recorded_fraction": min(kept) if kept else math.nan}
+
+
 def _timed(fn: Callable[[], Any], repeats: int) -> float:
     best = math.inf
     for _ in range(repeats):
@@ -218,6 +238,8 @@ def run_bench(quick: bool, progress: Callable[[str], None] = print) -> dict[str,
                                "_3d"))
         progress("lockstep graph ...")
         out.update(graph_walk(plan.graph_sim_s, work))
+        progress("composed graph ...")
+        out.update(composed_walk(plan.graph_sim_s, work))
         progress("lockstep 3D graph (hoap1) ...")
         out.update(graph_walk(plan.graph_sim_s, work, "walk_hoap1", "_3d", unrecorded=False))
         progress("GA ...")

@@ -15,7 +15,6 @@ and logged.
 
 from __future__ import annotations
 
-import array
 import dataclasses
 import math
 import sys
@@ -23,14 +22,17 @@ from typing import Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from numpy.typing import NDArray
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64, Float64MultiArray
 
 from mujoco_bridge.core.robot import CONTACT_POINTS, load_robot
+from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
+from mujoco_bridge.state_cdr import JointStateCdr
 from mujoco_bridge.state_msgs import (
     FOOT_CONTACTS,
     IMU,
@@ -60,8 +62,10 @@ LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability
 
 
 class ControllerNode(Node):
-    def __init__(self) -> None:
-        super().__init__("tfs_controller")
+    def __init__(self, composed: bool = False, **node_kwargs: Any) -> None:
+        """``composed``: in the bridge's process, ticked by ``direct_tick`` (composed_node), with no
+        state subscriptions of its own; ``node_kwargs`` go to rclpy's Node (its cli_args)."""
+        super().__init__("tfs_controller", **node_kwargs)
         p = declare_params(self, CONTROLLER_PARAMS)
         self.robot = load_robot(p["robot"])
         derived = gains_for_robot(self.robot).to_dict()
@@ -83,18 +87,18 @@ class ControllerNode(Node):
         joint_names = list(self.robot.joint_names)
         self.sensors = SensorValidator(joint_names, CONTACT_POINTS)
         self.rejected_patterns = 0
-        self.msg_cmd = JointState(name=joint_names)
         self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
-        self.msg_ref = JointState(name=joint_names)
         self.pub_ref = self.create_publisher(JointState, REFERENCE.name, REFERENCE.qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
-        self.hot_subscriptions = [
+        self.hot_subscriptions = [] if composed else [
             self.create_subscription(JointState, JOINT_STATES.name, lambda m: self._on_part("joints", m),
                                      JOINT_STATES.qos),
             self.create_subscription(Imu, IMU.name, lambda m: self._on_part("imu", m), IMU.qos),
             self.create_subscription(JointState, FOOT_CONTACTS.name, lambda m: self._on_part("contacts", m),
                                      FOOT_CONTACTS.qos),
         ]
+        self.cmd_cdr = JointStateCdr(joint_names, ("effort",))
+        self.ref_cdr = JointStateCdr(joint_names, ("position", "velocity"))
         self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
         self.phase_shifts = 0
         self.dropped_phase_shifts = 0
@@ -181,39 +185,40 @@ class ControllerNode(Node):
         parts = self.sync.put(kind, stamp, msg)
         if parts is None or (self.walking and not self.have_pattern):
             return
+        joints: JointState = parts["joints"]
+        imu: Imu = parts["imu"]
+        q, w = imu.orientation, imu.angular_velocity
+        self._control(stamp, np.asarray(joints.position), np.asarray(joints.velocity), (q.x, q.y, q.z, q.w),
+                      (w.x, w.y, w.z), np.asarray(parts["contacts"].position) > 0.5)  # closed > CONTACT_THRESHOLD_N
+
+    def direct_tick(self, stamp: int, reading: Any) -> NDArray[np.float64] | None:
+        """Composed: the command for the bridge's tick ``stamp`` from its SensorReading (the same
+        values /joint_states, /imu and /foot_contacts carry); None until the pattern has come."""
+        if self.walking and not self.have_pattern:
+            return None
+        return self._control(stamp, reading.joint_position_rad, reading.joint_velocity_rad_s,
+                             reading.imu_orientation_xyzw, reading.imu_angular_velocity_rad_s,
+                             reading.contact_normal_force_n > CONTACT_THRESHOLD_N)
+
+    def _control(self, stamp: int, position: Any, velocity: Any, quat_xyzw: Any, gyro: Any,
+                 switches: Any) -> NDArray[np.float64]:
+        """One tick: torques, published (pre-serialized) with the reference and any gait event."""
         if self._last_stamp >= 0 and stamp > self._last_stamp:
             self.dt = (stamp - self._last_stamp) / 1e9  # 1e6 / 1e9 is exactly the in-process 1 / 1000
         if self._pending_shift is not None and stamp - self._pending_shift[1] > PENDING_SHIFT_TIMEOUT_NS:
             self._apply_pending_shift()  # its pattern change was refused: the shift alone
         self._last_stamp = stamp
-        joints: JointState = parts["joints"]
-        imu: Imu = parts["imu"]
-        q, w = imu.orientation, imu.angular_velocity
-        q_xyzw = (q.x, q.y, q.z, q.w)
-        tau = self.controller.torques(
-            np.asarray(joints.position),
-            np.asarray(joints.velocity),
-            q_xyzw,
-            (w.x, w.y, w.z),
-            np.asarray(parts["contacts"].position) > 0.5,  # the switches (closed above CONTACT_THRESHOLD_N)
-            self.dt,
-        )
-        cmd = self.msg_cmd
-        cmd.header.stamp = msg.header.stamp
-        cmd.effort = array.array("d", tau.tobytes())
-        self.pub_cmd.publish(cmd)
+        tau = self.controller.torques(position, velocity, quat_xyzw, gyro, switches, self.dt)
+        self.pub_cmd.publish(self.cmd_cdr.encode(stamp, tau))
         self.ticks += 1
         if self.walking:  # after the command: off the lockstep path
             c = self.controller
-            ref = self.msg_ref
-            ref.header.stamp = msg.header.stamp
-            ref.position = array.array("d", c.q_ref.tobytes())
-            ref.velocity = array.array("d", c.qd_ref.tobytes())
-            self.pub_ref.publish(ref)
-            event = self.detector.update(stamp * 1e-9, c.stance, joints.position[:6], c.pitch_rad,
+            self.pub_ref.publish(self.ref_cdr.encode(stamp, c.q_ref, c.qd_ref))
+            event = self.detector.update(stamp * 1e-9, c.stance, np.asarray(position)[:6], c.pitch_rad,
                                          c.landing_sole_rad)
             if event is not None:
                 self.pub_events.publish(gait_event_msg.to_msg(event))
+        return tau
 
     def _publish_diagnostics(self) -> None:
         c = self.controller

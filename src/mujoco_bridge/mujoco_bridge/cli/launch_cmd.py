@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import sys
 from collections.abc import Callable
 from datetime import UTC, datetime
 from pathlib import Path
 
 from mujoco_bridge.bag.destination import check_bag_destination
 from mujoco_bridge.cli.argtypes import positive_float
-from mujoco_bridge.core.launch_description import NodeLaunch, load_launch
+from mujoco_bridge.core.launch_description import NodeLaunch, compose, load_launch
 from mujoco_bridge.core.pushes import parse_push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import Scenario, load_scenario
@@ -32,6 +33,8 @@ def add_run_options(p: argparse.ArgumentParser, default_scenario: str = "walk", 
     if no_record:
         p.add_argument("--no-record", action="store_true", help="leave the recorder out (nothing is recorded)")
     p.add_argument("--no-supervisor", action="store_true", help="leave the high-level supervisor out")
+    p.add_argument("--compose", action="store_true",
+                   help="bridge and controller as two nodes in one process, the tick handed over by a call")
 
 
 def resolve_scenario(args: argparse.Namespace) -> Scenario:
@@ -59,7 +62,8 @@ def default_bag_dir(scenario: str) -> Path:
 def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = None,
                     record: bool = True, extra_args: dict[str, str] | None = None,
                     supervisor: bool = True,
-                    monitor: Callable[[Launcher], None] | None = None) -> tuple[LaunchResult, Path]:
+                    monitor: Callable[[Launcher], None] | None = None,
+                    composed: bool = False) -> tuple[LaunchResult, Path]:
     """Run the scenario's graph; ``extra_args`` fill launch arguments the scenario cannot
     (a walking start state, computed from the pattern by tfs_controller)."""
     bag_dir = (bag or default_bag_dir(sc.name)).resolve()
@@ -77,20 +81,27 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
         nodes = [n for n in nodes if n.executable != "recorder"]
     if not supervisor or not getattr(sc, "supervisor", True):
         nodes = [n for n in nodes if n.executable != "tfs_supervisor"]
+    if composed:  # bridge and controller in one process (tfs_controller.composed_node)
+        nodes = compose(nodes)
     if sc.parameter_changes:  # played on sim time by a node of their own, through the parameter services
         from mujoco_bridge.scenario_player_node import changes_yaml
 
         nodes.insert(-1, NodeLaunch("mujoco_bridge", "scenario_player", "scenario_player",
                                     params={"changes_yaml": changes_yaml(sc.parameter_changes)}))
-    print(f"[launch] {sc.name}: {len(nodes)} nodes, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
+    kind = "processes" if composed else "nodes"
+    print(f"[launch] {sc.name}: {len(nodes)} {kind}, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
     result = Launcher(nodes, monitor=monitor).run(timeout_s=timeout_s)
     return result, bag_dir
 
 
 def _run(args: argparse.Namespace) -> int:
     sc = resolve_scenario(args)
-    result, bag = launch_scenario(sc, args.bag, args.timeout, record=not args.no_record,
-                                  supervisor=not args.no_supervisor)
+    try:
+        result, bag = launch_scenario(sc, args.bag, args.timeout, record=not args.no_record,
+                                      supervisor=not args.no_supervisor, composed=args.compose)
+    except ValueError as err:  # --compose on a graph without a bridge and a controller
+        print(f"tfs launch: {err}", file=sys.stderr)
+        return 2
     where = "nothing recorded" if args.no_record else f"bag {bag}"
     print(f"[launch] exit {result.exit_code} after {result.wall_time_s:.1f} s wall; {where}")
     return result.exit_code

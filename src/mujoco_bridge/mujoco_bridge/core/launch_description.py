@@ -40,6 +40,41 @@ class NodeLaunch:
         return args
 
 
+@dataclass(frozen=True)
+class ComposedLaunch(NodeLaunch):
+    """Several nodes in one process (``tfs_composed``): each keeps its own ``--ros-args``."""
+
+    parts: tuple[NodeLaunch, ...] = ()
+
+    def ros_args(self) -> list[str]:
+        args: list[str] = []
+        for part in self.parts:
+            args += ["--node", part.name, *part.ros_args()]  # the group is the node's own --ros-args
+        return args
+
+
+COMPOSED_NODES = ("mujoco_bridge", "tfs_controller")
+
+
+def compose(nodes: list[NodeLaunch]) -> list[NodeLaunch]:
+    """The bridge and the controller as one ``tfs_composed`` process where the bridge was (named
+    ``mujoco_bridge``, so the run ends when it does); the other nodes unchanged. ValueError when
+    the graph lacks either of them."""
+    parts = {n.name: n for n in nodes if n.name in COMPOSED_NODES}
+    missing = [name for name in COMPOSED_NODES if name not in parts]
+    if missing:
+        raise ValueError(f"--compose needs nodes named {' and '.join(COMPOSED_NODES)}; missing {', '.join(missing)}")
+    composed = ComposedLaunch("tfs_controller", "tfs_composed", "mujoco_bridge", on_exit="shutdown",
+                              parts=tuple(parts[name] for name in COMPOSED_NODES))
+    out: list[NodeLaunch] = []
+    for n in nodes:
+        if n.name == "mujoco_bridge":
+            out.append(composed)
+        elif n.name not in COMPOSED_NODES:
+            out.append(n)
+    return out
+
+
 def _ros_literal(value: str) -> str:
     """``-p`` parses its value as YAML: numbers and booleans pass as they are, any other
     text is quoted so it stays a string (an empty one included, not YAML null)."""
