@@ -35,6 +35,21 @@ N = TypeVar("N", bound=Node)
 TEARDOWN_LIMIT_S = 5.0  # wall time the rclpy/DDS teardown may take after the loop
 
 
+def init_with_stop_flag(args: list[str]) -> threading.Event:
+    """rclpy up with local DDS and our own SIGINT/SIGTERM handling: the returned event is set on
+    either signal, and the caller's loop ends (rclpy's handler would shut down under a callback)."""
+    ensure_local_dds()
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stopping = threading.Event()
+
+    def on_signal(_signum: int, _frame: FrameType | None) -> None:
+        stopping.set()
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    return stopping
+
+
 def run_node(
     name: str,
     make_node: Callable[[], N],
@@ -53,16 +68,7 @@ def run_node(
     line on stderr and exit 2. ``exit_status(node)``: the exit code once the loop has ended
     (default 0), e.g. a bridge whose simulation diverged.
     """
-    ensure_local_dds()
-    rclpy.init(args=sys.argv if argv is None else argv, signal_handler_options=SignalHandlerOptions.NO)
-    stop = False
-
-    def on_signal(_signum: int, _frame: FrameType | None) -> None:
-        nonlocal stop
-        stop = True
-
-    signal.signal(signal.SIGINT, on_signal)
-    signal.signal(signal.SIGTERM, on_signal)
+    stopping = init_with_stop_flag(sys.argv if argv is None else argv)
     try:
         node = make_node()
     except startup_errors as err:  # ConfigError included: names the file and field
@@ -75,9 +81,9 @@ def run_node(
     executor.add_node(node)
     spinner = HotPathSpinner(node, hot(node), executor)
     try:
-        while not stop and not finished(node):
+        while not stopping.is_set() and not finished(node):
             spinner.spin_once(timeout_s=0.1)
-        if not stop and on_finished is not None:
+        if not stopping.is_set() and on_finished is not None:
             on_finished(node, lambda seconds: _spin_for(spinner, seconds))
     finally:
         if on_exit is not None:

@@ -16,20 +16,16 @@ builds them for separate processes.
 from __future__ import annotations
 
 import os
-import signal
 import sys
 import threading
 import time
-from types import FrameType
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
-from rclpy.signals import SignalHandlerOptions
 
 from mujoco_bridge.bridge_node import BridgeNode, report_and_drain
-from mujoco_bridge.node_runner import TEARDOWN_LIMIT_S
+from mujoco_bridge.node_runner import TEARDOWN_LIMIT_S, init_with_stop_flag
 from mujoco_bridge.ros_params import guard_parameter_services, guard_sim_clock
-from mujoco_bridge.rosenv import ensure_local_dds
 from tfs_controller.controller_node import ControllerNode
 
 NODES = ("mujoco_bridge", "tfs_controller")
@@ -64,16 +60,7 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as err:
         print(f"tfs_composed: error: {err}", file=sys.stderr)
         return 2
-    ensure_local_dds()
-    rclpy.init(args=[sys.argv[0]], signal_handler_options=SignalHandlerOptions.NO)
-    stop = False
-
-    def on_signal(_signum: int, _frame: FrameType | None) -> None:
-        nonlocal stop
-        stop = True
-
-    signal.signal(signal.SIGINT, on_signal)
-    signal.signal(signal.SIGTERM, on_signal)
+    stopping = init_with_stop_flag([sys.argv[0]])
     try:
         bridge = BridgeNode(composed=True, cli_args=groups["mujoco_bridge"], use_global_arguments=False)
         controller = ControllerNode(composed=True, cli_args=groups["tfs_controller"], use_global_arguments=False)
@@ -88,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
         executor.add_node(node)
     last_housekeeping = 0.0
     try:
-        while not stop and not bridge.finished:
+        while not stopping.is_set() and not bridge.finished:
             now = time.monotonic()
             if now - last_housekeeping >= HOUSEKEEPING_PERIOD_S:
                 last_housekeeping = now
@@ -99,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
                     bridge.direct_command(tau)
                     continue
             executor.spin_once(timeout_sec=0.001)  # waiting: the start, a pattern, a pause
-        if not stop:
+        if not stopping.is_set():
             report_and_drain(bridge, lambda seconds: _spin_for(executor, seconds))
     finally:
         status = bridge.exit_status

@@ -83,6 +83,14 @@ def _load_rule() -> dict[str, float]:
 DEFAULT_COEFFICIENTS: dict[str, float] = _load_rule()
 
 
+def check_gains(gains: Any) -> None:
+    """ValueError unless every field of the gains dataclass is a finite number >= 0."""
+    for f in fields(gains):
+        v = getattr(gains, f.name)
+        if not (isinstance(v, int | float) and math.isfinite(v) and v >= 0.0):
+            raise ValueError(f"gain {f.name} must be finite and >= 0, got {v!r}")
+
+
 @dataclass(frozen=True)
 class WalkingGains:
     """The twelve gains of eqs 4.3 (stance) and 4.4 (swing), SI units."""
@@ -101,10 +109,7 @@ class WalkingGains:
     swing_ankle_kd_nm_s_rad: float
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            v = getattr(self, f.name)
-            if not (isinstance(v, int | float) and math.isfinite(v) and v >= 0.0):
-                raise ValueError(f"gain {f.name} must be finite and >= 0, got {v!r}")
+        check_gains(self)
 
     def to_dict(self) -> dict[str, float]:
         return {k: float(v) for k, v in asdict(self).items()}

@@ -27,13 +27,13 @@ orientation and gyro, the contact switches.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tfs_controller.core.gains import scales
+from tfs_controller.core.gains import check_gains, scales
 from tfs_controller.core.support import LEFT, RIGHT
 from tfs_controller.core.walking import HIP, TOE_ONLY_FROM, WalkingController, leg_slice
 from tfs_pattern_gen.core.frontal import FrontalPattern
@@ -69,10 +69,7 @@ class FrontalGains:
     hip_yaw_kd_nm_s_rad: float
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            v = getattr(self, f.name)
-            if not (isinstance(v, int | float) and math.isfinite(v) and v >= 0.0):
-                raise ValueError(f"gain {f.name} must be finite and >= 0, got {v!r}")
+        check_gains(self)
 
     def to_dict(self) -> dict[str, float]:
         return {k: float(v) for k, v in asdict(self).items()}

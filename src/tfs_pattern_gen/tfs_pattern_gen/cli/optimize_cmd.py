@@ -121,11 +121,16 @@ def _print_terms(res: FitnessResult, cfg: FitnessConfig) -> dict[str, Any]:
         for name, v, w in zip(FEASIBILITY_NAMES, res.feasibility[0], cfg.p_feasibility, strict=False):
             rows[name] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
             print(f"{name:<8}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
+    return _print_total(rows, res, cfg.c_max)
+
+
+def _print_total(rows: dict[str, Any], res: Any, c_max: float) -> dict[str, Any]:
+    """The fitness sum of a scored pattern (planar or 3D), printed and as the JSON's fields."""
     out = {"terms": rows, "objective_value": float(res.objective[0]), "penalty": float(res.penalty[0]),
-           "fitness": float(res.fitness[0]), "c_max": cfg.c_max, "step_length_m": float(res.step_length_m[0]),
+           "fitness": float(res.fitness[0]), "c_max": c_max, "step_length_m": float(res.step_length_m[0]),
            "touchdown_error_s": float(res.touchdown_error_s[0])}
     print(f"f = sum w_i f_i = {out['objective_value']:.2f}   P = sum p_i s_i = {out['penalty']:.2f}   "
-          f"fitness = C_max - f - P = {cfg.c_max:g} - {out['objective_value']:.2f} - {out['penalty']:.2f} "
+          f"fitness = C_max - f - P = {c_max:g} - {out['objective_value']:.2f} - {out['penalty']:.2f} "
           f"= {out['fitness']:.2f}")
     print(f"planned step {out['step_length_m']:.4f} m, touch-down {out['touchdown_error_s']:+.4f} s from t2")
     return out
@@ -162,14 +167,7 @@ def _print_terms_3d(res: Fitness3dResult, cfg: Fitness3dConfig) -> dict[str, Any
         for name, v, w in zip(names, values, weights, strict=False):
             rows[name] = {"value": float(v), "weight": float(w), "cost": float(v * w)}
             print(f"{name:<13}{v:>12.5g}{w:>9g}{v * w:>10.2f}")
-    out = {"terms": rows, "objective_value": float(res.objective[0]), "penalty": float(res.penalty[0]),
-           "fitness": float(res.fitness[0]), "c_max": cfg.c_max, "step_length_m": float(res.step_length_m[0]),
-           "touchdown_error_s": float(res.touchdown_error_s[0])}
-    print(f"f = sum w_i f_i = {out['objective_value']:.2f}   P = sum p_i s_i = {out['penalty']:.2f}   "
-          f"fitness = C_max - f - P = {cfg.c_max:g} - {out['objective_value']:.2f} - {out['penalty']:.2f} "
-          f"= {out['fitness']:.2f}")
-    print(f"planned step {out['step_length_m']:.4f} m, touch-down {out['touchdown_error_s']:+.4f} s from t2")
-    return out
+    return _print_total(rows, res, cfg.c_max)
 
 
 def _frontal_summary(x: np.ndarray, omega: float, robot: Any, slope: float, cfg: Fitness3dConfig,

@@ -108,13 +108,17 @@ def optimise_pattern(robot: RobotLike, problem: PatternProblem, optimizer: str =
         res = evaluate(pop, omega, robot, slope, cfg)
         return res.fitness, res.penalty
 
-    if optimizer == "ga":
-        result = run_ga(fitness_fn, bounds.lower, bounds.upper, ga_cfg, np.random.default_rng(seed), progress)
-    else:
-        result = run_cmaes(fitness_fn, bounds.lower, bounds.upper, ga_cfg.pop_size, ga_cfg.generations,
-                           seed, progress)
+    result = _search(fitness_fn, bounds, ga_cfg, optimizer, seed, progress)
     best = evaluate(result.best_x, omega, robot, slope, cfg)
     return PatternRun(result, best, cfg, ga_cfg.pop_size, ga_cfg.generations)
+
+
+def _search(fitness_fn: Any, bounds: Any, ga_cfg: Any, optimizer: str, seed: int,
+            progress: ProgressFn | None) -> Any:
+    """The GA or CMA-ES over ``bounds`` with ``ga_cfg``'s population and generations."""
+    if optimizer == "ga":
+        return run_ga(fitness_fn, bounds.lower, bounds.upper, ga_cfg, np.random.default_rng(seed), progress)
+    return run_cmaes(fitness_fn, bounds.lower, bounds.upper, ga_cfg.pop_size, ga_cfg.generations, seed, progress)
 
 
 def _optimise_3d(robot: RobotLike, problem: PatternProblem, optimizer: str, pop_size: int | None,
@@ -132,11 +136,7 @@ def _optimise_3d(robot: RobotLike, problem: PatternProblem, optimizer: str, pop_
         res = evaluate_3d(pop, omega, robot3, slope, cfg)
         return res.fitness, res.penalty
 
-    if optimizer == "ga":
-        result = run_ga(fitness_fn, bounds.lower, bounds.upper, ga_cfg, np.random.default_rng(seed), progress)
-    else:
-        result = run_cmaes(fitness_fn, bounds.lower, bounds.upper, ga_cfg.pop_size, ga_cfg.generations,
-                           seed, progress)
+    result = _search(fitness_fn, bounds, ga_cfg, optimizer, seed, progress)
     best = evaluate_3d(result.best_x, omega, robot3, slope, cfg)
     return PatternRun(result, best, cfg, ga_cfg.pop_size, ga_cfg.generations)
 
