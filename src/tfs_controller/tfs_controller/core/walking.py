@@ -235,12 +235,18 @@ class WalkingController:
         if self.mode == "stand":
             return self.standing.torques(q, qd, pitch, pitch_rate)
 
-        touched = self.support.update(contact_switches, dt, self.swing_progress() >= TOE_ONLY_FROM)
-        self._advance_phase(touched, dt)
-        self._read_landing_sole(touched, q, pitch, contact_switches, dt)
-        q_ref, qd_ref = self.table.sample(self.phase)
+        q_ref, qd_ref = self.follow_pattern(q, pitch, contact_switches, dt)
         self.q_ref, self.qd_ref = q_ref, qd_ref
         return self.reaction_torques(q, qd, pitch, pitch_rate, q_ref, qd_ref, self.stance)
+
+    def follow_pattern(self, q_sagittal: NDArray[np.float64], pitch: float, contact_switches: ArrayLike,
+                       dt: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """A walking tick's bookkeeping: the stance leg from the switches, the phase, the slope under
+        a landed foot; the pattern's sagittal targets and rates at the new phase."""
+        touched = self.support.update(contact_switches, dt, self.swing_progress() >= TOE_ONLY_FROM)
+        self._advance_phase(touched, dt)
+        self._read_landing_sole(touched, q_sagittal, pitch, contact_switches, dt)
+        return self.table.sample(self.phase)
 
     def _read_landing_sole(self, touched: bool, q: NDArray[np.float64], pitch: float,
                            contact_switches: ArrayLike, dt: float) -> None:

@@ -35,7 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from tfs_controller.core.gains import check_gains, scales
 from tfs_controller.core.support import LEFT, RIGHT
-from tfs_controller.core.walking import HIP, TOE_ONLY_FROM, WalkingController, leg_slice
+from tfs_controller.core.walking import HIP, WalkingController, leg_slice
 from tfs_pattern_gen.core.frontal import FrontalPattern
 
 N_SAGITTAL = 6
@@ -195,10 +195,7 @@ class WalkingController3D(WalkingController):
         roll_rate, pitch_rate = float(gyro[0]), float(gyro[1])
         if self.mode == "stand":
             return self._stand(q, qd, roll, pitch, roll_rate, pitch_rate)
-        touched = self.support.update(contact_switches, dt, self.swing_progress() >= TOE_ONLY_FROM)
-        self._advance_phase(touched, dt)
-        self._read_landing_sole(touched, q[:N_SAGITTAL], pitch, contact_switches, dt)
-        q_sag, qd_sag = self.table.sample(self.phase)
+        q_sag, qd_sag = self.follow_pattern(q[:N_SAGITTAL], pitch, contact_switches, dt)
         tau = np.zeros(12)
         stance, swing = self.stance, self.support.swing
         tau[:N_SAGITTAL] = self.reaction_torques(q[:N_SAGITTAL], qd[:N_SAGITTAL], pitch, pitch_rate,
