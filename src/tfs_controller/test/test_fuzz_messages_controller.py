@@ -44,7 +44,9 @@ class Published:
     def __init__(self) -> None:
         self.sent: list[tuple[int, np.ndarray]] = []
 
-    def publish(self, msg: JointState) -> None:
+    def publish(self, msg: JointState | bytes) -> None:
+        if isinstance(msg, bytes):  # the controller publishes its command pre-serialized
+            msg = deserialize_message(msg, JointState)
         self.sent.append((stamp_ns(msg.header.stamp), np.array(msg.effort)))
 
 
