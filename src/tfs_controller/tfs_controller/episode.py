@@ -318,6 +318,7 @@ class Episode:
         dt = self.dt
         stamp = sim.clock_ns
         s = sim.sense()
+        truth = None
         if self.recorder is not None:
             truth = sim.ground_truth()
             rec = self.recorder
@@ -374,7 +375,7 @@ class Episode:
             result.trace_t_s.append(sim.episode_time_s)
             result.trace_vx_mps.append(float(sim.data.qvel[0]))
         if tick % FALL_CHECK_TICKS == 0:
-            reason = fall_reason(sim, self.stand_z)
+            reason = fall_reason(sim, self.stand_z, truth)  # the state has not moved since it was read
             if reason is not None and not result.fell:
                 result.fell, result.fall_time_s, result.fall_reason = True, sim.episode_time_s, reason
                 if self.stop_on_fall:

@@ -34,6 +34,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tfs_controller.core.gains import check_gains, scales
+from tfs_controller.core.imu import pitch_from_quaternion, roll_from_quaternion
 from tfs_controller.core.support import LEFT, RIGHT
 from tfs_controller.core.walking import HIP, WalkingController, leg_slice
 from tfs_pattern_gen.core.frontal import FrontalPattern
@@ -106,13 +107,6 @@ def frontal_gains_for_robot(robot: Any, coefficients: dict[str, float] | None = 
     return FrontalGains(**{**derived, **own})
 
 
-def euler_from_quaternion(x: float, y: float, z: float, w: float) -> tuple[float, float]:
-    """(roll, pitch) of a unit quaternion, ZYX convention."""
-    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
-    return roll, pitch
-
-
 def hip_axes(yaw: float, roll: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Pitch and roll axes of a hip in the trunk frame: ``R_hz R_hx y`` and ``R_hz x`` (eqs 6.1, 6.4)."""
     cy, sy, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(roll), math.sin(roll)
@@ -172,9 +166,7 @@ class WalkingController3D(WalkingController):
 
     def frontal_reference(self) -> tuple[float, float]:
         """Stance hip roll reference and rate in the stance leg's sense (eq 6.8 or 6.11)."""
-        period = 0.5 * self.pattern.cycle_period_s
-        q, qd = self.frontal.sample(self.step_time_s(), period)
-        return float(q), float(qd)
+        return self.frontal.sample_at(self.step_time_s(), 0.5 * self.pattern.cycle_period_s)
 
     def torques(
         self,
@@ -189,7 +181,7 @@ class WalkingController3D(WalkingController):
         q = np.asarray(joint_pos, dtype=np.float64)
         qd = np.asarray(joint_vel, dtype=np.float64)
         x, y, z, w = (float(v) for v in np.asarray(imu_quat_xyzw))
-        roll, pitch = euler_from_quaternion(x, y, z, w)
+        roll, pitch = roll_from_quaternion(x, y, z, w), pitch_from_quaternion(x, y, z, w)
         self.roll_rad, self.pitch_rad = roll, pitch
         gyro = np.asarray(imu_gyro, dtype=np.float64)
         roll_rate, pitch_rate = float(gyro[0]), float(gyro[1])
@@ -208,7 +200,7 @@ class WalkingController3D(WalkingController):
         st_hr, sw_hr = frontal_index(stance, HIP_ROLL), frontal_index(swing, HIP_ROLL)
         st_ar, sw_ar = frontal_index(stance, ANKLE_ROLL), frontal_index(swing, ANKLE_ROLL)
         # eq 6.5: the stance ankle roll's reaction on the leg drives the stance hip roll.
-        ref, ref_rate = self.frontal.sample_at(self.step_time_s(), 0.5 * self.pattern.cycle_period_s)
+        ref, ref_rate = self.frontal_reference()
         sign = stance_sign(stance)
         ref, ref_rate = sign * ref, sign * ref_rate
         q_ref[st_hr], qd_ref[st_hr] = ref, ref_rate
