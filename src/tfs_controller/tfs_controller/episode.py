@@ -49,6 +49,7 @@ from mujoco_bridge.core.scenario import ParameterChange
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SensorReading, SimConfig
 from mujoco_bridge.core.terrain import Terrain
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
+from tfs_controller.core.lateral_damping import CoMModel
 from tfs_controller.core.slope_adaptation import load_slope_model
 from tfs_controller.core.standing import StandingController, StandingGains
 from tfs_controller.core.step_length import LegGeometry
@@ -182,7 +183,9 @@ def make_controller(
     slope_rad: float = 0.0,
     frontal: FrontalPattern | None = None,
 ) -> WalkingController:
-    """The controller an episode (and the ROS node) uses for ``robot`` (3D: ``frontal`` required)."""
+    """The controller an episode (and the ROS node) uses for ``robot`` (3D: ``frontal`` required;
+    its ``damping``, when set, selects strategy 2's stance ankle, eqs 7.1-7.3, with the robot's
+    mass model for the sensed CoM velocity)."""
     leg = robot.thigh.length_m + robot.shank.length_m
     standing = StandingController(StandingGains.for_robot(robot.total_mass_kg(), leg))
     common: dict[str, Any] = dict(
@@ -199,7 +202,7 @@ def make_controller(
         roll_budget = robot.total_mass_kg() * 9.81 * 0.5 * robot.foot.width_m
         return WalkingController3D(pattern, gains or gains_for_robot(robot), frontal=frontal,
                                    frontal_gains=frontal_gains_for_robot(robot), ankle_roll_budget_nm=roll_budget,
-                                   **common)
+                                   com_model=CoMModel.for_robot(robot), **common)
     return WalkingController(pattern, gains or gains_for_robot(robot), **common)
 
 

@@ -3,6 +3,10 @@
 The search (tfs_controller.frontal_search) fits eq 6.11's (c1, R1, c2) so that the first step
 ends in the lateral state it began with; the file it writes is the input pattern with
 ``frontal: {c1, R1, c2}``, walkable with ``tfs walk --pattern FILE``.
+
+``--strategy damping`` (thesis 7.1-7.2): the same for strategy 2, fitting R_y, k_d and the start
+roll rate at ``--phi``; the file carries ``frontal: {damping: {R_y, phi, k_d}}`` and the start
+(``start_roll_rate_rad_s``, to give ``tfs walk`` as ``--start-roll-rate``).
 """
 
 from __future__ import annotations
@@ -18,12 +22,14 @@ from mujoco_bridge.cli.argtypes import finite_float, positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
-from tfs_controller.frontal_search import first_step, search_basic_frontal
+from tfs_controller.frontal_search import first_step, search_basic_frontal, search_damping
 from tfs_controller.initial_state_3d import THESIS_ROLL_RATE_RAD_S, LateralStart, natural_roll_rate_rad_s
 from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
 
 
 def _run(args: argparse.Namespace) -> int:
+    if args.strategy == "damping":
+        return _run_damping(args)
     try:
         robot = load_robot(args.robot)
         pf = load_pattern(args.pattern)
@@ -80,8 +86,79 @@ def _run(args: argparse.Namespace) -> int:
     return 0 if max(e_pos, e_vel) <= args.tolerance else 1
 
 
+def _run_damping(args: argparse.Namespace) -> int:
+    try:
+        robot = load_robot(args.robot)
+        pf = load_pattern(args.pattern)
+        pf.check_robot(robot.name, robot.is_3d)
+        if not math.isfinite(args.phi) or abs(args.phi) > 1.0:
+            raise ValueError(f"--phi must be within +-1 m/s, got {args.phi}")
+    except (ConfigError, ValueError) as err:
+        print(f"tfs frontal: {err}", file=sys.stderr)
+        return 2
+    assert pf.frontal is not None  # check_robot: a 3D robot has a 3D pattern
+    terrain = parse_terrain(args.terrain)
+    t0 = time.perf_counter()
+    start = None if args.start is None else tuple(args.start)
+    result = search_damping(robot, terrain, pf.pattern, pf.frontal, args.v0, args.start_hip_roll, args.phi,
+                            seed=args.seed, generations=args.generations, start=start,  # type: ignore[arg-type]
+                            match_steps=args.match_steps)
+    wall = time.perf_counter() - t0
+    dp, lateral = result.damping, result.lateral
+    frontal = pf.frontal.with_damping(dp)
+    check = first_step(robot, terrain, pf.pattern, frontal, args.v0, lateral, steps=args.check_steps)
+    o = result.outcome
+    e_pos, e_vel = o.relative_errors()
+    print(f"basic damping pattern (eqs 7.1-7.3): R_y {dp.r_y_m:.5f} m, phi {dp.phi_m_s:.4f} m/s, "
+          f"k_d {dp.k_d_nm_s_m:.4f} N m s/m; start roll rate {lateral.hip_roll_rate_rad_s:.4f} rad/s")
+    print(f"start:  offset {o.start.offset_m:.4f} m, velocity {o.start.velocity_m_s:.4f} m/s")
+    if o.end is not None:
+        print(f"end of step 1: offset {o.end.offset_m:.4f} m, velocity {o.end.velocity_m_s:.4f} m/s "
+              f"(errors {100 * e_pos:.1f} % and {100 * e_vel:.1f} %)")
+    else:
+        print("end of step 1: none (the first step failed)")
+    print(f"steps walked with it unadjusted (of {args.check_steps}): {check.steps_walked}")
+    print(f"{result.evaluations} walks of {args.match_steps} step(s) in {wall:.1f} s")
+    out: Path = args.out
+    record = {
+        "name": out.stem,
+        "source": f"tfs frontal --strategy damping --robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
+                  f"--phi {args.phi:g} --match-steps {args.match_steps} --seed {args.seed} "
+                  f"--generations {args.generations}"
+                  + ("" if args.start is None else " --start " + " ".join(f"{v:g}" for v in args.start)),
+        "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
+        "frontal": {**({} if pf.frontal.halves is None else dict(zip(("c1", "R1", "c2"), pf.frontal.halves,
+                                                                     strict=True))),
+                    "damping": {"R_y": round(dp.r_y_m, 6), "phi": round(dp.phi_m_s, 6),
+                                "k_d": round(dp.k_d_nm_s_m, 6)}},
+        "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
+        "start_v0_mps": args.v0, "start_hip_roll_rad": lateral.hip_roll_rad,
+        "start_roll_rate_rad_s": round(lateral.hip_roll_rate_rad_s, 6),
+    }
+    out.parent.mkdir(parents=True, exist_ok=True)
+    save_pattern(out, record)
+    print(f"pattern: {out}")
+    if args.json:
+        summary = {"R_y_m": dp.r_y_m, "phi_m_s": dp.phi_m_s, "k_d_nm_s_m": dp.k_d_nm_s_m,
+                   "start_roll_rate_rad_s": lateral.hip_roll_rate_rad_s, "start": vars(o.start),
+                   "end": None if o.end is None else vars(o.end), "offset_error": e_pos, "velocity_error": e_vel,
+                   "evaluations": result.evaluations, "steps_walked": check.steps_walked, "wall_time_s": wall,
+                   "history": result.history}
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(summary, indent=2))
+    return 0 if max(e_pos, e_vel) <= args.tolerance else 1
+
+
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("frontal", help="search a basic frontal pattern (eq 6.11: c1, R1, c2) for a 3D robot")
+    p = sub.add_parser("frontal", help="search a basic frontal pattern (eq 6.11: c1, R1, c2; or strategy 2's "
+                       "damping R_y, k_d, start) for a 3D robot")
+    p.add_argument("--strategy", choices=("c1", "damping"), default="c1",
+                   help="c1: eq 6.11's (c1, R1, c2), thesis 6.3 (default); damping: strategy 2, eqs 7.1-7.3 "
+                        "(R_y, k_d and the start roll rate at --phi)")
+    p.add_argument("--phi", type=finite_float, default=0.0, metavar="M_S",
+                   help="damping: eq 7.1's phi to fit the rest at, m/s (default 0)")
+    p.add_argument("--match-steps", type=int, default=1, metavar="N",
+                   help="damping: match the start at each of the first N touch-downs (default 1, the thesis's)")
     p.add_argument("--robot", default="hoap1", help="a 3D robot (default hoap1)")
     p.add_argument("--pattern", default="hoap1_fit", help="a 3D pattern: its D1 and sagittal part are kept")
     p.add_argument("--terrain", default="flat")
@@ -93,7 +170,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--generations", type=int, default=25, help="CMA-ES generations of 8 (default 25)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--start", type=finite_float, nargs=3, metavar=("C1", "R1", "C2"),
-                   help="start the search here, with a smaller step (default: c1 0, R1 1, c2 0)")
+                   help="start the search here, with a smaller step (default: c1 0, R1 1, c2 0; damping: "
+                        "R_y m, k_d N m s/m, roll rate rad/s, default from the robot's natural roll rate)")
     p.add_argument("--check-steps", type=int, default=20, help="steps to try the result for (default 20)")
     p.add_argument("--tolerance", type=positive_float, default=0.1,
                    help="exit 1 unless both end errors are within this fraction (default 0.1)")

@@ -14,6 +14,10 @@ leg, as the planar controller), then per leg hip yaw, hip roll, ankle roll.
   reference (``FrontalPattern``, in the stance leg's sense: positive = trunk over the stance
   foot; joint angle = that times -1 for the left leg, +1 for the right, because a positive hip
   roll swings the foot to +y).
+- Or, with a ``DampingPattern`` (strategy 2, thesis 7.1, ``core.lateral_damping``): the stance
+  ankle roll is the damping force generator of eq 7.3, ``tau' = k_d (y_dot_hat - y_dot)`` with
+  eq 7.2's reference velocity and the CoM's lateral velocity from the encoders and the IMU.
+  Everything else (6.1-6.4, 6.6, 6.7) is unchanged.
 - Swing hip roll and ankle roll, eq 6.6: PD, the swing leg parallel to the stance leg (its
   hip roll follows the stance hip roll as sensed) and its sole level (ankle roll = minus the
   hip roll minus the trunk roll).
@@ -35,9 +39,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from tfs_controller.core.gains import check_gains, scales
 from tfs_controller.core.imu import pitch_from_quaternion, roll_from_quaternion
+from tfs_controller.core.lateral_damping import CoMModel, ankle_roll_joint_torque, stance_sign
 from tfs_controller.core.support import LEFT, RIGHT
 from tfs_controller.core.walking import HIP, WalkingController, leg_slice
-from tfs_pattern_gen.core.frontal import FrontalPattern
+from tfs_pattern_gen.core.frontal import DampingPattern, FrontalPattern
 
 N_SAGITTAL = 6
 # Indices of the frontal joints within a 12-vector (JOINT_NAMES_3D order).
@@ -47,11 +52,6 @@ HIP_YAW, HIP_ROLL, ANKLE_ROLL = 0, 1, 2
 def frontal_index(leg: int, joint: int) -> int:
     """Index in JOINT_NAMES_3D of a leg's frontal joint (HIP_YAW, HIP_ROLL or ANKLE_ROLL)."""
     return N_SAGITTAL + 3 * leg + joint
-
-
-def stance_sign(leg: int) -> float:
-    """Joint hip roll per unit of stance-sense roll (trunk over the stance foot)."""
-    return -1.0 if leg == LEFT else 1.0
 
 
 @dataclass(frozen=True)
@@ -146,19 +146,44 @@ class WalkingController3D(WalkingController):
     law with the 3D trunk coupling, plus the frontal and transverse joints (module docstring)."""
 
     def __init__(self, *args: Any, frontal: FrontalPattern, frontal_gains: FrontalGains,
-                 ankle_roll_budget_nm: float | None = None, **kwargs: Any) -> None:
+                 ankle_roll_budget_nm: float | None = None, com_model: CoMModel | None = None,
+                 **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
-        self.frontal = frontal
         self.frontal_gains = frontal_gains
         # What the sole can transmit about its long edge before it rolls onto it (m g w / 2).
         self.ankle_roll_budget_nm = ankle_roll_budget_nm
+        # The mass model strategy 2 estimates the CoM's lateral velocity with (core.lateral_damping).
+        self.com_model = com_model
+        self.damping: DampingPattern | None = None
+        self.set_frontal(frontal)
         self.roll_rad = 0.0
+        # Strategy 2's last tick (sensed, stance sense; 0 in eq 6.5's mode): CoM lateral position
+        # from the stance ankle (m), its velocity and eq 7.2's reference (m/s), eq 7.3's torque (N m).
+        self.lateral_y_m = 0.0
+        self.lateral_y_dot_m_s = 0.0
+        self.lateral_y_dot_ref_m_s = 0.0
+        self.damping_torque_nm = 0.0
         self.q_ref = np.zeros(12)
         self.qd_ref = np.zeros(12)
 
-    def set_frontal(self, frontal: FrontalPattern) -> None:
-        """A changed frontal reference from the next tick (a balance learner's action)."""
-        self.frontal = frontal
+    def set_frontal(self, frontal: FrontalPattern | DampingPattern) -> None:
+        """A changed frontal reference from the next tick (a balance learner's action).
+
+        A ``FrontalPattern`` replaces the hip-roll reference, and its ``damping`` (None: eq 6.5)
+        the stance ankle's mode; a ``DampingPattern`` keeps the hip-roll reference and switches
+        the stance ankle to strategy 2 with it (eqs 7.1-7.3), e.g. ``ctrl.set_frontal(
+        ctrl.damping.with_phi(phi))`` at a touch-down.
+        """
+        if isinstance(frontal, DampingPattern):
+            damping: DampingPattern | None = frontal
+        elif isinstance(frontal, FrontalPattern):
+            self.frontal = frontal
+            damping = frontal.damping
+        else:
+            raise TypeError(f"set_frontal takes a FrontalPattern or a DampingPattern, got {type(frontal).__name__}")
+        if damping is not None and self.com_model is None:
+            raise ValueError("strategy 2 (a DampingPattern) needs the robot's CoMModel (com_model=)")
+        self.damping = damping
 
     def step_time_s(self) -> float:
         """Time since the stance leg's planned touch-down, along the pattern's phase."""
@@ -204,8 +229,11 @@ class WalkingController3D(WalkingController):
         sign = stance_sign(stance)
         ref, ref_rate = sign * ref, sign * ref_rate
         q_ref[st_hr], qd_ref[st_hr] = ref, ref_rate
-        t_ar = -(fg.stance_ankle_roll_kp_nm_rad * (ref - qs[st_hr])
-                 + fg.stance_ankle_roll_kd_nm_s_rad * (ref_rate - qds[st_hr]))
+        if self.damping is None:
+            t_ar = -(fg.stance_ankle_roll_kp_nm_rad * (ref - qs[st_hr])
+                     + fg.stance_ankle_roll_kd_nm_s_rad * (ref_rate - qds[st_hr]))
+        else:
+            t_ar = self._damping_torque(qs, qds, roll, (float(gyro[0]), float(gyro[1]), float(gyro[2])), stance)
         if self.ankle_roll_budget_nm is not None:
             t_ar = min(max(t_ar, -self.ankle_roll_budget_nm), self.ankle_roll_budget_nm)
         tau[st_ar] = t_ar
@@ -240,6 +268,19 @@ class WalkingController3D(WalkingController):
         tau[st_hr] = tau_r
         self.q_ref, self.qd_ref = q_ref, qd_ref
         return tau
+
+    def _damping_torque(self, qs: list[float], qds: list[float], roll: float,
+                        gyro: tuple[float, float, float], stance: int) -> float:
+        """Strategy 2 (thesis 7.1): eq 7.3's ``tau' = k_d (y_dot_hat - y_dot)`` as a joint torque."""
+        assert self.damping is not None and self.com_model is not None  # set_frontal checked
+        y, y_dot = self.com_model.lateral(qs, qds, roll, gyro, stance)
+        t = self.step_time_s()
+        omega = self.pattern.omega_h_rad_s  # the stride frequency (eq 7.1): w t runs 0 .. pi over a step
+        y_dot_ref = self.damping.velocity_at(t, omega)  # eq 7.2
+        tau_prime = self.damping.torque(t, omega, y_dot)  # eq 7.3, k_p = 0
+        self.lateral_y_m, self.lateral_y_dot_m_s = y, y_dot
+        self.lateral_y_dot_ref_m_s, self.damping_torque_nm = y_dot_ref, tau_prime
+        return ankle_roll_joint_torque(tau_prime, stance)
 
     def _stand(self, q: NDArray[np.float64], qd: NDArray[np.float64], roll: float, pitch: float,
                roll_rate: float, pitch_rate: float) -> NDArray[np.float64]:

@@ -22,7 +22,7 @@ exactly the printed condition; with higher orders ``sin(i pi / 2)`` is
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -111,6 +111,56 @@ def damping_torque_7_3(y_dot_desired: ArrayLike, y_dot: ArrayLike, k_d: float) -
 
 N_FRONTAL_GENES = 5  # D1..D5 of eq 6.9
 
+# Bounds of a damping pattern's fields (DampingPattern): beyond them a value is a typo, not a gait.
+MAX_R_Y_M = 0.5
+MAX_PHI_M_S = 1.0
+MAX_K_D_NM_S_M = 1e4
+
+
+@dataclass(frozen=True)
+class DampingPattern:
+    """The frontal reference of strategy 2 (thesis 7.1): the lateral velocity the stance ankle's
+    damping torque drives the CoM to, ``y_dot_hat = R_y w cos(w t) + phi`` (eq 7.2, from eq 7.1's
+    ``y_hat = R_y sin(w t) + phi t``), ``w`` the stride frequency (pi / step period), ``t`` the
+    time since the step's touch-down; torque ``tau' = k_d (y_dot_hat - y_dot)`` (eq 7.3, k_p = 0).
+
+    Units (the thesis gives none, and its R_y = 0.4 cannot be metres on HOAP-I; README, "Where we
+    depart"): ``y`` is the whole-body CoM's lateral position in the stance leg's sense (positive
+    toward the stance foot), in metres, so ``r_y_m`` is the planned lateral excursion over the
+    step (m), ``phi_m_s`` a constant lateral velocity added to the whole step (m/s; positive:
+    toward the stance foot), ``k_d_nm_s_m`` the ankle roll torque per m/s of velocity error.
+    A balance learner changes ``phi`` once a step (``with_phi``).
+    """
+
+    r_y_m: float
+    phi_m_s: float = 0.0
+    k_d_nm_s_m: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.r_y_m) and 0.0 <= self.r_y_m <= MAX_R_Y_M):
+            raise ValueError(f"damping R_y must be within [0, {MAX_R_Y_M}] m, got {self.r_y_m}")
+        if not (math.isfinite(self.phi_m_s) and abs(self.phi_m_s) <= MAX_PHI_M_S):
+            raise ValueError(f"damping phi must be within +-{MAX_PHI_M_S} m/s, got {self.phi_m_s}")
+        if not (math.isfinite(self.k_d_nm_s_m) and 0.0 < self.k_d_nm_s_m <= MAX_K_D_NM_S_M):
+            raise ValueError(f"damping k_d must be > 0 and at most {MAX_K_D_NM_S_M:g} N m s/m, got {self.k_d_nm_s_m}")
+
+    def with_phi(self, phi_m_s: float) -> DampingPattern:
+        """The same pattern with another phi (the balance learner's action, thesis 7.1)."""
+        return replace(self, phi_m_s=float(phi_m_s))
+
+    def position_at(self, t_s: float, omega_rad_s: float) -> float:
+        """``y_hat = R_y sin(w t) + phi t`` (eq 7.1), m from the touch-down's position."""
+        return self.r_y_m * math.sin(omega_rad_s * t_s) + self.phi_m_s * t_s
+
+    def velocity_at(self, t_s: float, omega_rad_s: float) -> float:
+        """``y_dot_hat = R_y w cos(w t) + phi`` (eq 7.2), m/s toward the stance foot."""
+        return self.r_y_m * omega_rad_s * math.cos(omega_rad_s * t_s) + self.phi_m_s
+
+    def torque(self, t_s: float, omega_rad_s: float, y_dot_m_s: float) -> float:
+        """``tau' = k_d (y_dot_hat - y_dot)`` (eq 7.3): the torque on the stance leg about its
+        ankle that pushes the CoM toward the stance foot (N m; the joint torque is its reaction)."""
+        return self.k_d_nm_s_m * (self.velocity_at(t_s, omega_rad_s) - y_dot_m_s)
+
 
 @dataclass(frozen=True)
 class FrontalPattern:
@@ -119,12 +169,17 @@ class FrontalPattern:
 
     Eq 6.8 (``R sum D_i sin(i pi t / T) + c``) unless ``halves = (c1, R1, c2)`` is given: then
     eq 6.11 with D1, R2 from its continuity condition ``c1 + R1 D1 = c2 + R2 D1``.
+
+    ``damping`` set: strategy 2 (thesis 7.1, ``DampingPattern``): the stance ankle roll is the
+    damping force generator of eq 7.3 instead of eq 6.5's drive of the hip roll to this reference
+    (the hip roll reference is then only recorded).
     """
 
     d: tuple[float, ...]
     r: float = 1.0
     c: float = 0.0
     halves: tuple[float, float, float] | None = None
+    damping: DampingPattern | None = None
 
     def __post_init__(self) -> None:
         if not self.d or not all(math.isfinite(v) and abs(v) <= math.pi for v in self.d):
@@ -146,7 +201,11 @@ class FrontalPattern:
         return (c1 + r1 * self.d[0] - c2) / self.d[0]
 
     def with_halves(self, c1: float, r1: float, c2: float) -> FrontalPattern:
-        return FrontalPattern(self.d, self.r, self.c, (float(c1), float(r1), float(c2)))
+        return replace(self, halves=(float(c1), float(r1), float(c2)))
+
+    def with_damping(self, damping: DampingPattern | None) -> FrontalPattern:
+        """The same reference with strategy 2's damping pattern (None: back to eq 6.5)."""
+        return replace(self, damping=damping)
 
     def sample_at(self, t_s: float, step_period_s: float) -> tuple[float, float]:
         """``sample`` at one time, in plain floats (the controller's per-tick call)."""

@@ -8,7 +8,9 @@ metadata, ``source`` (the thesis equation it comes from).
 A 3D pattern (for a ``model: 3d`` robot) has 24 genes, ``[D1..D5, A1..A5, B1..B5,
 C1..C5, c_h, c_k, t1, t2]`` as eq 6.9 prints them: D the hip-roll TFS of eq 6.8. Its
 optional ``frontal`` mapping sets eq 6.8's ``R`` and ``c``, or eq 6.11's ``c1``, ``R1``,
-``c2`` (all three).
+``c2`` (all three), and/or ``damping: {R_y, phi, k_d}``: strategy 2's damping force generator
+(eqs 7.1-7.3, ``core.frontal.DampingPattern``; R_y in m, phi in m/s, k_d in N m s/m; phi
+defaults to 0, R_y and k_d are required).
 """
 
 from __future__ import annotations
@@ -23,7 +25,14 @@ import yaml
 
 from mujoco_bridge.core.data_file import read_named_yaml
 from mujoco_bridge.core.errors import ConfigError
-from tfs_pattern_gen.core.frontal import N_FRONTAL_GENES, FrontalPattern
+from tfs_pattern_gen.core.frontal import (
+    MAX_K_D_NM_S_M,
+    MAX_PHI_M_S,
+    MAX_R_Y_M,
+    N_FRONTAL_GENES,
+    DampingPattern,
+    FrontalPattern,
+)
 from tfs_pattern_gen.core.tfs import N_GENES, TfsPattern
 
 PATTERNS_DIR = Path(__file__).resolve().parent.parent / "patterns"
@@ -106,19 +115,54 @@ def _frontal(value: Any, d: np.ndarray, source: str) -> FrontalPattern:
     data = {} if value is None else value
     if not isinstance(data, dict):
         raise ConfigError(source, "frontal", "must be a mapping (R, c, or c1, R1, c2)")
-    unknown = sorted(set(data) - {"R", "c", "c1", "R1", "c2"}, key=str)
+    unknown = sorted(set(data) - {"R", "c", "c1", "R1", "c2", "damping"}, key=str)
     if unknown:
-        raise ConfigError(source, f"frontal.{unknown[0]}", "unknown field (expected R, c, or c1, R1, c2)")
+        raise ConfigError(source, f"frontal.{unknown[0]}", "unknown field (expected R, c, or c1, R1, c2, "
+                          "and damping)")
     halves_given = [k for k in ("c1", "R1", "c2") if k in data]
     if halves_given and len(halves_given) != 3:
         missing = next(k for k in ("c1", "R1", "c2") if k not in data)
         raise ConfigError(source, f"frontal.{missing}", "missing (eq 6.11 needs c1, R1 and c2 together)")
     halves = tuple(_number(data[k], source, f"frontal.{k}") for k in ("c1", "R1", "c2")) if halves_given else None
+    damping = _damping(data["damping"], source) if "damping" in data else None
     try:
         return FrontalPattern(tuple(float(v) for v in d), _number(data.get("R", 1.0), source, "frontal.R"),
-                              _number(data.get("c", 0.0), source, "frontal.c"), halves)  # type: ignore[arg-type]
+                              _number(data.get("c", 0.0), source, "frontal.c"), halves,  # type: ignore[arg-type]
+                              damping)
     except ValueError as exc:
         raise ConfigError(source, "frontal", str(exc)) from exc
+
+
+# frontal.damping's file names -> (DampingPattern field, lower bound, upper bound, lower bound included)
+_DAMPING_FIELDS = {
+    "R_y": ("r_y_m", 0.0, MAX_R_Y_M, True),
+    "phi": ("phi_m_s", -MAX_PHI_M_S, MAX_PHI_M_S, True),
+    "k_d": ("k_d_nm_s_m", 0.0, MAX_K_D_NM_S_M, False),
+}
+
+
+def _damping(value: Any, source: str) -> DampingPattern:
+    """``frontal.damping: {R_y (m), phi (m/s, default 0), k_d (N m s/m)}`` (eqs 7.1-7.3)."""
+    if not isinstance(value, dict):
+        raise ConfigError(source, "frontal.damping", "must be a mapping (R_y, phi, k_d)")
+    unknown = sorted(set(value) - set(_DAMPING_FIELDS), key=str)
+    if unknown:
+        raise ConfigError(source, f"frontal.damping.{unknown[0]}", "unknown field (expected R_y, phi, k_d)")
+    kw: dict[str, float] = {}
+    for key, (name, lo, hi, closed) in _DAMPING_FIELDS.items():
+        where = f"frontal.damping.{key}"
+        if key not in value:
+            if key == "phi":
+                continue
+            raise ConfigError(source, where, "missing")
+        v = _number(value[key], source, where)
+        if v > hi or v < lo or (v == lo and not closed):
+            raise ConfigError(source, where, f"must be within {'[' if closed else '('}{lo:g}, {hi:g}], got {v!r}")
+        kw[name] = v
+    try:
+        return DampingPattern(**kw)
+    except ValueError as exc:  # the bounds above are DampingPattern's: not reached
+        raise ConfigError(source, "frontal.damping", str(exc)) from exc
 
 
 def load_pattern(name_or_path: str | Path) -> PatternFile:

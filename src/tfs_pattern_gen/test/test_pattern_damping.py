@@ -1,0 +1,87 @@
+"""Strategy 2's frontal reference (thesis 7.1, eqs 7.1-7.3) in a 3D pattern file:
+``frontal: {damping: {R_y, phi, k_d}}``."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from mujoco_bridge.core.errors import ConfigError
+from tfs_pattern_gen.core.frontal import DampingPattern, lateral_position_7_1, lateral_velocity_7_2
+from tfs_pattern_gen.core.pattern_file import load_pattern, pattern_from_dict, save_pattern
+
+
+def _hoap1_basic_with(damping: Any) -> dict[str, Any]:
+    pf = load_pattern("hoap1_basic")
+    assert pf.frontal is not None and pf.frontal.halves is not None
+    c1, r1, c2 = pf.frontal.halves
+    return {"name": "d", "omega_h_rad_s": pf.pattern.omega_h_rad_s,
+            "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
+            "frontal": {"c1": c1, "R1": r1, "c2": c2, "damping": damping}}
+
+
+def test_a_damping_pattern_file_loads_back_as_written(tmp_path: Path) -> None:
+    path = tmp_path / "d.yaml"
+    save_pattern(path, _hoap1_basic_with({"R_y": 0.035, "phi": -0.01, "k_d": 12.5}))
+    pf = load_pattern(path)
+    assert pf.is_3d and pf.frontal is not None
+    assert pf.frontal.damping == DampingPattern(0.035, -0.01, 12.5)
+    assert pf.frontal.halves is not None  # the hip-roll reference is kept beside it
+    assert pattern_from_dict(_hoap1_basic_with({"R_y": 0.03, "k_d": 2.0}), "p.yaml").frontal.damping == \
+        DampingPattern(0.03, 0.0, 2.0)  # phi defaults to 0
+    assert load_pattern("hoap1_basic").frontal.damping is None  # type: ignore[union-attr]
+
+
+@pytest.mark.parametrize(("damping", "field"), [
+    ({"R_y": 0.035, "k_d": 0.0}, "frontal.damping.k_d"),
+    ({"R_y": 0.035, "k_d": -3.0}, "frontal.damping.k_d"),
+    ({"R_y": -0.01, "k_d": 3.0}, "frontal.damping.R_y"),
+    ({"R_y": 0.6, "k_d": 3.0}, "frontal.damping.R_y"),
+    ({"R_y": 0.035, "k_d": 3.0, "phi": "x"}, "frontal.damping.phi"),
+    ({"R_y": 0.035, "k_d": 3.0, "phi": 2.0}, "frontal.damping.phi"),
+    ({"R_y": 0.035, "k_d": math.inf}, "frontal.damping.k_d"),
+    ({"k_d": 3.0}, "frontal.damping.R_y"),
+    ({"R_y": 0.035}, "frontal.damping.k_d"),
+    ({"R_y": 0.035, "k_d": 3.0, "omega": 7.0}, "frontal.damping.omega"),
+    ([0.035, 3.0], "frontal.damping"),
+])
+def test_a_bad_damping_field_is_a_one_line_error_naming_it(damping: Any, field: str) -> None:
+    with pytest.raises(ConfigError) as err:
+        pattern_from_dict(_hoap1_basic_with(damping), "p.yaml")
+    assert err.value.field == field
+    assert "\n" not in str(err.value) and field in str(err.value)
+
+
+phis = st.floats(-0.5, 0.5)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.floats(0.0, 0.2), phis, st.floats(0.1, 100.0), st.floats(0.0, 1.0), st.floats(1.0, 10.0),
+       st.floats(-1.0, 1.0).filter(lambda v: abs(v) > 1e-6))
+def test_the_damping_torque_vanishes_on_the_reference_velocity_and_pushes_toward_it(
+        r_y: float, phi: float, k_d: float, t: float, omega: float, dv: float) -> None:
+    p = DampingPattern(r_y, phi, k_d)
+    v_hat = p.velocity_at(t, omega)
+    assert math.isclose(v_hat, float(lateral_velocity_7_2(t, r_y, omega, phi)), abs_tol=1e-12)  # eq 7.2
+    assert math.isclose(p.position_at(t, omega), float(lateral_position_7_1(t, r_y, omega, phi)), abs_tol=1e-12)
+    assert p.torque(t, omega, v_hat) == 0.0  # eq 7.3: no torque when the velocities match
+    tau = p.torque(t, omega, v_hat - dv)  # slower than the reference: a push along +y (stance sense)
+    assert math.isclose(tau, k_d * dv, rel_tol=1e-9, abs_tol=1e-9)
+    assert (tau > 0) == (dv > 0)
+
+
+def test_with_phi_changes_phi_only_and_the_bounds_hold() -> None:
+    p = DampingPattern(0.035, 0.0, 12.0)
+    q = p.with_phi(0.02)
+    assert (q.r_y_m, q.phi_m_s, q.k_d_nm_s_m) == (0.035, 0.02, 12.0) and p.phi_m_s == 0.0
+    # phi shifts the reference velocity uniformly, and the position by phi t (eqs 7.1, 7.2)
+    assert math.isclose(q.velocity_at(0.2, 7.0) - p.velocity_at(0.2, 7.0), 0.02)
+    assert math.isclose(q.position_at(0.2, 7.0) - p.position_at(0.2, 7.0), 0.004)
+    for bad in ((0.035, 0.0, 0.0), (-0.1, 0.0, 1.0), (0.035, math.nan, 1.0)):
+        with pytest.raises(ValueError):
+            DampingPattern(*bad)
