@@ -24,7 +24,7 @@ from tfs_pattern_gen.core.pattern_file import load_pattern
 SHIPPED = "hoap1_damping"
 # Measured (hoap1, hoap1_damping, 2 s, 4 steps), sensed minus true: the CoM's velocity relative to
 # the stance ankle rms 0.0016 m/s, at most 0.012 (the IMU reads half a physics substep late); the
-# CoM's own velocity rms 0.029 m/s, at most 0.088 (the stance foot rocks on its edge, and the
+# CoM's own velocity rms 0.026 m/s, at most 0.091 (the stance foot rocks on its edge, and the
 # estimate takes its ankle for still); the position within 0.08 mm. Bounds: about twice that.
 REL_VELOCITY_RMS_BOUND_M_S = 0.004
 REL_VELOCITY_MAX_BOUND_M_S = 0.03
@@ -150,9 +150,10 @@ def test_set_frontal_takes_a_damping_pattern_from_the_next_tick() -> None:
 
 
 def test_the_shipped_damping_pattern_walks_unadjusted() -> None:
+    # measured: 30 s, 65 steps, no fall (README, 3D walking); here its first 10 s
     pf, frontal, lateral, v0 = _shipped()
     assert frontal.damping is not None  # type: ignore[attr-defined]
-    result = run_episode(load_robot("hoap1"), parse_terrain("flat"), pf.pattern, v0, 6.0,  # type: ignore[attr-defined]
+    result = run_episode(load_robot("hoap1"), parse_terrain("flat"), pf.pattern, v0, 10.0,  # type: ignore[attr-defined]
                          frontal=frontal, lateral=lateral)  # type: ignore[arg-type]
     assert not result.fell, result.fall_reason
-    assert result.touchdowns >= 12
+    assert result.touchdowns >= 20

@@ -1,14 +1,14 @@
 name: hoap1_damping
 source: tfs frontal --strategy damping --robot hoap1 --pattern hoap1_fit --v0 0.3
-  --phi 0 --match-steps 3 --seed 1 --generations 20
+  --phi 0 --match-steps 6 --seed 1 --generations 20
 robot: hoap1
 terrain: flat
 omega_h_rad_s: 7.015879
 frontal:
   damping:
-    R_y: 0.025269
+    R_y: 0.025765
     phi: 0.0
-    k_d: 37.348175
+    k_d: 32.840493
 chromosome:
 - 0.2298
 - -0.0002
@@ -36,4 +36,4 @@ chromosome:
 - 0.260452
 start_v0_mps: 0.3
 start_hip_roll_rad: 0.0
-start_roll_rate_rad_s: 1.53194
+start_roll_rate_rad_s: 1.367574
