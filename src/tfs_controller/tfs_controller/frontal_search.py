@@ -148,8 +148,8 @@ class DampingSearchResult:
     history: list[float] = field(default_factory=list)  # best cost per generation
 
 
-# Bounds of (R_y m, ln k_d, start roll rate rad/s): R_y up to twice HOAP-I's half hip spacing
-# scale of a 0.5 m robot's lateral excursion, k_d 0.05-2000 N m s/m.
+# Bounds of (R_y m, ln k_d, start roll rate rad/s): R_y up to 0.15 m (the CoM's excursion is about
+# half the hip spacing: 0.039 m on hoap1, 0.08 m on nusbip3d), k_d 0.05-2000 N m s/m.
 DAMPING_BOUNDS = ([0.0, math.log(0.05), 0.2], [0.15, math.log(2e3), 3.0])
 
 

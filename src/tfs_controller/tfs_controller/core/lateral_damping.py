@@ -20,8 +20,9 @@ whole-body CoM relative to the stance ankle in the trunk frame (each link's CoM 
 forward kinematics, both legs, masses and lengths from the robot file); the IMU's roll turns it
 into the heading frame (yaw does not change a lateral component taken in the trunk's heading
 frame; pitch does not either); its rate is the joints' contribution (a directional derivative of
-the kinematics along the joint rates) plus the gyro's ``w x r``. The stance foot is assumed flat
-and still: its ankle is the pivot. Ground truth is used only to test it (test_lateral_damping).
+the kinematics along the joint rates) plus the gyro's ``w x r``. The stance ankle is taken for
+still (the pivot): when the foot rocks on its edge the estimate is the CoM's velocity relative to
+the moving ankle. Ground truth is used only to test it (test_lateral_damping).
 
 The joint torque is the reaction of ``tau'``: a positive ankle-roll joint torque turns the foot
 by +x and the leg by -x, and a torque of -x on the leg moves the CoM toward +y. So for the right
