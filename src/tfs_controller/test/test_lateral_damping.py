@@ -157,3 +157,16 @@ def test_the_shipped_damping_pattern_walks_unadjusted() -> None:
                          frontal=frontal, lateral=lateral)  # type: ignore[arg-type]
     assert not result.fell, result.fall_reason
     assert result.touchdowns >= 20
+
+
+def test_tfs_frontal_damping_writes_a_pattern_that_loads_and_names_its_command(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from mujoco_bridge.cli.main import main
+
+    out = tmp_path / "d.yaml"
+    code = main(["frontal", "--strategy", "damping", "--robot", "hoap1", "--pattern", "hoap1_fit", "--v0", "0.3",
+                 "--generations", "1", "--check-steps", "2", "--tolerance", "10", "--out", str(out)])
+    assert code in (0, 1)  # 1: the end state beyond --tolerance (one generation is no search)
+    pf = load_pattern(out)
+    assert pf.frontal is not None and pf.frontal.damping is not None and pf.frontal.damping.phi_m_s == 0.0
+    assert str(pf.meta["source"]).startswith("tfs frontal --strategy damping --robot hoap1 --pattern hoap1_fit")
+    assert 0.2 <= float(pf.meta["start_roll_rate_rad_s"]) <= 3.0
