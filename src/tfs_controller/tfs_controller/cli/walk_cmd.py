@@ -65,11 +65,12 @@ def default_bag_dir(kind: str = "walk") -> Path:
 def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
                push_specs: list[str], bag: Path, timeout_s: float | None = None,
                supervisor: bool = True, changes: tuple[ParameterChange, ...] = (),
-               lateral: LateralStart | None = None, composed: bool = False) -> str | None:
+               lateral: LateralStart | None = None, composed: bool = False) -> tuple[str | None, float | None]:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
-    Returns None, or why the graph failed (the bridge's own error line when it has one: a
-    diverged simulation). A fall ends the run at the tick an in-process episode would end
+    Returns (None, or why the graph failed: the bridge's own error line when it has one, a
+    diverged simulation; the sim time the bridge ran to when it ended its run itself, not at a
+    fall: None otherwise). A fall ends the run at the tick an in-process episode would end
     (the bridge's ``stop_on_fall``); the summary, computed from the bag, finds it.
     """
     from mujoco_bridge.cli.launch_cmd import launch_scenario
@@ -81,16 +82,33 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                   parameter_changes=changes,
                   lateral=None if lateral is None else (lateral.hip_roll_rad, lateral.hip_roll_rate_rad_s))
     result, _ = launch_scenario(sc, bag, timeout_s, supervisor=supervisor, composed=composed)
+    ran_s = bridge_ran_s(result.lines.get("mujoco_bridge", []))
     if result.exit_code == 0:
-        return None
+        return None, ran_s
     said = [ln.rsplit("]: ", 1)[-1].removesuffix("; stopping") for ln in result.lines.get("mujoco_bridge", [])
             if "simulation diverged" in ln]
     if said:
-        return said[-1]
+        return said[-1], ran_s
     if timeout_s is not None and result.wall_time_s >= timeout_s:
-        return f"graph timed out after {timeout_s:g} s wall time"
+        return f"graph timed out after {timeout_s:g} s wall time", ran_s
     dead = [f"{n} (exit {c})" for n, c in result.returncodes.items() if c not in (0, -2, None)]
-    return f"graph exit code {result.exit_code}" + (f": {', '.join(dead)}" if dead else "")
+    return f"graph exit code {result.exit_code}" + (f": {', '.join(dead)}" if dead else ""), ran_s
+
+
+def bridge_ran_s(lines: list[str]) -> float | None:
+    """The sim time of the bridge's last line ``done: 12.000 s simulated, ...`` when it ended the
+    run itself and not at a fall (``stop_on_fall``); None otherwise (a fall, a killed bridge).
+
+    This, not the bag's last tick, is how long the run was: a recorder can lose the run's tail
+    (Fast DDS's shared-memory transport has been seen not to deliver to a subscriber again after
+    it was stopped, tests/test_faults.py), and those ticks are losses, not a fall."""
+    if any("the run ends, as an in-process episode does" in ln for ln in lines):
+        return None
+    done = [ln.rsplit("done: ", 1)[1] for ln in lines if "done: " in ln and " s simulated" in ln]
+    try:
+        return float(done[-1].split(" s simulated", 1)[0]) if done else None
+    except ValueError:
+        return None
 
 
 def check_changes(changes: tuple[ParameterChange, ...], source: str) -> None:
@@ -114,8 +132,11 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
               push_specs: list[str], seed: int, bag: Path | None, mode: str = "inproc",
               changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
               pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None,
-              lateral: LateralStart | None = None, composed: bool = False) -> dict[str, Any]:
+              lateral: LateralStart | None = None, composed: bool = False,
+              agent_hook: Any = None) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
+
+    ``agent_hook``: a learner's per-tick hook (in process only), e.g. the balance agent's.
 
     ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
     values taken live (gait_summary.GaitLog), with ``bag`` None and no ``message_counts``."""
@@ -130,23 +151,28 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     log = GaitLog(CONTACT_THRESHOLD_N) if bag is None else None  # no bag: summarised live
     if mode == "graph":
         assert bag is not None  # refused above
-        failure = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
+        failure, ran_s = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
                              timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral,
                              composed=composed)
         fall_reason = None
         try:  # a failed graph run (a node died) is still summarised up to where its bag ends
-            extra = {"failure": failure, "recording": recording_losses(bag)}
+            extra = {"failure": failure, "recording": recording_losses(bag, ran_s), "run_sim_time_s": ran_s}
         except BagError as err:
             raise RuntimeError(failure or str(err)) from err
     else:
         if bag is not None:
             check_bag_destination(bag, duration)
         sup = make_supervisor(robot, pf.pattern, pf.slope_rad, pf.name) if supervisor else None
+        hooks = [h for h in (None if log is None else log.on_tick, agent_hook) if h is not None]
+
+        def tick_hook(sim: Any, sensed: Any, ctrl: Any) -> None:
+            for h in hooks:
+                h(sim, sensed, ctrl)
+
         result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad,
-                             parameter_changes=changes, supervisor=sup,
-                             tick_hook=None if log is None else log.on_tick, frontal=pf.frontal,
-                             lateral=lateral)
+                             parameter_changes=changes, supervisor=sup, tick_hook=tick_hook if hooks else None,
+                             frontal=pf.frontal, lateral=lateral)
         fall_reason = result.fall_reason
         extra = {"failure": result.diverged,"touchdown_step_lengths_m": result.touchdown_step_lengths_m,
                  "touchdown_times_s": result.touchdown_times_s,
@@ -166,7 +192,9 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
         summary.update(bag=None, message_counts={})
     else:
         try:
-            summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=duration,
+            # A graph whose bridge ran to its end without a fall did not fall where its bag ends.
+            ran_to_end = extra.get("run_sim_time_s") is not None
+            summary = summarize_bag(bag, mass_kg=robot.total_mass_kg(), duration_s=None if ran_to_end else duration,
                                     fall_height_m=fall_height)
         except BagError as err:
             if extra.get("failure"):
@@ -177,12 +205,14 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     return summary
 
 
-def recording_losses(bag: Path) -> dict[str, int]:
-    """Per-tick messages missing from a graph run's bag, by topic, up to its last tick (a stalled
-    recorder loses them: reliable, keep-last queues)."""
+def recording_losses(bag: Path, ran_s: float | None = None) -> dict[str, int]:
+    """Per-tick messages missing from a graph run's bag, by topic, against the ``ran_s`` the bridge
+    ran (None: up to the bag's last tick, a run that ended at a fall or a fault); a stalled
+    recorder loses them: reliable, keep-last queues, or the run's tail when it is not delivered to
+    again."""
     from mujoco_bridge.run_summary import summarize as summarize_recording
 
-    topics = summarize_recording(bag, None)["topics"]
+    topics = summarize_recording(bag, ran_s)["topics"]
     return {name: t["expected"] - t["count"] for name, t in sorted(topics.items())
             if t["expected"] is not None and t["count"] < t["expected"] - 1}  # the last tick's reply may miss
 
@@ -231,10 +261,23 @@ def _walk(args: argparse.Namespace) -> int:
                 raise
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
+    agent_hook = None
+    if args.agent == "balance":
+        if args.mode == "graph":
+            print("tfs walk: --agent balance runs in process only (the /tfs_balance_agent node is not built yet)",
+                  file=sys.stderr)
+            return 2
+        from tfs_learning.balance_runner import hook_from_policy
+
+        try:
+            agent_hook = hook_from_policy(args.policy, robot, pattern)
+        except ValueError as err:
+            print(f"tfs walk: {err}", file=sys.stderr)
+            return 2
     try:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
-                            timeout_s=args.timeout, lateral=lateral, composed=args.compose)
+                            timeout_s=args.timeout, lateral=lateral, composed=args.compose, agent_hook=agent_hook)
     except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
         if isinstance(err, ConfigError):
             raise  # tfs's own one-line "tfs: error: FILE: FIELD: ..." (cli.main)
@@ -248,6 +291,10 @@ def _walk(args: argparse.Namespace) -> int:
     if summary.get("method2_steps"):
         print(f"{'method2_step_lengths_m':26s} {[round(v, 3) for v in summary['method2_steps']]} "
               "(ground truth, the constrained steps)")
+    if agent_hook is not None:
+        acts = agent_hook.log.action
+        print(f"{'balance_agent_decisions':26s} {len(acts)} (action mean {sum(acts) / max(len(acts), 1):+.4f}, "
+              f"policy {agent_hook.policy})")
     if summary.get("applied_changes"):
         print(f"{'parameter_changes':26s} {len(summary['applied_changes'])} applied")
     if summary.get("recording"):
@@ -276,6 +323,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
+    p.add_argument("--agent", choices=("none", "balance"), default="none",
+                   help="balance: a frontal balance agent chooses the frontal parameter at each touch-down "
+                        "(thesis 6.3, 7.2; in process; learning off)")
+    p.add_argument("--policy", default=None, metavar="FILE",
+                   help="--agent balance: its policy (default the shipped one for the robot and pattern)")
     p.add_argument("--compose", action="store_true",
                    help="--mode graph: bridge and controller as two nodes in one process, the tick handed "
                         "over by a function call (every topic still published and recorded)")

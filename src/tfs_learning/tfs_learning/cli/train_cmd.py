@@ -104,19 +104,23 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("train", help="train a learning agent in process (stride: thesis 5.1.2)")
-    p.add_argument("agent", choices=("stride",))
-    p.add_argument("--tasks", default="1-6", help="learning tasks of 5.1.2 (default 1-6)")
-    p.add_argument("--trials", type=int, default=120, help="at most this many trials (default 120)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--robot", default="nusbip")
-    p.add_argument("--pattern", default="x_sym")
-    p.add_argument("--step-length", type=positive_float, default=0.3, help="S of eq 5.5 (m, default 0.3)")
-    p.add_argument("--config", type=Path, default=None, help="stride agent YAML (default the package's)")
-    p.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
-    p.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")
-    p.add_argument("--batch", type=int, default=1,
+    p = sub.add_parser("train", help="train a learning agent in process (stride: thesis 5.1.2; balance: 6.3, 7.2)")
+    agents = p.add_subparsers(dest="agent", required=True, metavar="{stride,balance}")
+    s = agents.add_parser("stride", help="the stride-frequency agent on the learning tasks of 5.1.2")
+    s.add_argument("--tasks", default="1-6", help="learning tasks of 5.1.2 (default 1-6)")
+    s.add_argument("--trials", type=int, default=120, help="at most this many trials (default 120)")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--robot", default="nusbip")
+    s.add_argument("--pattern", default="x_sym")
+    s.add_argument("--step-length", type=positive_float, default=0.3, help="S of eq 5.5 (m, default 0.3)")
+    s.add_argument("--config", type=Path, default=None, help="stride agent YAML (default the package's)")
+    s.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
+    s.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")
+    s.add_argument("--batch", type=int, default=1,
                    help="trials run at once on copies of the agent, their updates replayed in order "
                         "(default 1: one at a time, as the thesis)")
-    add_runner_options(p, workers=True)
-    p.set_defaults(func=_train)
+    add_runner_options(s, workers=True)
+    s.set_defaults(func=_train)
+    from tfs_learning.cli.train_balance_cmd import register_balance
+
+    register_balance(agents)

@@ -1,0 +1,209 @@
+"""The frontal balance agent inside an in-process 3D walking episode (the engine of ``tfs walk``).
+
+``BalanceAgentHook`` is the episode's per-tick hook. At each touch-down it reads the robot's
+rolling state (``rolling_state``, sensed), closes the agent's last decision with it, and sets the
+next step's frontal reference on the controller (what the node does through
+``/tfs_pattern_gen``'s parameters): strategy c1, eq 6.11 with c1 + d c1 and R1
+from continuity; strategy phi, the damping reference's phi (eq 7.1). Ground truth (the CoM's
+lateral offset and velocity against the stance ankle) is read only into the log, for the
+action-against-U figure (figs 6.12, 7.7).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mujoco_bridge.core.robot import FEET, RobotSpec
+from mujoco_bridge.core.sim import BipedSim, SensorReading
+from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.core.imu import roll_from_quaternion
+from tfs_controller.core.lateral_damping import CoMModel
+from tfs_controller.core.walking import WalkingController
+from tfs_controller.episode import Episode
+from tfs_controller.initial_state_3d import LateralStart
+from tfs_learning.core.balance_agent import BalanceAgent
+from tfs_pattern_gen.core.frontal import FrontalPattern, r1_for_continuity
+from tfs_pattern_gen.core.tfs import TfsPattern
+
+TARGET_STEPS = 50  # the thesis's goal: 50 steps of stable walking (6.3.1, 7.2)
+POLICIES_DIR = Path(__file__).resolve().parent / "policies"  # the shipped, trained policies
+
+
+def rolling_state(model: CoMModel, s: SensorReading, stance: int) -> tuple[float, float]:
+    """The "robot rolling position and velocity" of 6.3.1 at a touch-down, sensed: the roll angle
+    of fig. 6.5's one-link model, the line from the new stance ankle to the whole-body CoM
+    (``y / h``, stance sense), and its rate.
+
+    The angle comes from the encoders and the IMU roll (core.lateral_damping.CoMModel). The rate
+    is taken through the leg that has carried the robot until now, whose foot is still planted at
+    the touch-down tick: through the landing leg it would read the impact (the hip roll rate jumps
+    by 0.2-0.3 rad/s within the 1 ms after the touch-down here), and the CoM's velocity is the same
+    whichever ankle it is measured from, both being still."""
+    q = [float(v) for v in s.joint_position_rad]
+    qd = [float(v) for v in s.joint_velocity_rad_s]
+    x, y, z, w = (float(v) for v in s.imu_orientation_xyzw)
+    roll = roll_from_quaternion(x, y, z, w)
+    gyro = (float(s.imu_angular_velocity_rad_s[0]), float(s.imu_angular_velocity_rad_s[1]),
+            float(s.imu_angular_velocity_rad_s[2]))
+    y_new, _ = model.lateral(q, qd, roll, gyro, stance)
+    _, v_old = model.lateral(q, qd, roll, gyro, 1 - stance)
+    h = model.com_from_ankle(q, stance)[2]
+    return y_new / h, -v_old / h  # the old stance sense points the other way
+
+
+def with_c1_offset(basic: FrontalPattern, d_c1: float) -> FrontalPattern:
+    """Eq 6.11 with c1 moved by ``d_c1`` and R1 from continuity, c2 and R2 kept (6.3.1, fig. 6.6)."""
+    if basic.halves is None:
+        raise ValueError("the c1 strategy needs a basic frontal pattern in eq 6.11's form (c1, R1, c2)")
+    c1, _, c2 = basic.halves
+    c1 += d_c1
+    return basic.with_halves(c1, r1_for_continuity(basic.d[0], c1, c2, basic.r2), c2)
+
+
+def frontal_for_action(basic: Any, strategy: str, action: float) -> Any:
+    """The frontal reference of a step governed by ``action`` (d c1, or phi)."""
+    if strategy == "c1":
+        return with_c1_offset(basic, action)
+    if not hasattr(basic, "with_phi"):
+        raise ValueError("the phi strategy needs a damping frontal pattern (frontal: damping: ...)")
+    return basic.with_phi(action)
+
+
+@dataclass
+class BalanceLog:
+    t_s: list[float] = field(default_factory=list)  # decision times (touch-downs)
+    theta_rad: list[float] = field(default_factory=list)  # sensed rolling state at the touch-down
+    theta_dot_rad_s: list[float] = field(default_factory=list)
+    action: list[float] = field(default_factory=list)
+    lateral_offset_m: list[float] = field(default_factory=list)  # ground truth, for the report only
+    lateral_velocity_m_s: list[float] = field(default_factory=list)
+
+
+def lateral_truth(sim: BipedSim, stance: int) -> tuple[float, float]:
+    """CoM offset from the stance ankle toward the midline and velocity toward the stance foot
+    (ground truth; frontal_search's measure)."""
+    ankle = sim.data.xanchor[sim.model.joint(f"{FEET[stance]}_ankle").id]
+    truth = sim.ground_truth()
+    side = 1.0 if stance == 0 else -1.0
+    return (side * (float(ankle[1]) - float(truth.com_position_m[1])),
+            side * float(truth.trunk_linear_velocity_m_s[1]))
+
+
+class BalanceAgentHook:
+    """Per-tick hook of an episode driving a ``BalanceAgent`` (None: the basic pattern, logged)."""
+
+    def __init__(self, agent: BalanceAgent | None, basic: Any, robot: RobotSpec, strategy: str = "c1") -> None:
+        self.agent = agent
+        self.basic = basic
+        self.model = CoMModel.for_robot(robot)
+        self.strategy = agent.config.strategy if agent is not None else strategy
+        self.log = BalanceLog()
+        self.policy: str | None = None  # the file the agent came from, when it did
+        self._touchdowns = 0
+
+    def __call__(self, sim: BipedSim, s: SensorReading, ctrl: WalkingController) -> None:
+        if ctrl.support.touchdowns == self._touchdowns:
+            return
+        self._touchdowns = ctrl.support.touchdowns
+        theta, theta_dot = rolling_state(self.model, s, ctrl.stance)
+        log = self.log
+        log.t_s.append(sim.episode_time_s)
+        log.theta_rad.append(theta)
+        log.theta_dot_rad_s.append(theta_dot)
+        p0, vy = lateral_truth(sim, ctrl.stance)
+        log.lateral_offset_m.append(p0)
+        log.lateral_velocity_m_s.append(vy)
+        if self.agent is None:
+            log.action.append(0.0)
+            return
+        state = self.agent.error_state(theta, theta_dot)
+        self.agent.learn(state, fell=False)
+        action = self.agent.decide(state)
+        log.action.append(action)
+        ctrl.set_frontal(frontal_for_action(self.basic, self.strategy, action))  # type: ignore[attr-defined]
+
+    def finish(self, fell: bool) -> None:
+        """The episode ended: a fall closes the last decision as a failure."""
+        if self.agent is not None:
+            if fell:
+                self.agent.learn(None, fell=True)
+            else:
+                self.agent._pending = None  # cut off by the horizon: no outcome to learn from
+
+
+@dataclass
+class BalanceTrial:
+    steps: int  # touch-downs before the fall (or the horizon)
+    time_walked_s: float
+    fell: bool
+    fall_reason: str | None
+    log: BalanceLog
+
+
+def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent | None, v0: float,
+                      lateral: LateralStart | None = None, max_steps: int = TARGET_STEPS,
+                      max_duration_s: float | None = None, strategy: str = "c1") -> BalanceTrial:
+    """Walk from the touch-down start until a fall, ``max_steps`` touch-downs or ``max_duration_s``."""
+    period = math.pi / pattern.omega_h_rad_s
+    duration = max_duration_s if max_duration_s is not None else 2.0 * period * (max_steps + 2)
+    hook = BalanceAgentHook(agent, basic, robot, strategy)
+    ep = Episode(robot, parse_terrain("flat"), pattern, v0, duration, gains=None, frontal=basic, lateral=lateral,
+                 tick_hook=hook)
+    try:
+        while ep.tick():
+            if ep.ctrl.support.touchdowns >= max_steps:
+                break
+    finally:
+        res = ep.close()
+    fell = res.fell or res.diverged is not None
+    hook.finish(fell)
+    return BalanceTrial(ep.ctrl.support.touchdowns, ep.sim.episode_time_s, fell, res.fall_reason or res.diverged,
+                        hook.log)
+
+
+def measure_target(robot: RobotSpec, pattern: TfsPattern, basic: Any, v0: float,
+                   lateral: LateralStart | None = None, strategy: str = "c1") -> tuple[float, float]:
+    """(theta_b, theta_dot_b): the basic pattern's own touch-down state, the mean over its unadjusted
+    walk's touch-downs (the last one before a fall left out: the fall has begun there)."""
+    trial = run_balance_trial(robot, pattern, basic, None, v0, lateral, strategy=strategy)
+    th, thd = trial.log.theta_rad, trial.log.theta_dot_rad_s
+    if trial.fell and len(th) > 2:
+        th, thd = th[:-1], thd[:-1]
+    if not th:
+        raise ValueError("the basic pattern never reaches a touch-down: it cannot give the agent a target")
+    return float(np.mean(th)), float(np.mean(thd))
+
+
+def strategy_of(frontal: Any) -> str:
+    """The strategy a basic frontal reference is made for: eq 6.11's halves, c1; a damping one, phi."""
+    if hasattr(frontal, "with_phi"):
+        return "phi"
+    if getattr(frontal, "halves", None) is not None:
+        return "c1"
+    raise ValueError("the pattern's frontal reference has neither eq 6.11's (c1, R1, c2) nor a damping "
+                     "reference: no balance agent can drive it")
+
+
+def hook_from_policy(policy: str | Path | None, robot_name: str, pattern_name: str) -> BalanceAgentHook:
+    """The hook ``tfs walk --agent balance`` runs: the policy (None: the shipped one for the robot and
+    the pattern's strategy), learning off. ValueError (one line) when it does not fit."""
+    from mujoco_bridge.core.robot import load_robot
+    from tfs_pattern_gen.core.pattern_file import load_pattern
+
+    robot, pf = load_robot(robot_name), load_pattern(pattern_name)
+    strategy = strategy_of(pf.frontal)
+    path = Path(policy) if policy is not None else POLICIES_DIR / f"{robot.name}_{pf.name}_{strategy}.npz"
+    if policy is None and not path.exists():
+        raise ValueError(f"no shipped balance policy for robot {robot.name}, pattern {pf.name}, strategy "
+                         f"{strategy} ({path.name}): train one with `tfs train balance` and pass --policy")
+    agent = BalanceAgent.load(path, robot.name, strategy)
+    if agent.pattern != pf.name:
+        raise ValueError(f"policy {path}: learnt on pattern {agent.pattern!r}, not {pf.name!r}")
+    hook = BalanceAgentHook(agent, pf.frontal, robot, strategy)
+    hook.policy = str(path)
+    return hook

@@ -1,0 +1,53 @@
+"""``tfs train balance`` and ``tfs walk --agent balance`` through the entry point (thesis 6.3.1)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+from tests.graph_harness import tfs
+
+from tfs_learning.core.balance_agent import BalanceAgent
+
+
+def test_training_writes_a_policy_its_run_and_plots_and_is_deterministic(tmp_path: Path) -> None:
+    runs = []
+    for k in (1, 2):
+        policy, run = tmp_path / f"p{k}.npz", tmp_path / f"run{k}.json"
+        done = tfs("train", "balance", "--strategy", "c1", "--trials", "3", "--target-steps", "4", "--seed", "5",
+                   "--out", str(policy), "--json", str(run), timeout_s=600)
+        assert done.returncode in (0, 1), done.stderr  # 1: the target was not reached
+        doc = json.loads(run.read_text())
+        assert set(doc) >= {"trials", "trials_to_target", "best_steps", "wall_time_s", "policy"}
+        assert doc["policy"] == str(policy) and 1 <= doc["trials"] <= 3
+        assert run.with_suffix(".png").stat().st_size > 1000  # the learning profile (fig. 6.7)
+        if doc["trials_to_target"] is not None:
+            assert doc["best_steps"] >= 4
+            assert (tmp_path / f"run{k}_action_u.png").stat().st_size > 1000  # fig. 6.12
+        runs.append((doc["history"], BalanceAgent.load(policy, "hoap1", "c1").learner.q.weights))
+    assert [(t["steps"], t["time_walked_s"]) for t in runs[0][0]] == [(t["steps"], t["time_walked_s"])
+                                                                       for t in runs[1][0]]
+    assert np.array_equal(runs[0][1], runs[1][1])  # the same seed learns the same weights
+
+
+def test_a_trained_policy_walks_and_a_wrong_one_is_refused_in_one_line(tmp_path: Path) -> None:
+    policy = tmp_path / "p.npz"
+    tfs("train", "balance", "--trials", "1", "--target-steps", "3", "--out", str(policy), timeout_s=300)
+    done = tfs("walk", "--robot", "hoap1", "--pattern", "hoap1_basic", "--agent", "balance", "--policy", str(policy),
+               "--duration", "1.5", "--no-supervisor", "--bag", str(tmp_path / "bag"), timeout_s=300)
+    assert "balance_agent_decisions" in done.stdout, done.stderr
+    for args in (["--robot", "nusbip3d", "--pattern", "nusbip3d_op2"], ["--robot", "hoap1", "--pattern", "hoap1_fit"]):
+        bad = tfs("walk", *args, "--agent", "balance", "--policy", str(policy), "--duration", "1",
+                  "--bag", str(tmp_path / "bad"))
+        assert bad.returncode == 2 and "Traceback" not in bad.stderr and bad.stderr.count("\n") == 1, bad.stderr
+    graph = tfs("walk", "--robot", "hoap1", "--pattern", "hoap1_basic", "--agent", "balance", "--mode", "graph",
+                "--duration", "1", "--bag", str(tmp_path / "g"))
+    assert graph.returncode == 2 and graph.stderr.count("\n") == 1
+
+
+def test_bad_balance_arguments_are_one_line_errors(tmp_path: Path) -> None:
+    for args in (["--trials", "0"], ["--robot", "nusbip"], ["--pattern", "hoap1_fit"], ["--target-steps", "1"]):
+        done = tfs("train", "balance", *args, "--out", str(tmp_path / "p.npz"))
+        assert done.returncode == 2, (args, done.stderr)
+        assert "Traceback" not in done.stderr and done.stderr.count("\n") == 1, (args, done.stderr)
