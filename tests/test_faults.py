@@ -93,14 +93,17 @@ def test_a_stalled_recorder_crashes_nothing_and_its_losses_are_counted(tmp_path:
     code, text = _finish(proc, log)
     assert code == 0, text[-3000:]
     summary = json.loads((tmp_path / "walk.json").read_text())
-    assert not summary["fell"] and summary["sim_time_s"] == pytest.approx(DURATION_S, abs=0.01)
+    # The run is the bridge's 12 s, without a fall, and the recording resumes after SIGCONT.
+    assert not summary["fell"] and summary["run_sim_time_s"] == pytest.approx(DURATION_S, abs=0.01)
+    assert summary["sim_time_s"] == pytest.approx(DURATION_S, abs=0.01), "the recorder is delivered to again"
     counts = summarize(tmp_path / "bag", DURATION_S)["topics"]  # against the ticks the run had
-    for name in TICK_TOPICS:
-        missing = counts[name]["expected"] - counts[name]["count"]
+    for name in TICK_TOPICS:  # (a state re-sent while tick 0 waits for the controller counts as a message)
+        missing = max(0, counts[name]["expected"] - counts[name]["count"])
         assert abs(summary["recording"].get(name, 0) - missing) <= 1, (name, missing, summary["recording"])
     if summary["recording"]:
         assert "recording_losses" in text, "the losses are printed, per topic"
-    print(f"FIGURE SIGSTOP recorder 2 s: exit {code}, losses {summary['recording']}")
+    held_up = next(ln for ln in text.splitlines() if "slowest round trip" in ln).split("slowest round trip ")[1]
+    print(f"FIGURE SIGSTOP recorder 2 s: exit {code}, losses {summary['recording']}, slowest round trip {held_up}")
 
 
 def test_an_unwritable_bag_directory_is_refused_before_tick_0(tmp_path: Path) -> None:

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import importlib
 import math
+import os
 import re
 import sys
 import time
@@ -39,6 +40,13 @@ DISCOVERY_PERIOD_S = 0.2  # wall time between graph polls
 HISTORY_DEPTH = 1000  # deep enough that a busy executor never drops best-effort samples
 WALL_FLUSH_S = 1.0  # also flush on wall time so an idle (paused-sim) recorder has nothing pending
 PRE_CLOCK_LIMIT = 10_000  # messages held while waiting for the first /clock
+# The recorder's DDS participant (a user's own FASTRTPS_DEFAULT_PROFILES_FILE wins): its shared-memory
+# port is declared dead by the other nodes only after 60 s of silence, not Fast DDS's 1 s. A recorder
+# stopped for a second or two (SIGSTOP, a loaded machine) then only drops what its port cannot hold,
+# counted; with 1 s the writers regenerated its port, held the lockstep up ~2 s doing so, and once (CI)
+# nothing reached it again for the rest of the run (tests/test_faults.py).
+FASTDDS_PROFILES_ENV = "FASTRTPS_DEFAULT_PROFILES_FILE"
+FASTDDS_PROFILE = Path(__file__).with_name("recorder_fastdds.xml")
 
 
 def _ns_to_dict(ns: int) -> dict[str, int]:
@@ -260,6 +268,7 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of ``recorder``: record until SIGINT/SIGTERM, then close the bag; exit 0.
 
     A bad parameter or an existing bag_dir is one line and exit 2, no traceback."""
+    os.environ.setdefault(FASTDDS_PROFILES_ENV, str(FASTDDS_PROFILE))  # before rclpy.init() reads it
     return run_node("recorder", Recorder, lambda n: n.hot, argv=argv, on_exit=_close, startup_errors=(Exception,))
 
 
