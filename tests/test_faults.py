@@ -102,7 +102,8 @@ def test_a_stalled_recorder_crashes_nothing_and_its_losses_are_counted(tmp_path:
         assert abs(summary["recording"].get(name, 0) - missing) <= 1, (name, missing, summary["recording"])
     if summary["recording"]:
         assert "recording_losses" in text, "the losses are printed, per topic"
-    held_up = next(ln for ln in text.splitlines() if "slowest round trip" in ln).split("slowest round trip ")[1]
+    done = next(ln for ln in text.splitlines() if "slowest round trip" in ln)
+    held_up = done.split("slowest round trip ")[1].split(")")[0]
     print(f"FIGURE SIGSTOP recorder 2 s: exit {code}, losses {summary['recording']}, slowest round trip {held_up}")
 
 
