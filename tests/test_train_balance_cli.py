@@ -51,3 +51,9 @@ def test_bad_balance_arguments_are_one_line_errors(tmp_path: Path) -> None:
         done = tfs("train", "balance", *args, "--out", str(tmp_path / "p.npz"))
         assert done.returncode == 2, (args, done.stderr)
         assert "Traceback" not in done.stderr and done.stderr.count("\n") == 1, (args, done.stderr)
+
+
+def test_a_damping_pattern_in_the_graph_is_refused_not_walked_as_eq_6_5(tmp_path: Path) -> None:
+    done = tfs("walk", "--robot", "hoap1", "--pattern", "hoap1_damping", "--mode", "graph", "--duration", "1",
+               "--bag", str(tmp_path / "g"))
+    assert done.returncode == 2 and "in process only" in done.stderr and done.stderr.count("\n") == 1

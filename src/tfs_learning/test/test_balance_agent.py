@@ -92,3 +92,18 @@ def test_a_policy_round_trips_and_is_refused_for_another_robot_or_strategy(tmp_p
         BalanceAgent.load(path, "hoap1", "phi")
     with pytest.raises(ValueError, match="cannot read it"):
         BalanceAgent.load(tmp_path / "missing.npz", "hoap1")
+
+
+def test_a_learning_off_agent_keeps_to_what_it_knows() -> None:
+    agent = _agent()
+    s = np.array([0.0, 0.0])
+    assert agent.learner.trained_fraction(s).max() == 0.0
+    tried = agent.decide(s)
+    agent.learn(np.array([0.0, 0.1]), fell=False)  # Q(s, tried) now below the untried actions' 0
+    frac = agent.learner.trained_fraction(s)
+    assert frac[int(np.argmin(np.abs(agent.actions - tried)))] == 1.0 and frac.min() == 0.0
+    agent.learning = False
+    chosen = int(np.argmin(np.abs(agent.actions - agent.decide(s))))
+    assert frac[chosen] >= 0.5  # a known action (or a neighbour sharing its fields), not an untried one
+    far = np.array([5.0, 50.0])  # a state no update has reached: the basic pattern's action
+    assert agent.decide(far) == 0.0

@@ -65,13 +65,14 @@ def with_c1_offset(basic: FrontalPattern, d_c1: float) -> FrontalPattern:
     return basic.with_halves(c1, r1_for_continuity(basic.d[0], c1, c2, basic.r2), c2)
 
 
-def frontal_for_action(basic: Any, strategy: str, action: float) -> Any:
-    """The frontal reference of a step governed by ``action`` (d c1, or phi)."""
+def frontal_for_action(basic: FrontalPattern, strategy: str, action: float) -> Any:
+    """The frontal reference of a step governed by ``action``: d c1 (a FrontalPattern), or phi in
+    m/s (the basic pattern's DampingPattern with that phi, eq 7.1)."""
     if strategy == "c1":
         return with_c1_offset(basic, action)
-    if not hasattr(basic, "with_phi"):
+    if basic.damping is None:
         raise ValueError("the phi strategy needs a damping frontal pattern (frontal: damping: ...)")
-    return basic.with_phi(action)
+    return basic.damping.with_phi(action)
 
 
 @dataclass
@@ -166,6 +167,14 @@ def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: 
                         hook.log)
 
 
+def pattern_start(meta: dict[str, Any]) -> LateralStart | None:
+    """The lateral start a pattern file names (``start_hip_roll_rad``, ``start_roll_rate_rad_s``;
+    the basic pattern searches write them), else None (the robot's natural one)."""
+    if "start_roll_rate_rad_s" not in meta:
+        return None
+    return LateralStart(float(meta.get("start_hip_roll_rad", 0.0)), float(meta["start_roll_rate_rad_s"]))
+
+
 def measure_target(robot: RobotSpec, pattern: TfsPattern, basic: Any, v0: float,
                    lateral: LateralStart | None = None, strategy: str = "c1") -> tuple[float, float]:
     """(theta_b, theta_dot_b): the basic pattern's own touch-down state, the mean over its unadjusted
@@ -181,7 +190,7 @@ def measure_target(robot: RobotSpec, pattern: TfsPattern, basic: Any, v0: float,
 
 def strategy_of(frontal: Any) -> str:
     """The strategy a basic frontal reference is made for: eq 6.11's halves, c1; a damping one, phi."""
-    if hasattr(frontal, "with_phi"):
+    if getattr(frontal, "damping", None) is not None:
         return "phi"
     if getattr(frontal, "halves", None) is not None:
         return "c1"

@@ -149,6 +149,9 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
     extra: dict[str, Any] = {}
     log = GaitLog(CONTACT_THRESHOLD_N) if bag is None else None  # no bag: summarised live
+    if mode == "graph" and pf.frontal is not None and pf.frontal.damping is not None:
+        raise ValueError(f"pattern {pf.name} uses the damping frontal reference (thesis 7.1), which walks in "
+                         "process only so far (the /tfs_pattern message has no damping fields): use --mode inproc")
     if mode == "graph":
         assert bag is not None  # refused above
         failure, ran_s = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,

@@ -14,14 +14,16 @@ import json
 import shlex
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from mujoco_bridge.cli.argtypes import finite_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
+from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_prelearn import PrelearnState, prelearn
-from tfs_learning.balance_runner import TARGET_STEPS, measure_target
+from tfs_learning.balance_runner import TARGET_STEPS, measure_target, pattern_start
 from tfs_learning.core.balance_agent import STRATEGIES, BalanceAgent, BalanceAgentConfig
 from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, train_balance
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -77,7 +79,7 @@ def plot_run(run: BalanceTrainingRun, strategy: str, path: Path) -> list[Path]:
     return out
 
 
-def _setup(args: argparse.Namespace) -> tuple:
+def _setup(args: argparse.Namespace) -> tuple[Any, ...]:
     if args.trials < 1:
         raise ConfigError("--trials", "value", f"must be >= 1, got {args.trials}")
     if args.target_steps < 2:
@@ -97,20 +99,20 @@ def _setup(args: argparse.Namespace) -> tuple:
     if args.strategy == "c1" and (basic is None or getattr(basic, "halves", None) is None):
         raise RefusedError(f"pattern {pf.name} has no eq 6.11 frontal (c1, R1, c2): "
                          "make one with `tfs frontal`")
-    if args.strategy == "phi" and not hasattr(basic, "with_phi"):
+    if args.strategy == "phi" and getattr(basic, "damping", None) is None:
         raise RefusedError(f"pattern {pf.name} has no damping frontal reference "
                          "(frontal: damping: ...) for the phi strategy")
     v0 = args.v0 if args.v0 is not None else float(pf.meta.get("start_v0_mps", 0.3))
-    return robot, pf, config, basic, v0
+    return robot, pf, config, basic, v0, pattern_start(pf.meta)
 
 
 def _train(args: argparse.Namespace) -> int:
-    robot, pf, config, basic, v0 = _setup(args)
-    target = measure_target(robot, pf.pattern, basic, v0, strategy=args.strategy)
+    robot, pf, config, basic, v0, lateral = _setup(args)
+    target = measure_target(robot, pf.pattern, basic, v0, lateral, strategy=args.strategy)
     print(f"basic pattern's touch-down state (the target): theta_b {target[0]:+.4f} rad, "
           f"theta_dot_b {target[1]:+.4f} rad/s")
     if args.prelearn:
-        return _prelearn(args, robot, pf, config, basic, v0, target)
+        return _prelearn(args, robot, pf, config, basic, v0, target, lateral)
     agent = BalanceAgent(config, robot.name, pf.name, target, seed=args.seed)
     from tqdm import tqdm
 
@@ -126,7 +128,7 @@ def _train(args: argparse.Namespace) -> int:
             print(f"trial {rec.trial}: {rec.steps} steps, {rec.time_walked_s:.1f} s "
                   f"({rec.fall_reason or 'target reached'}); best {best[0]}", file=sys.stderr, flush=True)
 
-    run = train_balance(robot, pf.pattern, basic, agent, v0, args.trials, target_steps=args.target_steps,
+    run = train_balance(robot, pf.pattern, basic, agent, v0, args.trials, lateral, target_steps=args.target_steps,
                         progress=progress)
     bar.close()
     command = (f"tfs train balance --robot {shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} "
@@ -151,13 +153,14 @@ def _train(args: argparse.Namespace) -> int:
     return 0 if run.trials_to_target is not None else 1
 
 
-def _prelearn(args: argparse.Namespace, robot, pf, config, basic, v0: float, target: tuple[float, float]) -> int:
+def _prelearn(args: argparse.Namespace, robot: Any, pf: Any, config: BalanceAgentConfig, basic: Any, v0: float,
+              target: tuple[float, float], lateral: LateralStart | None) -> int:
     def progress(s: PrelearnState) -> None:
         print(f"state d_theta {s.d_theta_rad:+.4f} rad, d_theta_dot {s.d_theta_dot_rad_s:+.3f} rad/s: "
               f"{s.surviving_actions} of {config.actions().size} actions walk on"
               + ("" if s.best_action is None else f", best {s.best_action:+.3f}"), file=sys.stderr, flush=True)
 
-    result = prelearn(robot, pf.pattern, basic, config, target, v0, states=args.states, progress=progress)
+    result = prelearn(robot, pf.pattern, basic, config, target, v0, lateral, states=args.states, progress=progress)
     b_theta, b_rate = result.bounds()
     ok = sum(s.walked_on for s in result.states)
     print(f"pre-learning: {len(result.states)} states ({ok} walked on, {len(result.states) - ok} failed, "

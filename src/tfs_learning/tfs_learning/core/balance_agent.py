@@ -18,6 +18,11 @@ sensed quantities at each touch-down; it returns the frontal parameter for the s
   failure with ``R_f`` too, terminal (fig. 3.5).
 - Exploration is passive: Q starts at 0, above every reward (all are <= 0), so untried actions
   are tried first; ties are broken by the learner's seeded generator.
+- With learning off (a trained policy walking), optimism would still send the greedy choice to
+  untried actions, exploring with nothing to learn from it. So a learning-off agent picks the
+  best action among those experience has reached (at least ``known_fraction`` of their CMAC
+  fields trained), and where it knows none, the basic pattern's own action (0: the basic c1, or
+  phi 0).
 """
 
 from __future__ import annotations
@@ -55,6 +60,7 @@ class BalanceAgentConfig:
     bound_theta_rad: float = 0.05
     bound_theta_dot_rad_s: float = 0.4
     fail_reward: float = -5.0  # R_f: below any -E inside the bounds (at most 0.05^2 + 2.5 0.4^2 = 0.40)
+    known_fraction: float = 0.5  # learning off: an action counts as known when this much of it is trained
     table_size: int = 1 << 18
 
     def __post_init__(self) -> None:
@@ -124,8 +130,16 @@ class BalanceAgent:
         return np.array([theta_rad - self.target[0], theta_dot_rad_s - self.target[1]])
 
     def decide(self, state: np.ndarray) -> float:
-        """The action (d c1 or phi) for the step that starts now."""
-        index, _ = self.learner.greedy(state)
+        """The action (d c1 or phi) for the step that starts now (module docstring)."""
+        if self.learning:
+            index, _ = self.learner.greedy(state)
+        else:
+            known = self.learner.trained_fraction(state) >= self.config.known_fraction
+            if known.any():
+                values = np.where(known, self.learner.q_values(state), -np.inf)
+                index = int(np.argmax(values))
+            else:
+                index = int(np.argmin(np.abs(self.actions)))
         self._pending = (np.asarray(state, dtype=float).copy(), index)
         return float(self.actions[index])
 

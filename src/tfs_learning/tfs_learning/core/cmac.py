@@ -102,6 +102,13 @@ class Cmac:
         """Eq 3.42 for each input: the sum of its C addressed weights, shape (n,)."""
         return self.weights[self.indices(x)].sum(axis=1)
 
+    def trained_fraction(self, x: ArrayLike) -> NDArray[np.float64]:
+        """For each input, the share of its C fields some update has reached (0: the output is
+        still ``initial_output``; 1: every field was trained), shape (n,)."""
+        hashes = self._hashes(self._as_batch(x))
+        slots = (hashes % np.uint64(self.config.table_size)).astype(np.int64)
+        return (self._owner[slots] == hashes).mean(axis=1)
+
     def update(self, x: ArrayLike, target: ArrayLike) -> NDArray[np.float64]:
         """Eq 3.43 for each input in turn (a batch is a sequence of single updates); returns the
         outputs before the update. Two layers of one input hashed to the same slot (a

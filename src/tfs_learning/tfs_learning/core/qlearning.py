@@ -70,6 +70,10 @@ class QLearner:
         """Q(state, u) for every action u of the set, in action-set order."""
         return self.q.predict(self._inputs(state))
 
+    def trained_fraction(self, state: ArrayLike) -> NDArray[np.float64]:
+        """For every action of the set, how much of Q(state, u)'s CMAC fields experience has reached."""
+        return self.q.trained_fraction(self._inputs(state))
+
     def greedy(self, state: ArrayLike) -> tuple[int, float]:
         """(index into the action set, its Q) of a best action; ties broken by the seeded generator."""
         values = self.q_values(state)
