@@ -19,7 +19,9 @@ the start's roll rate (v_y0) at a given phi (0: the thesis's basic pattern), sam
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import cma
 import numpy as np
@@ -96,6 +98,19 @@ def first_step(robot: RobotSpec, terrain: Terrain, pattern: TfsPattern, frontal:
     return StepOutcome(start, end, walked, ends)
 
 
+def _minimise(es: Any, cost: Callable[[np.ndarray], float]) -> tuple[int, list[float]]:
+    """Run a CMA-ES to its stop: (evaluations, best cost per generation)."""
+    history: list[float] = []
+    evaluations = 0
+    while not es.stop():
+        xs = es.ask()
+        costs = [cost(np.asarray(x)) for x in xs]
+        evaluations += len(xs)
+        es.tell(xs, costs)
+        history.append(float(min(costs)))
+    return evaluations, history
+
+
 @dataclass
 class SearchResult:
     halves: tuple[float, float, float]  # (c1, R1, c2)
@@ -125,14 +140,7 @@ def search_basic_frontal(robot: RobotSpec, terrain: Terrain, pattern: TfsPattern
     options = {"seed": seed, "popsize": popsize, "maxiter": generations, "verbose": -9,
                "bounds": [[-0.5, 0.0, -0.5], [0.5, 3.0, 0.5]]}
     es = cma.CMAEvolutionStrategy(x0, 0.1 if start is None else 0.03, options)
-    history: list[float] = []
-    evaluations = 0
-    while not es.stop():
-        xs = es.ask()
-        costs = [cost(np.asarray(x)) for x in xs]
-        evaluations += len(xs)
-        es.tell(xs, costs)
-        history.append(float(min(costs)))
+    evaluations, history = _minimise(es, cost)
     best = tuple(float(v) for v in es.result.xbest)
     c1, r1, c2 = best
     outcome = first_step(robot, terrain, pattern, frontal.with_halves(c1, r1, c2), v0, lateral, gains)
@@ -206,14 +214,7 @@ def search_damping(robot: RobotSpec, terrain: Terrain, pattern: TfsPattern, fron
     options = {"seed": seed, "popsize": popsize, "maxiter": generations, "verbose": -9,
                "bounds": [list(b) for b in DAMPING_BOUNDS], "CMA_stds": [0.01, 1.0, 0.3]}
     es = cma.CMAEvolutionStrategy(x0, sigma, options)
-    history: list[float] = []
-    evaluations = 0
-    while not es.stop():
-        xs = es.ask()
-        costs = [cost(np.asarray(x)) for x in xs]
-        evaluations += len(xs)
-        es.tell(xs, costs)
-        history.append(float(min(costs)))
+    evaluations, history = _minimise(es, cost)
     damping, lateral = unpack(np.asarray(es.result.xbest))
     outcome = first_step(robot, terrain, pattern, frontal.with_damping(damping), v0, lateral, gains)
     return DampingSearchResult(damping, lateral, outcome, evaluations, history)

@@ -62,6 +62,14 @@ class LateralStart:
             raise ValueError(f"start hip roll rate must be finite and within +-10 rad/s, got "
                              f"{self.hip_roll_rate_rad_s}")
 
+    @classmethod
+    def from_pattern_meta(cls, meta: dict) -> LateralStart | None:
+        """The start a pattern file names (``start_hip_roll_rad``, ``start_roll_rate_rad_s``, as the
+        basic-pattern searches write them), else None (the robot's natural one)."""
+        if "start_roll_rate_rad_s" not in meta:
+            return None
+        return cls(float(meta.get("start_hip_roll_rad", 0.0)), float(meta["start_roll_rate_rad_s"]))
+
 
 def initial_state_3d(robot: RobotSpec, planar_qpos: NDArray[np.float64], planar_qvel: NDArray[np.float64],
                      ankle_z_m: float, lateral: LateralStart) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -168,11 +168,8 @@ def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: 
 
 
 def pattern_start(meta: dict[str, Any]) -> LateralStart | None:
-    """The lateral start a pattern file names (``start_hip_roll_rad``, ``start_roll_rate_rad_s``;
-    the basic pattern searches write them), else None (the robot's natural one)."""
-    if "start_roll_rate_rad_s" not in meta:
-        return None
-    return LateralStart(float(meta.get("start_hip_roll_rad", 0.0)), float(meta["start_roll_rate_rad_s"]))
+    """The lateral start the pattern file names, else None (``LateralStart.from_pattern_meta``)."""
+    return LateralStart.from_pattern_meta(meta)
 
 
 def measure_target(robot: RobotSpec, pattern: TfsPattern, basic: Any, v0: float,

@@ -17,14 +17,45 @@ import math
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 from mujoco_bridge.cli.argtypes import finite_float, positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
-from tfs_controller.frontal_search import first_step, search_basic_frontal, search_damping
+from tfs_controller.frontal_search import StepOutcome, first_step, search_basic_frontal, search_damping
 from tfs_controller.initial_state_3d import THESIS_ROLL_RATE_RAD_S, LateralStart, natural_roll_rate_rad_s
 from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
+
+
+def _print_outcome(o: StepOutcome, check_steps: int, steps_walked: int) -> None:
+    """The first step's start and end lateral state, and how far the pattern walks unadjusted."""
+    e_pos, e_vel = o.relative_errors()
+    print(f"start:  offset {o.start.offset_m:.4f} m, velocity {o.start.velocity_m_s:.4f} m/s")
+    if o.end is not None:
+        print(f"end of step 1: offset {o.end.offset_m:.4f} m, velocity {o.end.velocity_m_s:.4f} m/s "
+              f"(errors {100 * e_pos:.1f} % and {100 * e_vel:.1f} %)")
+    else:
+        print("end of step 1: none (the first step failed)")
+    print(f"steps walked with it unadjusted (of {check_steps}): {steps_walked}")
+
+
+def _write(args: argparse.Namespace, record: dict[str, Any], summary: dict[str, Any], o: StepOutcome,
+           result: Any, steps_walked: int, wall_s: float) -> int:
+    """Save the pattern file, the JSON summary (with the search's common figures); exit 0 when the
+    first step's errors are within the tolerance."""
+    e_pos, e_vel = o.relative_errors()
+    out: Path = args.out
+    out.parent.mkdir(parents=True, exist_ok=True)
+    save_pattern(out, record)
+    print(f"pattern: {out}")
+    if args.json:
+        summary = {**summary, "start": vars(o.start), "end": None if o.end is None else vars(o.end),
+                   "offset_error": e_pos, "velocity_error": e_vel, "evaluations": result.evaluations,
+                   "steps_walked": steps_walked, "wall_time_s": wall_s, "history": result.history}
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(summary, indent=2))
+    return 0 if max(e_pos, e_vel) <= args.tolerance else 1
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -51,16 +82,9 @@ def _run(args: argparse.Namespace) -> int:
     check = first_step(robot, terrain, pf.pattern, pf.frontal.with_halves(c1, r1, c2), args.v0, lateral,
                        steps=args.check_steps)
     o = result.outcome
-    e_pos, e_vel = o.relative_errors()
     print(f"basic frontal pattern (eq 6.11): c1 {c1:.4f} rad, R1 {r1:.4f}, c2 {c2:.4f} rad "
           f"(R2 {pf.frontal.with_halves(c1, r1, c2).r2:.4f})")
-    print(f"start:  offset {o.start.offset_m:.4f} m, velocity {o.start.velocity_m_s:.4f} m/s")
-    if o.end is not None:
-        print(f"end of step 1: offset {o.end.offset_m:.4f} m, velocity {o.end.velocity_m_s:.4f} m/s "
-              f"(errors {100 * e_pos:.1f} % and {100 * e_vel:.1f} %)")
-    else:
-        print("end of step 1: none (the first step failed)")
-    print(f"steps walked with it unadjusted (of {args.check_steps}): {check.steps_walked}")
+    _print_outcome(o, args.check_steps, check.steps_walked)
     print(f"{result.evaluations} one-step walks in {wall:.1f} s")
     out: Path = args.out
     record = {
@@ -74,16 +98,8 @@ def _run(args: argparse.Namespace) -> int:
         "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
         "start_v0_mps": args.v0, "start_roll_rate_rad_s": lateral.hip_roll_rate_rad_s,
     }
-    out.parent.mkdir(parents=True, exist_ok=True)
-    save_pattern(out, record)
-    print(f"pattern: {out}")
-    if args.json:
-        summary = {"c1": c1, "R1": r1, "c2": c2, "start": vars(o.start), "end": None if o.end is None else vars(o.end),
-                   "offset_error": e_pos, "velocity_error": e_vel, "evaluations": result.evaluations,
-                   "steps_walked": check.steps_walked, "wall_time_s": wall, "history": result.history}
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(summary, indent=2))
-    return 0 if max(e_pos, e_vel) <= args.tolerance else 1
+    summary = {"c1": c1, "R1": r1, "c2": c2}
+    return _write(args, record, summary, o, result, check.steps_walked, wall)
 
 
 def _run_damping(args: argparse.Namespace) -> int:
@@ -108,16 +124,9 @@ def _run_damping(args: argparse.Namespace) -> int:
     frontal = pf.frontal.with_damping(dp)
     check = first_step(robot, terrain, pf.pattern, frontal, args.v0, lateral, steps=args.check_steps)
     o = result.outcome
-    e_pos, e_vel = o.relative_errors()
     print(f"basic damping pattern (eqs 7.1-7.3): R_y {dp.r_y_m:.5f} m, phi {dp.phi_m_s:.4f} m/s, "
           f"k_d {dp.k_d_nm_s_m:.4f} N m s/m; start roll rate {lateral.hip_roll_rate_rad_s:.4f} rad/s")
-    print(f"start:  offset {o.start.offset_m:.4f} m, velocity {o.start.velocity_m_s:.4f} m/s")
-    if o.end is not None:
-        print(f"end of step 1: offset {o.end.offset_m:.4f} m, velocity {o.end.velocity_m_s:.4f} m/s "
-              f"(errors {100 * e_pos:.1f} % and {100 * e_vel:.1f} %)")
-    else:
-        print("end of step 1: none (the first step failed)")
-    print(f"steps walked with it unadjusted (of {args.check_steps}): {check.steps_walked}")
+    _print_outcome(o, args.check_steps, check.steps_walked)
     print(f"{result.evaluations} walks of {args.match_steps} step(s) in {wall:.1f} s")
     out: Path = args.out
     record = {
@@ -135,18 +144,9 @@ def _run_damping(args: argparse.Namespace) -> int:
         "start_v0_mps": args.v0, "start_hip_roll_rad": lateral.hip_roll_rad,
         "start_roll_rate_rad_s": round(lateral.hip_roll_rate_rad_s, 6),
     }
-    out.parent.mkdir(parents=True, exist_ok=True)
-    save_pattern(out, record)
-    print(f"pattern: {out}")
-    if args.json:
-        summary = {"R_y_m": dp.r_y_m, "phi_m_s": dp.phi_m_s, "k_d_nm_s_m": dp.k_d_nm_s_m,
-                   "start_roll_rate_rad_s": lateral.hip_roll_rate_rad_s, "start": vars(o.start),
-                   "end": None if o.end is None else vars(o.end), "offset_error": e_pos, "velocity_error": e_vel,
-                   "evaluations": result.evaluations, "steps_walked": check.steps_walked, "wall_time_s": wall,
-                   "history": result.history}
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(summary, indent=2))
-    return 0 if max(e_pos, e_vel) <= args.tolerance else 1
+    summary = {"R_y_m": dp.r_y_m, "phi_m_s": dp.phi_m_s, "k_d_nm_s_m": dp.k_d_nm_s_m,
+               "start_roll_rate_rad_s": lateral.hip_roll_rate_rad_s}
+    return _write(args, record, summary, o, result, check.steps_walked, wall)
 
 
 def register(sub: argparse._SubParsersAction) -> None:

@@ -231,11 +231,14 @@ def print_gait(summary: dict[str, Any]) -> None:
 
 def start_from(hip_roll: float | None, roll_rate: float | None, scenario: tuple[float, float] | None,
                robot_name: str, pattern_name: str) -> LateralStart:
-    """The lateral start from the options, else the scenario's, else hip roll 0 and the natural rate."""
-    if roll_rate is None and scenario is None:
+    """The lateral start from the options, else the scenario's, else the pattern file's, else hip
+    roll 0 and the robot's natural rate."""
+    base = scenario
+    if base is None:
         robot, pf = load_robot(robot_name), load_pattern(pattern_name)
-        roll_rate = natural_roll_rate_rad_s(robot, 0.5 * pf.pattern.cycle_period_s)
-    base = scenario or (0.0, 0.0)
+        named = LateralStart.from_pattern_meta(pf.meta)
+        base = ((named.hip_roll_rad, named.hip_roll_rate_rad_s) if named is not None
+                else (0.0, natural_roll_rate_rad_s(robot, 0.5 * pf.pattern.cycle_period_s)))
     return LateralStart(base[0] if hip_roll is None else hip_roll, base[1] if roll_rate is None else roll_rate)
 
 
@@ -255,7 +258,11 @@ def _walk(args: argparse.Namespace) -> int:
     duration = pick(args.duration, sc and sc.duration_s, 30.0)
     supervisor = not args.no_supervisor and (sc is None or sc.supervisor)
     scenario_start = sc.lateral if sc is not None else None
-    lateral = None  # the robot's natural roll rate (episode.start_state)
+    lateral = None  # the pattern file's start, else the robot's natural roll rate (episode.start_state)
+    try:
+        lateral = LateralStart.from_pattern_meta(load_pattern(pattern).meta)
+    except (ConfigError, ValueError):
+        pass  # a bad pattern is reported, in one line, where it is loaded to walk
     if args.start_hip_roll is not None or args.start_roll_rate is not None or scenario_start is not None:
         try:
             lateral = start_from(args.start_hip_roll, args.start_roll_rate, scenario_start, robot, pattern)
@@ -321,8 +328,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--start-hip-roll", type=finite_float, default=None, metavar="RAD",
                    help="3D: stance hip roll at the first touch-down, trunk over the stance foot positive (default 0)")
     p.add_argument("--start-roll-rate", type=finite_float, default=None, metavar="RAD_S",
-                   help="3D: its rate then (default: the robot's natural rate for the pattern, "
-                        "initial_state_3d; the thesis's HOAP-I start is 1.32, 6.3.1)")
+                   help="3D: its rate then (default: the pattern file's start_roll_rate_rad_s when it names "
+                        "one, else the robot's natural rate for the pattern, initial_state_3d; the thesis's "
+                        "HOAP-I start is 1.32, 6.3.1)")
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")

@@ -89,6 +89,8 @@ def _setup(args: argparse.Namespace) -> tuple[Any, ...]:
     try:
         pf.check_robot(robot.name, robot.is_3d)
         config = BalanceAgentConfig.for_strategy(args.strategy, args.config)
+        if args.q_init is not None:
+            config = BalanceAgentConfig(**{**vars(config), "q_init": args.q_init})
     except ValueError as err:
         if isinstance(err, ConfigError):
             raise
@@ -133,7 +135,8 @@ def _train(args: argparse.Namespace) -> int:
     bar.close()
     command = (f"tfs train balance --robot {shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} "
                f"--strategy {args.strategy} --trials {args.trials} --target-steps {args.target_steps} "
-               f"--seed {args.seed}" + ("" if args.v0 is None else f" --v0 {args.v0}"))
+               f"--seed {args.seed}" + ("" if args.v0 is None else f" --v0 {args.v0}")
+               + ("" if args.q_init is None else f" --q-init {args.q_init}"))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
                           "trials_to_target": run.trials_to_target, "v0_mps": v0})
@@ -185,6 +188,9 @@ def register_balance(agents: argparse._SubParsersAction) -> None:
     b.add_argument("--seed", type=int, default=0)
     b.add_argument("--v0", type=finite_float, default=None, help="start speed, m/s (default the pattern's)")
     b.add_argument("--config", type=Path, default=None, help="balance agent YAML (default the package's)")
+    b.add_argument("--q-init", type=finite_float, default=None, metavar="Q",
+                   help="Q of untried actions (default the config's 0: fully optimistic; below 0, e.g. -0.05: "
+                        "satisficing, an action paying more than Q is kept)")
     b.add_argument("--out", type=Path, default=None, help="policy file to write (.npz; required unless --prelearn)")
     b.add_argument("--json", type=Path, default=None, help="run record; plots go next to it (.png)")
     b.add_argument("--prelearn", action="store_true", help="run the pre-learning boundary search instead")

@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from tfs_learning.core.policy_file import read_policy, save_policy
 from tfs_learning.core.qlearning import QConfig, QLearner
 
 CONFIG_FILE = Path(__file__).resolve().parent.parent / "config" / "balance_agent.yaml"
@@ -61,6 +62,10 @@ class BalanceAgentConfig:
     bound_theta_dot_rad_s: float = 0.4
     fail_reward: float = -5.0  # R_f: below any -E inside the bounds (at most 0.05^2 + 2.5 0.4^2 = 0.40)
     known_fraction: float = 0.5  # learning off: an action counts as known when this much of it is trained
+    # Q of an untried action. 0 is above every reward (all are <= 0): fully optimistic, every action
+    # is tried in every state cell. Below 0 it is satisficing: an action known to pay more than
+    # q_init is kept, and untried ones are tried only where every known one pays less.
+    q_init: float = 0.0
     table_size: int = 1 << 18
 
     def __post_init__(self) -> None:
@@ -121,7 +126,7 @@ class BalanceAgent:
         self.learner = QLearner(QConfig(
             state_widths=(config.width_theta_rad, config.width_theta_dot_rad_s), action_width=config.width_action,
             actions=tuple(self.actions), gamma=0.0, alpha=config.alpha, layers=config.layers,
-            table_size=config.table_size, initial_q=0.0), seed=seed)
+            table_size=config.table_size, initial_q=config.q_init), seed=seed)
         self.learning = True
         self._pending: tuple[np.ndarray, int] | None = None
 
@@ -158,23 +163,16 @@ class BalanceAgent:
     # --- policy files -----------------------------------------------------------------------
 
     def save(self, path: Path | str, meta: dict[str, Any]) -> None:
-        q = self.learner.q
         header = {"agent": "balance", "robot": self.robot, "pattern": self.pattern,
                   "target": list(self.target), "config": asdict(self.config), **meta}
-        np.savez_compressed(Path(path), weights=q.weights, owner=q.owner, collisions=np.array(q.collisions),
-                            header=np.array(yaml.safe_dump(header, sort_keys=False)))
+        save_policy(path, self.learner.q, header)
 
     @classmethod
     def load(cls, path: Path | str, robot: str, strategy: str | None = None, seed: int = 0) -> BalanceAgent:
         """A trained agent; ValueError (one line, naming the file) when it is missing, corrupt, not a
         balance policy, for another robot or for another strategy."""
         p = Path(path)
-        try:
-            with np.load(p, allow_pickle=False) as data:
-                header = yaml.safe_load(str(data["header"]))
-                weights, owner, collisions = data["weights"], data["owner"], int(data["collisions"])
-        except (OSError, ValueError, KeyError, yaml.YAMLError) as err:
-            raise ValueError(f"policy {p}: cannot read it ({err})") from err
+        header, state = read_policy(p)
         if not isinstance(header, dict) or header.get("agent") != "balance":
             raise ValueError(f"policy {p}: not a balance agent's policy")
         if header.get("robot") != robot:
@@ -183,7 +181,7 @@ class BalanceAgent:
         if strategy is not None and config.strategy != strategy:
             raise ValueError(f"policy {p}: learnt strategy {config.strategy!r}, not {strategy!r}")
         agent = cls(config, robot, str(header.get("pattern")), tuple(header["target"]), seed)  # type: ignore[arg-type]
-        agent.learner.q.load_state_dict({"weights": weights, "owner": owner, "collisions": collisions})
+        agent.learner.q.load_state_dict(state)
         agent.learning = False
         return agent
 

@@ -38,6 +38,7 @@ import numpy as np
 import yaml
 
 from mujoco_bridge.core.robot import RobotSpec
+from tfs_learning.core.policy_file import read_policy, save_policy
 from tfs_learning.core.qlearning import QConfig, QLearner
 
 CONFIG_FILE = Path(__file__).resolve().parent.parent / "config" / "stride_agent.yaml"
@@ -214,29 +215,21 @@ class StrideAgent:
     # --- policy files -----------------------------------------------------------------------
 
     def save(self, path: Path | str, meta: dict[str, Any]) -> None:
-        q = self.learner.q
         header = {"robot": self.robot.name, "omega_nominal_rad_s": self.omega_nominal,
                   "step_length_m": self.step_length_m, "config": asdict(self.config), **meta}
-        np.savez_compressed(Path(path), weights=q.weights, owner=q.owner,
-                            collisions=np.array(q.collisions),
-                            header=np.array(yaml.safe_dump(header, sort_keys=False)))
+        save_policy(path, self.learner.q, header)
 
     @classmethod
     def load(cls, path: Path | str, robot: RobotSpec, seed: int = 0) -> StrideAgent:
         """A trained agent; ValueError naming the file when it is missing, corrupt or for another robot."""
         p = Path(path)
-        try:
-            with np.load(p, allow_pickle=False) as data:
-                header = yaml.safe_load(str(data["header"]))
-                weights, owner, collisions = data["weights"], data["owner"], int(data["collisions"])
-        except (OSError, ValueError, KeyError, yaml.YAMLError) as err:
-            raise ValueError(f"policy {p}: cannot read it ({err})") from err
+        header, state = read_policy(p)
         if not isinstance(header, dict) or header.get("robot") != robot.name:
             got = header.get("robot") if isinstance(header, dict) else None
             raise ValueError(f"policy {p}: made for robot {got!r}, not {robot.name!r}")
         cfg = dict(header["config"])
         agent = cls(StrideAgentConfig(**cfg), robot, float(header["omega_nominal_rad_s"]),
                     float(header["step_length_m"]), seed)
-        agent.learner.q.load_state_dict({"weights": weights, "owner": owner, "collisions": collisions})
+        agent.learner.q.load_state_dict(state)
         agent.learning = False
         return agent
