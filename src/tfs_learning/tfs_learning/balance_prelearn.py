@@ -6,7 +6,8 @@ for each step ... Once the boundary is satisfied, the robot will just proceed to
 After obtaining a suitable number of successful and failed walking experience (say 50 states),
 the rolling position and velocity boundaries can be roughly sketched."
 
-Here: at each touch-down the episode is copied once per action of the set, each copy walks one
+Here: at each touch-down the episode (its hook, an agent-less ``BalanceAgentHook``, reading
+the state) is copied once per action of the set, each copy walks one
 step with it, and the copy whose next touch-down state has the least E (eq 6.12) is walked on;
 a state from which no action reaches the next touch-down is a failure and the walk restarts
 from the touch-down start with the next-best choice at the first decision. The bounds are the
@@ -24,10 +25,9 @@ from typing import Any
 
 from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.core.terrain import parse_terrain
-from tfs_controller.core.lateral_damping import CoMModel
 from tfs_controller.episode import Episode
 from tfs_controller.initial_state_3d import LateralStart
-from tfs_learning.balance_runner import frontal_for_action, rolling_state
+from tfs_learning.balance_runner import BalanceAgentHook, frontal_for_action
 from tfs_learning.core.balance_agent import BalanceAgentConfig, dynamics_error
 from tfs_pattern_gen.core.tfs import TfsPattern
 
@@ -57,15 +57,15 @@ class PrelearnResult:
         return max(abs(s.d_theta_rad) for s in ok), max(abs(s.d_theta_dot_rad_s) for s in ok)
 
 
-def _next_touchdown(ep: Episode, model: CoMModel) -> tuple[float, float] | None:
-    """Walk to the next touch-down; the rolling state the agent reads there (None: it fell)."""
+def _next_touchdown(ep: Episode) -> tuple[float, float] | None:
+    """Walk to the next touch-down; the rolling state the agent reads there (the episode's
+    ``BalanceAgentHook`` without an agent logs it; None: it fell)."""
     n = ep.ctrl.support.touchdowns
-    while True:
-        s = ep.sim.sense()  # what the controller reads on the tick it sees the touch-down
-        if not ep.tick():
-            return None
+    while ep.tick():
         if ep.ctrl.support.touchdowns != n:
-            return rolling_state(model, s, ep.ctrl.stance)
+            log = ep.tick_hook.log  # type: ignore[union-attr]
+            return log.theta_rad[-1], log.theta_dot_rad_s[-1]
+    return None
 
 
 def prelearn(robot: RobotSpec, pattern: TfsPattern, basic: Any, config: BalanceAgentConfig,
@@ -75,20 +75,19 @@ def prelearn(robot: RobotSpec, pattern: TfsPattern, basic: Any, config: BalanceA
     actions = config.actions()
     period = math.pi / pattern.omega_h_rad_s
     out = PrelearnResult()
-    model = CoMModel.for_robot(robot)
     while len(out.states) < states:
         ep = Episode(robot, parse_terrain("flat"), pattern, v0, 4.0 * period * (states + 2), frontal=basic,
-                     lateral=lateral)
+                     lateral=lateral, tick_hook=BalanceAgentHook(None, basic, robot, config.strategy))
         first = True
         try:
-            now = _next_touchdown(ep, model)
+            now = _next_touchdown(ep)
             while now is not None and len(out.states) < states:
                 d = (now[0] - target[0], now[1] - target[1])
                 ranked: list[tuple[float, float, Episode, tuple[float, float]]] = []
                 for a in actions:
                     trial = copy.deepcopy(ep)
                     trial.ctrl.set_frontal(frontal_for_action(basic, config.strategy, float(a)))  # type: ignore[attr-defined]
-                    nxt = _next_touchdown(trial, model)
+                    nxt = _next_touchdown(trial)
                     if nxt is None:
                         continue
                     e = dynamics_error(config, nxt[0] - target[0], nxt[1] - target[1])

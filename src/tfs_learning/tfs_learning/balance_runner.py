@@ -50,9 +50,8 @@ def rolling_state(model: CoMModel, s: SensorReading, stance: int) -> tuple[float
     roll = roll_from_quaternion(x, y, z, w)
     gyro = (float(s.imu_angular_velocity_rad_s[0]), float(s.imu_angular_velocity_rad_s[1]),
             float(s.imu_angular_velocity_rad_s[2]))
-    y_new, _ = model.lateral(q, qd, roll, gyro, stance)
+    y_new, h = model.lateral_position(q, roll, stance)
     _, v_old = model.lateral(q, qd, roll, gyro, 1 - stance)
-    h = model.com_from_ankle(q, stance)[2]
     return y_new / h, -v_old / h  # the old stance sense points the other way
 
 
@@ -134,7 +133,7 @@ class BalanceAgentHook:
             if fell:
                 self.agent.learn(None, fell=True)
             else:
-                self.agent._pending = None  # cut off by the horizon: no outcome to learn from
+                self.agent.drop_pending()
 
 
 @dataclass
@@ -165,11 +164,6 @@ def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: 
     hook.finish(fell)
     return BalanceTrial(ep.ctrl.support.touchdowns, ep.sim.episode_time_s, fell, res.fall_reason or res.diverged,
                         hook.log)
-
-
-def pattern_start(meta: dict[str, Any]) -> LateralStart | None:
-    """The lateral start the pattern file names, else None (``LateralStart.from_pattern_meta``)."""
-    return LateralStart.from_pattern_meta(meta)
 
 
 def measure_target(robot: RobotSpec, pattern: TfsPattern, basic: Any, v0: float,

@@ -6,13 +6,11 @@ import numpy as np
 import pytest
 
 from tfs_pattern_gen.core.frontal import (
+    DampingPattern,
     continuity_gap_6_10,
-    damping_torque_7_3,
-    lateral_position_7_1,
     lateral_tfs_6_8,
     lateral_tfs_6_10,
     lateral_tfs_6_11,
-    lateral_velocity_7_2,
     r1_for_continuity,
 )
 
@@ -58,13 +56,14 @@ def test_6_10_gap_and_endpoints() -> None:
 
 def test_7_1_7_2_derivative_and_phi_drift() -> None:
     ry, w, phi = 0.03, np.pi / T, 0.02
+    p = DampingPattern(ry, phi, 20.0)
     t = np.linspace(0.01, T - 0.01, 50)
     h = 1e-6
-    fd = (lateral_position_7_1(t + h, ry, w, phi) - lateral_position_7_1(t - h, ry, w, phi)) / (2 * h)
-    assert np.allclose(lateral_velocity_7_2(t, ry, w, phi), fd, atol=1e-6)
+    fd = np.array([(p.position_at(ti + h, w) - p.position_at(ti - h, w)) / (2 * h) for ti in t])
+    assert np.allclose([p.velocity_at(ti, w) for ti in t], fd, atol=1e-6)
     # phi is the mean lateral velocity over a step: the body ends phi*T from where it started.
-    assert lateral_position_7_1(T, ry, w, phi) - lateral_position_7_1(0.0, ry, w, phi) == pytest.approx(phi * T)
-    assert damping_torque_7_3(0.1, 0.05, 20.0) == pytest.approx(1.0)
+    assert p.position_at(T, w) - p.position_at(0.0, w) == pytest.approx(phi * T)
+    assert p.torque(0.1, 0.05) == pytest.approx(1.0)
 
 
 def test_6_10_sums_every_order() -> None:

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from mujoco_bridge.core.errors import ConfigError
-from tfs_pattern_gen.core.frontal import DampingPattern, lateral_position_7_1, lateral_velocity_7_2
+from tfs_pattern_gen.core.frontal import DampingPattern
 from tfs_pattern_gen.core.pattern_file import load_pattern, pattern_from_dict, save_pattern
 
 
@@ -67,10 +67,10 @@ def test_the_damping_torque_vanishes_on_the_reference_velocity_and_pushes_toward
         r_y: float, phi: float, k_d: float, t: float, omega: float, dv: float) -> None:
     p = DampingPattern(r_y, phi, k_d)
     v_hat = p.velocity_at(t, omega)
-    assert math.isclose(v_hat, float(lateral_velocity_7_2(t, r_y, omega, phi)), abs_tol=1e-12)  # eq 7.2
-    assert math.isclose(p.position_at(t, omega), float(lateral_position_7_1(t, r_y, omega, phi)), abs_tol=1e-12)
-    assert p.torque(t, omega, v_hat) == 0.0  # eq 7.3: no torque when the velocities match
-    tau = p.torque(t, omega, v_hat - dv)  # slower than the reference: a push along +y (stance sense)
+    assert math.isclose(v_hat, r_y * omega * math.cos(omega * t) + phi, abs_tol=1e-12)  # eq 7.2
+    assert math.isclose(p.position_at(t, omega), r_y * math.sin(omega * t) + phi * t, abs_tol=1e-12)  # eq 7.1
+    assert p.torque(v_hat, v_hat) == 0.0  # eq 7.3: no torque when the velocities match
+    tau = p.torque(v_hat, v_hat - dv)  # slower than the reference: a push along +y (stance sense)
     assert math.isclose(tau, k_d * dv, rel_tol=1e-9, abs_tol=1e-9)
     assert (tau > 0) == (dv > 0)
 

@@ -40,6 +40,22 @@ def _print_outcome(o: StepOutcome, check_steps: int, steps_walked: int) -> None:
     print(f"steps walked with it unadjusted (of {check_steps}): {steps_walked}")
 
 
+def _record(args: argparse.Namespace, robot: Any, terrain: Any, pf: Any, strategy_options: str,
+            search_options: str, frontal: dict[str, Any], start: dict[str, float]) -> dict[str, Any]:
+    """The pattern file a search writes: its frontal part, its start, and the command that made it."""
+    assert pf.frontal is not None
+    return {
+        "name": args.out.stem,
+        "source": f"tfs frontal {strategy_options}--robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
+                  f"{search_options}--seed {args.seed} --generations {args.generations}"
+                  + ("" if args.start is None else " --start " + " ".join(f"{v:g}" for v in args.start)),
+        "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
+        "frontal": frontal,
+        "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
+        "start_v0_mps": args.v0, **start,
+    }
+
+
 def _write(args: argparse.Namespace, record: dict[str, Any], summary: dict[str, Any], o: StepOutcome,
            result: Any, steps_walked: int, wall_s: float) -> int:
     """Save the pattern file, the JSON summary (with the search's common figures); exit 0 when the
@@ -86,18 +102,9 @@ def _run(args: argparse.Namespace) -> int:
           f"(R2 {pf.frontal.with_halves(c1, r1, c2).r2:.4f})")
     _print_outcome(o, args.check_steps, check.steps_walked)
     print(f"{result.evaluations} one-step walks in {wall:.1f} s")
-    out: Path = args.out
-    record = {
-        "name": out.stem,
-        "source": f"tfs frontal --robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
-                  f"--start-roll-rate {lateral.hip_roll_rate_rad_s:.4f} --seed {args.seed} "
-                  f"--generations {args.generations}"
-                  + ("" if args.start is None else " --start " + " ".join(f"{v:g}" for v in args.start)),
-        "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
-        "frontal": {"c1": round(c1, 6), "R1": round(r1, 6), "c2": round(c2, 6)},
-        "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
-        "start_v0_mps": args.v0, "start_roll_rate_rad_s": lateral.hip_roll_rate_rad_s,
-    }
+    record = _record(args, robot, terrain, pf, "", f"--start-roll-rate {lateral.hip_roll_rate_rad_s:.4f} ",
+                     {"c1": round(c1, 6), "R1": round(r1, 6), "c2": round(c2, 6)},
+                     {"start_roll_rate_rad_s": lateral.hip_roll_rate_rad_s})
     summary = {"c1": c1, "R1": r1, "c2": c2}
     return _write(args, record, summary, o, result, check.steps_walked, wall)
 
@@ -128,22 +135,13 @@ def _run_damping(args: argparse.Namespace) -> int:
           f"k_d {dp.k_d_nm_s_m:.4f} N m s/m; start roll rate {lateral.hip_roll_rate_rad_s:.4f} rad/s")
     _print_outcome(o, args.check_steps, check.steps_walked)
     print(f"{result.evaluations} walks of {args.match_steps} step(s) in {wall:.1f} s")
-    out: Path = args.out
-    record = {
-        "name": out.stem,
-        "source": f"tfs frontal --strategy damping --robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
-                  f"--phi {args.phi:g} --match-steps {args.match_steps} --seed {args.seed} "
-                  f"--generations {args.generations}"
-                  + ("" if args.start is None else " --start " + " ".join(f"{v:g}" for v in args.start)),
-        "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
-        "frontal": {**({} if pf.frontal.halves is None else dict(zip(("c1", "R1", "c2"), pf.frontal.halves,
-                                                                     strict=True))),
-                    "damping": {"R_y": round(dp.r_y_m, 6), "phi": round(dp.phi_m_s, 6),
-                                "k_d": round(dp.k_d_nm_s_m, 6)}},
-        "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
-        "start_v0_mps": args.v0, "start_hip_roll_rad": lateral.hip_roll_rad,
-        "start_roll_rate_rad_s": round(lateral.hip_roll_rate_rad_s, 6),
-    }
+    halves = {} if pf.frontal.halves is None else dict(zip(("c1", "R1", "c2"), pf.frontal.halves, strict=True))
+    record = _record(args, robot, terrain, pf, "--strategy damping ",
+                     f"--phi {args.phi:g} --match-steps {args.match_steps} ",
+                     {**halves, "damping": {"R_y": round(dp.r_y_m, 6), "phi": round(dp.phi_m_s, 6),
+                                            "k_d": round(dp.k_d_nm_s_m, 6)}},
+                     {"start_hip_roll_rad": lateral.hip_roll_rad,
+                      "start_roll_rate_rad_s": round(lateral.hip_roll_rate_rad_s, 6)})
     summary = {"R_y_m": dp.r_y_m, "phi_m_s": dp.phi_m_s, "k_d_nm_s_m": dp.k_d_nm_s_m,
                "start_roll_rate_rad_s": lateral.hip_roll_rate_rad_s}
     return _write(args, record, summary, o, result, check.steps_walked, wall)

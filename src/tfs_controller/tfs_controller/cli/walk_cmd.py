@@ -136,6 +136,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
               agent_hook: Any = None) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
 
+    ``lateral`` None: the pattern file's lateral start when it names one (3D).
     ``agent_hook``: a learner's per-tick hook (in process only), e.g. the balance agent's.
 
     ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
@@ -146,6 +147,8 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     terrain = parse_terrain(terrain_spec)
     pf = load_pattern(pattern_name)
     pf.check_robot(robot.name, robot.is_3d)  # ValueError: a 3D pattern on a planar robot, or the reverse
+    if lateral is None and robot.is_3d:
+        lateral = LateralStart.from_pattern_meta(pf.meta)  # None: the robot's natural start (episode.start_state)
     pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
     extra: dict[str, Any] = {}
     log = GaitLog(CONTACT_THRESHOLD_N) if bag is None else None  # no bag: summarised live
@@ -258,11 +261,7 @@ def _walk(args: argparse.Namespace) -> int:
     duration = pick(args.duration, sc and sc.duration_s, 30.0)
     supervisor = not args.no_supervisor and (sc is None or sc.supervisor)
     scenario_start = sc.lateral if sc is not None else None
-    lateral = None  # the pattern file's start, else the robot's natural roll rate (episode.start_state)
-    try:
-        lateral = LateralStart.from_pattern_meta(load_pattern(pattern).meta)
-    except (ConfigError, ValueError):
-        pass  # a bad pattern is reported, in one line, where it is loaded to walk
+    lateral = None  # walk_once: the pattern file's start, else the robot's natural roll rate
     if args.start_hip_roll is not None or args.start_roll_rate is not None or scenario_start is not None:
         try:
             lateral = start_from(args.start_hip_roll, args.start_roll_rate, scenario_start, robot, pattern)

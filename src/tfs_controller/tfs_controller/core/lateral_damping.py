@@ -62,7 +62,7 @@ def _rz(a: float, v: Vec) -> Vec:
 
 
 def stance_sign(leg: int) -> float:
-    """As core.walking3d.stance_sign: joint hip roll per unit of stance-sense roll."""
+    """Joint hip roll per unit of stance-sense roll (trunk over the stance foot; core.walking3d)."""
     return -1.0 if leg == LEFT else 1.0
 
 
@@ -127,6 +127,12 @@ class CoMModel:
         m = self.mass_kg
         ax, ay, az = right_ankle if stance == RIGHT else left_ankle
         return ((lx + rx) / m - ax, (ly + ry) / m - ay, (lz + rz + self.trunk_kg * self.trunk_com_m) / m - az)
+
+    def lateral_position(self, q: list[float], roll_rad: float, stance: int) -> tuple[float, float]:
+        """The CoM's lateral position relative to the stance ankle (stance sense, heading frame, m)
+        and its height above it in the trunk frame (m)."""
+        u = self.com_from_ankle(q, stance)
+        return -stance_sign(stance) * (math.cos(roll_rad) * u[1] - math.sin(roll_rad) * u[2]), u[2]
 
     def lateral(self, q: list[float], qd: list[float], roll_rad: float, gyro_rad_s: Vec,
                 stance: int) -> tuple[float, float]:

@@ -277,7 +277,7 @@ class WalkingController3D(WalkingController):
         t = self.step_time_s()
         omega = self.pattern.omega_h_rad_s  # the stride frequency (eq 7.1): w t runs 0 .. pi over a step
         y_dot_ref = self.damping.velocity_at(t, omega)  # eq 7.2
-        tau_prime = self.damping.torque(t, omega, y_dot)  # eq 7.3, k_p = 0
+        tau_prime = self.damping.torque(y_dot_ref, y_dot)  # eq 7.3, k_p = 0
         self.lateral_y_m, self.lateral_y_dot_m_s = y, y_dot
         self.lateral_y_dot_ref_m_s, self.damping_torque_nm = y_dot_ref, tau_prime
         return ankle_roll_joint_torque(tau_prime, stance)

@@ -23,7 +23,7 @@ from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_prelearn import PrelearnState, prelearn
-from tfs_learning.balance_runner import TARGET_STEPS, measure_target, pattern_start
+from tfs_learning.balance_runner import TARGET_STEPS, measure_target
 from tfs_learning.core.balance_agent import STRATEGIES, BalanceAgent, BalanceAgentConfig
 from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, train_balance
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -105,7 +105,7 @@ def _setup(args: argparse.Namespace) -> tuple[Any, ...]:
         raise RefusedError(f"pattern {pf.name} has no damping frontal reference "
                          "(frontal: damping: ...) for the phi strategy")
     v0 = args.v0 if args.v0 is not None else float(pf.meta.get("start_v0_mps", 0.3))
-    return robot, pf, config, basic, v0, pattern_start(pf.meta)
+    return robot, pf, config, basic, v0, LateralStart.from_pattern_meta(pf.meta)
 
 
 def _train(args: argparse.Namespace) -> int:

@@ -28,7 +28,7 @@ sensed quantities at each touch-down; it returns the frontal parameter for the s
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -40,7 +40,6 @@ from tfs_learning.core.qlearning import QConfig, QLearner
 
 CONFIG_FILE = Path(__file__).resolve().parent.parent / "config" / "balance_agent.yaml"
 STRATEGIES = ("c1", "phi")
-_ACTION_RANGES = {"c1": 0.02, "phi": 0.05}  # tables 6.2 and 7.1, step 0.001
 
 
 @dataclass(frozen=True)
@@ -93,7 +92,6 @@ class BalanceAgentConfig:
         unknown = set(merged) - known
         if unknown:
             raise ValueError(f"balance agent config {path or CONFIG_FILE}: unknown keys {sorted(unknown)}")
-        merged.setdefault("action_max", _ACTION_RANGES.get(strategy, 0.02))
         return cls(strategy=strategy, **{k: v for k, v in merged.items() if k != "strategy"})
 
     def actions(self) -> np.ndarray:
@@ -148,6 +146,10 @@ class BalanceAgent:
         self._pending = (np.asarray(state, dtype=float).copy(), index)
         return float(self.actions[index])
 
+    def drop_pending(self) -> None:
+        """Forget the open decision: its step was cut off (the episode's horizon), no outcome to learn."""
+        self._pending = None
+
     def learn(self, next_state: np.ndarray | None, fell: bool) -> float | None:
         """Close the pending decision: eq 6.13 from the state it led to (None and ``fell``: R_f)."""
         if self._pending is None or not self.learning:
@@ -184,7 +186,3 @@ class BalanceAgent:
         agent.learner.q.load_state_dict(state)
         agent.learning = False
         return agent
-
-    def with_config(self, **changes: Any) -> BalanceAgent:
-        """A fresh agent with some config fields changed (the pre-learning's bounds, say)."""
-        return BalanceAgent(replace(self.config, **changes), self.robot, self.pattern, self.target)

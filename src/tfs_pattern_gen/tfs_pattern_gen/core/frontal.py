@@ -92,23 +92,6 @@ def r1_for_continuity(d1: float, c1: float, c2: float, r2: float) -> float:
     return (c2 + r2 * d1 - c1) / d1
 
 
-def lateral_position_7_1(t: ArrayLike, r_y: float, omega: float, phi: float) -> NDArray:
-    """Lateral position profile ``y = R_y sin(w t) + phi t`` (eq 7.1)."""
-    t = np.asarray(t, dtype=float)
-    return r_y * np.sin(omega * t) + phi * t
-
-
-def lateral_velocity_7_2(t: ArrayLike, r_y: float, omega: float, phi: float) -> NDArray:
-    """Desired lateral velocity ``R_y w cos(w t) + phi`` (eq 7.2, d/dt of eq 7.1)."""
-    t = np.asarray(t, dtype=float)
-    return r_y * omega * np.cos(omega * t) + phi
-
-
-def damping_torque_7_3(y_dot_desired: ArrayLike, y_dot: ArrayLike, k_d: float) -> NDArray:
-    """Stance-ankle roll reaction torque ``k_d (y_dot_hat - y_dot)`` (eq 7.3)."""
-    return k_d * (np.asarray(y_dot_desired, float) - np.asarray(y_dot, float))
-
-
 N_FRONTAL_GENES = 5  # D1..D5 of eq 6.9
 
 # Bounds of a damping pattern's fields (DampingPattern): beyond them a value is a typo, not a gait.
@@ -156,10 +139,11 @@ class DampingPattern:
         """``y_dot_hat = R_y w cos(w t) + phi`` (eq 7.2), m/s toward the stance foot."""
         return self.r_y_m * omega_rad_s * math.cos(omega_rad_s * t_s) + self.phi_m_s
 
-    def torque(self, t_s: float, omega_rad_s: float, y_dot_m_s: float) -> float:
-        """``tau' = k_d (y_dot_hat - y_dot)`` (eq 7.3): the torque on the stance leg about its
-        ankle that pushes the CoM toward the stance foot (N m; the joint torque is its reaction)."""
-        return self.k_d_nm_s_m * (self.velocity_at(t_s, omega_rad_s) - y_dot_m_s)
+    def torque(self, y_dot_hat_m_s: float, y_dot_m_s: float) -> float:
+        """``tau' = k_d (y_dot_hat - y_dot)`` (eq 7.3; ``y_dot_hat`` from ``velocity_at``): the torque
+        on the stance leg about its ankle that pushes the CoM toward the stance foot (N m; the
+        joint torque is its reaction)."""
+        return self.k_d_nm_s_m * (y_dot_hat_m_s - y_dot_m_s)
 
 
 @dataclass(frozen=True)
