@@ -41,8 +41,8 @@ def rolling_state(model: CoMModel, s: SensorReading, stance: int) -> tuple[float
 
     The angle comes from the encoders and the IMU roll (core.lateral_damping.CoMModel). The rate
     is taken through the leg that has carried the robot until now, whose foot is still planted at
-    the touch-down tick: through the landing leg it would read the impact (the hip roll rate jumps
-    by 0.2-0.3 rad/s within the 1 ms after the touch-down here), and the CoM's velocity is the same
+    the touch-down tick: through the landing leg it would read the impact (its hip roll rate
+    jumps within the first millisecond), and the CoM's velocity is the same
     whichever ankle it is measured from, both being still."""
     q = [float(v) for v in s.joint_position_rad]
     qd = [float(v) for v in s.joint_velocity_rad_s]

@@ -9,7 +9,7 @@ sensed quantities at each touch-down; it returns the frontal parameter for the s
   ``theta_b``, ``theta_dot_b`` (6.3.1: "the basic walking pattern's initial rolling position
   and velocity"; ``target``, measured on the basic pattern's own walk, see ``balance_runner``).
   The stance hip roll, the other reading of "rolling position", predicts the next touch-down's
-  rate far worse here (R^2 0.09 against 0.44 over 350 random-action steps of hoap1_basic).
+  rate far worse here (random-action steps of hoap1_basic, README).
 - **Action**: strategy c1, ``d c1`` from ``{0.001 n : -0.02 <= 0.001 n <= 0.02}`` added to the
   basic c1, R1 from eq 6.11's continuity (table 6.2); strategy phi, ``phi`` from
   ``{0.001 n : -0.05 <= 0.001 n <= 0.05}`` (table 7.1). The action is a CMAC input with its own width.
