@@ -71,6 +71,7 @@ class SupervisorNode(Node):
         self.refused = 0
         self._pattern_node_seen = False
         self._pending: list[tuple[Any, dict[str, float], float]] = []  # (future, changes, wall time sent)
+        self._held: dict[str, float] = {}  # decided before the pattern generator was discovered
         self.create_timer(0.25, self._expire_requests, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.phase_shifts = 0
         self.rejected_events = 0  # malformed /gait_events: dropped, counted, logged
@@ -114,32 +115,50 @@ class SupervisorNode(Node):
         changes = dict(handler(event))
         if self.supervisor.slope_rad != slope_before:
             changes["slope_rad"] = self.supervisor.slope_rad
+        self.decisions += bool(changes)
         ready = self.client.services_are_ready()
         self._pattern_node_seen |= ready
+        if ready and self._held:
+            changes, self._held = {**self._held, **changes}, {}
+        if changes and not self._pattern_node_seen:
+            # Not discovered yet (a slow start on a loaded machine): a request now would be lost
+            # unanswered. Held, the latest value of each, and sent once its services appear.
+            if not self._held:
+                self.get_logger().warning(f"{PATTERN_NODE} not discovered yet: {changes} held until its "
+                                          "parameter services appear")
+            self._held.update(changes)
+            changes = {}
         if changes and self._pattern_node_seen and not ready:
             # It was there and its services have gone (the node died): a request would wait forever.
-            self.decisions += 1
             self.refused += 1
             self.get_logger().warning(f"{PATTERN_NODE} refused {changes}: it is not running (no "
                                       "set_parameters service); the controller walks on with the last pattern")
             return
         if changes:
-            self.decisions += 1
-            # Atomically: one accepted change is one /tfs_pattern message (the controller applies
-            # c_h, c_k and the slope together, as in-process), and a refused value refuses them all.
-            future = self.client.set_parameters_atomically(
-                [Parameter(k, value=float(v)) for k, v in changes.items()])
-            future.add_done_callback(lambda f, c=changes: self._on_result(f, c))
-            self._pending.append((future, changes, time.monotonic()))
+            self._send(changes)
         if self.supervisor.phase_shift_s is not None:
             # At once: the controller holds it until the pattern change it goes with arrives, and
             # moves it on by the sim time that passed (controller_node._apply_pending_shift).
             self.phase_shifts += 1
             self.pub_shift.publish(Float64(data=float(self.supervisor.phase_shift_s)))
 
+    def _send(self, changes: dict[str, float]) -> None:
+        # Atomically: one accepted change is one /tfs_pattern message (the controller applies
+        # c_h, c_k and the slope together, as in-process), and a refused value refuses them all.
+        future = self.client.set_parameters_atomically([Parameter(k, value=float(v)) for k, v in changes.items()])
+        future.add_done_callback(lambda f, c=changes: self._on_result(f, c))
+        self._pending.append((future, changes, time.monotonic()))
+
+    def _send_held(self) -> None:
+        if self._held and self.client.services_are_ready():
+            self._pattern_node_seen = True
+            held, self._held = self._held, {}
+            self._send(held)
+
     def _expire_requests(self) -> None:
         """A request unanswered for REPLY_TIMEOUT_S of wall time is refused: a killed pattern
         generator is still listed by DDS until its lease ends (20 s), and would never reply."""
+        self._send_held()
         now = time.monotonic()
         for future, changes, sent in list(self._pending):
             if future.done():
