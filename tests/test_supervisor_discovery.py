@@ -34,8 +34,11 @@ def test_a_change_decided_before_the_pattern_generator_appears_reaches_it(tmp_pa
     rclpy.init()
     node = rclpy.create_node("supervisor_discovery_probe")
     r_i: list[float] = []
-    node.create_subscription(Float64MultiArray, "/tfs_pattern",
-                             lambda m: r_i.append(pattern_from_array(m.data)[0].R_I), LATCHED)
+
+    def on_pattern(msg: Float64MultiArray) -> None:
+        r_i.append(pattern_from_array(msg.data)[0].R_I)
+
+    node.create_subscription(Float64MultiArray, "/tfs_pattern", on_pattern, LATCHED)
     events = node.create_publisher(JointState, "/gait_events", RELIABLE)
     try:
         def spin() -> None:
