@@ -41,9 +41,10 @@ def test_a_trained_policy_walks_and_a_wrong_one_is_refused_in_one_line(tmp_path:
         bad = tfs("walk", *args, "--agent", "balance", "--policy", str(policy), "--duration", "1",
                   "--bag", str(tmp_path / "bad"))
         assert bad.returncode == 2 and "Traceback" not in bad.stderr and bad.stderr.count("\n") == 1, bad.stderr
-    graph = tfs("walk", "--robot", "hoap1", "--pattern", "hoap1_basic", "--agent", "balance", "--mode", "graph",
-                "--duration", "1", "--bag", str(tmp_path / "g"))
-    assert graph.returncode == 2 and graph.stderr.count("\n") == 1
+    graph = tfs("walk", "--robot", "nusbip3d", "--pattern", "nusbip3d_op2", "--agent", "balance", "--policy",
+                str(policy), "--mode", "graph", "--duration", "1", "--bag", str(tmp_path / "g"))
+    assert graph.returncode == 2 and graph.stderr.count("\n") == 1, graph.stderr  # before any node starts
+    assert not (tmp_path / "g").exists()
 
 
 def test_bad_balance_arguments_are_one_line_errors(tmp_path: Path) -> None:
@@ -51,9 +52,3 @@ def test_bad_balance_arguments_are_one_line_errors(tmp_path: Path) -> None:
         done = tfs("train", "balance", *args, "--out", str(tmp_path / "p.npz"))
         assert done.returncode == 2, (args, done.stderr)
         assert "Traceback" not in done.stderr and done.stderr.count("\n") == 1, (args, done.stderr)
-
-
-def test_a_damping_pattern_in_the_graph_is_refused_not_walked_as_eq_6_5(tmp_path: Path) -> None:
-    done = tfs("walk", "--robot", "hoap1", "--pattern", "hoap1_damping", "--mode", "graph", "--duration", "1",
-               "--bag", str(tmp_path / "g"))
-    assert done.returncode == 2 and "in process only" in done.stderr and done.stderr.count("\n") == 1

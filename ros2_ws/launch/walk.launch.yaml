@@ -12,6 +12,11 @@ launch:
   - arg: {name: scenario, default: walk}
   # the bridge waits this long (wall time) for the recorder to subscribe
   - arg: {name: start_wait_s, default: "10.0"}
+  # 3D: wall time the controller holds a tick after a touch-down for the step's pattern (a balance
+  # agent's decision; tfs walk --agent balance sets it); 0: no wait
+  - arg: {name: decision_wait_s, default: "0.0"}
+  # topics the bridge waits for a publisher of before tick 0 (a learner's, once it is connected)
+  - arg: {name: wait_for_topics, default: ""}
   - arg: {name: initial_qpos}
   - arg: {name: initial_qvel}
 
@@ -43,6 +48,7 @@ launch:
         - {from: "$(dirname)/../config/tfs_controller.yaml"}
         - {name: robot, value: "$(var robot)"}
         - {name: mode, value: walk}
+        - {name: decision_wait_s, value: "$(var decision_wait_s)"}
 
   - node:
       pkg: tfs_controller
@@ -65,5 +71,6 @@ launch:
         - {name: duration_s, value: "$(var duration_s)"}
         - {name: pushes, value: "$(var pushes)"}
         - {name: start_wait_s, value: "$(var start_wait_s)"}
+        - {name: wait_for_topics, value: "$(var wait_for_topics)"}
         - {name: initial_qpos, value: "$(var initial_qpos)"}
         - {name: initial_qvel, value: "$(var initial_qvel)"}

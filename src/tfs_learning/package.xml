@@ -9,6 +9,12 @@
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>mujoco_bridge</exec_depend>
+  <exec_depend>tfs_controller</exec_depend>
+  <exec_depend>tfs_pattern_gen</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

@@ -19,7 +19,7 @@ setup(
     tests_require=["pytest"],
     entry_points={
         "console_scripts": [
-
+            "tfs_balance_agent = tfs_learning.balance_agent_node:main",
         ],
     },
 )

@@ -108,6 +108,7 @@ class BridgeNode(Node):
 
         self._start_deadline = time.monotonic() + p["start_wait_s"]
         self.recorder_node: str = p["wait_for_node"]
+        self.wait_for_topics = [t.strip() for t in str(p["wait_for_topics"]).split(",") if t.strip()]
         self._ready_since: float | None = None
         self.create_timer(0.01 if self.mode == "lockstep" else 1.0 / p["control_rate_hz"], self._on_timer)
         self.create_timer(1.0, self._publish_diagnostics)
@@ -203,6 +204,8 @@ class BridgeNode(Node):
         if not self.composed and not all(pub.get_subscription_count() > 0 for pub in self.pub.values()):
             return False
         if self.mode == "lockstep" and self.count_publishers(JOINT_COMMANDS.name) == 0:
+            return False
+        if any(self.count_publishers(t) == 0 for t in self.wait_for_topics):
             return False
         if not self.recorder_node:
             return True

@@ -27,4 +27,7 @@ BRIDGE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("wait_for_node", "recorder",
               "before tick 0, wait (up to start_wait_s) until this node subscribes to every published topic; "
               "empty: do not wait for it", read_only=True),
+    ParamSpec("wait_for_topics", "",
+              "before tick 0, wait (up to start_wait_s) until each of these topics has a publisher (comma-separated; "
+              "a learner's topic, which it advertises once it is connected); empty: none", read_only=True),
 )

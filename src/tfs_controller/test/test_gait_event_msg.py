@@ -24,3 +24,18 @@ def test_a_malformed_gait_event_is_refused() -> None:
     msg.header.frame_id = "jump"
     with pytest.raises(ValueError):
         gait_event_msg.from_msg(msg)
+
+
+@pytest.mark.parametrize("theta, theta_dot", [(0.031, -0.12), (None, None)])
+def test_a_3d_gait_event_carries_the_rolling_state(theta: float | None, theta_dot: float | None) -> None:
+    ev = GaitEvent("touchdown", 3.2, 0, (0.0,) * 6, 0.01, 0.0, 0.35, None, theta, theta_dot)
+    msg = gait_event_msg.to_msg(ev, is_3d=True)
+    assert tuple(msg.name) == gait_event_msg.NAMES_3D
+    assert gait_event_msg.from_msg(msg) == ev
+
+
+def test_half_a_rolling_state_is_refused() -> None:
+    msg = gait_event_msg.to_msg(GaitEvent("touchdown", 1.0, 0, (0.0,) * 6, 0.0, 0.0, None, None, 0.1, 0.2), True)
+    msg.position = [*list(msg.position)[:-1], float("nan")]
+    with pytest.raises(ValueError, match="rolling_theta"):
+        gait_event_msg.from_msg(msg)

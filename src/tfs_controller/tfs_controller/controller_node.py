@@ -18,6 +18,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import sys
+import time
 from typing import Any
 
 import numpy as np
@@ -45,9 +46,10 @@ from mujoco_bridge.state_msgs import (
 from tfs_controller import gait_event_msg
 from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
+from tfs_controller.core.imu import roll_from_quaternion
 from tfs_controller.core.sensor_check import SensorValidator
 from tfs_controller.core.step_length import LegGeometry
-from tfs_controller.core.supervisor import GaitEventDetector
+from tfs_controller.core.supervisor import GaitEvent, GaitEventDetector
 from tfs_controller.core.tick_sync import TickSync
 from tfs_controller.core.walking import WalkingController
 from tfs_controller.core.walking3d import WalkingController3D
@@ -66,12 +68,18 @@ class ControllerNode(Node):
         """``composed``: in the bridge's process, ticked by ``direct_tick`` (composed_node), with no
         state subscriptions of its own; ``node_kwargs`` go to rclpy's Node (its cli_args)."""
         super().__init__("tfs_controller", **node_kwargs)
-        p = declare_params(self, CONTROLLER_PARAMS)
+        p = declare_params(self, CONTROLLER_PARAMS, self._on_params)
         self.robot = load_robot(p["robot"])
         derived = gains_for_robot(self.robot).to_dict()
         specs = tuple(dataclasses.replace(s, default=derived[s.name]) for s in GAIN_PARAMS)
         self.gains = WalkingGains.from_mapping(declare_params(self, specs, self._on_gains))
         self.walking = p["mode"] == "walk"
+        self.decision_wait_s = float(p["decision_wait_s"])
+        # After a 3D touch-down with decision_wait_s: the wall time the wait began, the tick held.
+        self._decision_since: float | None = None
+        self._held_tick: tuple[Any, ...] | None = None
+        self.decisions_awaited = 0
+        self.decision_timeouts = 0
         # Until /tfs_pattern arrives (walk mode) the controller stands on x_sym's table; it
         # answers no tick meanwhile, so the lockstep bridge waits instead of starting to stand.
         # (a 3D robot stands with a level hip-roll reference until its pattern comes)
@@ -113,6 +121,22 @@ class ControllerNode(Node):
         self.pub_events = self.create_publisher(JointState, "/gait_events", RELIABLE_QOS)
         self.create_timer(1.0, self._publish_diagnostics)
 
+    def _on_params(self, changes: dict[str, Any]) -> None:
+        if "decision_wait_s" in changes:
+            self.decision_wait_s = float(changes["decision_wait_s"])
+
+    def _awaiting_decision(self) -> bool:
+        """Whether the step's decision is still awaited (decision_wait_s after the touch-down)."""
+        if self._decision_since is None:
+            return False
+        if time.monotonic() - self._decision_since <= self.decision_wait_s:
+            return True
+        self.decision_timeouts += 1  # none came: the tick goes on with the pattern it has
+        self.get_logger().warning(f"no /tfs_pattern within decision_wait_s {self.decision_wait_s:g} s of the "
+                                  "touch-down: the step goes on without a decision")
+        self._decision_since = None
+        return False
+
     def _on_gains(self, changes: dict[str, Any]) -> None:
         self.gains = WalkingGains.from_mapping(changes, self.gains)
         self.controller.set_gains(self.gains)
@@ -135,6 +159,10 @@ class ControllerNode(Node):
             self.controller.set_frontal(frontal)
         self.have_pattern = True
         self._apply_pending_shift()
+        self._decision_since = None
+        if self._held_tick is not None:  # the step's decision came: the tick held for it goes on
+            held, self._held_tick = self._held_tick, None
+            self._control(*held)
         if first and self.walking:
             self.controller.walk()  # the start state is a right touch-down (tfs walk, scenarios)
         self.get_logger().info(f"pattern: omega_h {pattern.omega_h_rad_s:.3f} rad/s, R_I {pattern.R_I:g}, "
@@ -188,14 +216,18 @@ class ControllerNode(Node):
         joints: JointState = parts["joints"]
         imu: Imu = parts["imu"]
         q, w = imu.orientation, imu.angular_velocity
-        self._control(stamp, np.asarray(joints.position), np.asarray(joints.velocity), (q.x, q.y, q.z, q.w),
-                      (w.x, w.y, w.z), np.asarray(parts["contacts"].position) > 0.5)  # closed > CONTACT_THRESHOLD_N
+        tick = (stamp, np.asarray(joints.position), np.asarray(joints.velocity), (q.x, q.y, q.z, q.w),
+                (w.x, w.y, w.z), np.asarray(parts["contacts"].position) > 0.5)  # closed > CONTACT_THRESHOLD_N
+        if self._awaiting_decision():
+            self._held_tick = tick  # served when the pattern comes (or at the bridge's re-send, timed out)
+            return
+        self._control(*tick)
 
     def direct_tick(self, stamp: int, reading: Any) -> NDArray[np.float64] | None:
         """Composed: the command for the bridge's tick ``stamp`` from its SensorReading (the same
         values /joint_states, /imu and /foot_contacts carry); None until the pattern has come."""
-        if self.walking and not self.have_pattern:
-            return None
+        if (self.walking and not self.have_pattern) or self._awaiting_decision():
+            return None  # the composed loop spins the executor and asks again
         return self._control(stamp, reading.joint_position_rad, reading.joint_velocity_rad_s,
                              reading.imu_orientation_xyzw, reading.imu_angular_velocity_rad_s,
                              reading.contact_normal_force_n > CONTACT_THRESHOLD_N)
@@ -217,8 +249,23 @@ class ControllerNode(Node):
             event = self.detector.update(stamp * 1e-9, c.stance, np.asarray(position)[:6], c.pitch_rad,
                                          c.landing_sole_rad)
             if event is not None:
-                self.pub_events.publish(gait_event_msg.to_msg(event))
+                if self.robot.is_3d and event.kind == "touchdown":
+                    event = self._with_rolling_state(event, position, velocity, quat_xyzw, gyro)
+                    if self.decision_wait_s > 0.0:
+                        self._decision_since = time.monotonic()
+                        self.decisions_awaited += 1
+                self.pub_events.publish(gait_event_msg.to_msg(event, self.robot.is_3d))
         return tau
+
+    def _with_rolling_state(self, event: GaitEvent, position: Any, velocity: Any, quat_xyzw: Any,
+                            gyro: Any) -> GaitEvent:
+        """A 3D touch-down with the rolling state the balance agent reads (6.3.1; sensed)."""
+        model = self.controller.com_model  # type: ignore[attr-defined]
+        x, y, z, w = (float(v) for v in quat_xyzw)
+        theta, theta_dot = model.rolling_state([float(v) for v in position], [float(v) for v in velocity],
+                                               roll_from_quaternion(x, y, z, w),
+                                               (float(gyro[0]), float(gyro[1]), float(gyro[2])), event.stance)
+        return dataclasses.replace(event, rolling_theta_rad=theta, rolling_theta_dot_rad_s=theta_dot)
 
     def _publish_diagnostics(self) -> None:
         c = self.controller
@@ -240,6 +287,8 @@ class ControllerNode(Node):
                 "phase_shifts": self.phase_shifts,
                 "dropped_phase_shifts": self.dropped_phase_shifts,
                 "superseded_phase_shifts": self.superseded_phase_shifts,
+                "decisions_awaited": self.decisions_awaited,
+                "decision_timeouts": self.decision_timeouts,
             }.items()],
         )
         msg = DiagnosticArray(status=[status])

@@ -12,6 +12,9 @@ CONTROLLER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("mode", "stand", "stand: hold the standing posture; walk: follow /tfs_pattern from a right "
               "touch-down (answers no tick before the pattern has arrived)", choices=("stand", "walk"),
               read_only=True),
+    ParamSpec("decision_wait_s", 0.0, "3D, walking: wall time to hold the tick after a touch-down for the step's "
+              "/tfs_pattern (a balance agent's decision), as an in-process agent acts at the touch-down tick "
+              "(0: no wait)", "s", 0.0, 5.0),
 )
 
 # eqs 4.3 (stance) and 4.4 (swing); default: the robot file's gains, else the gain rule.

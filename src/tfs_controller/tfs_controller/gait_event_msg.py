@@ -4,7 +4,9 @@ header.stamp = the event's sim time; header.frame_id = its kind ("touchdown" or
 "midstance"); name/position = the six joint angles (rad), then "imu_pitch"
 (rad), "stance_leg" (0 left, 1 right), "since_touchdown_s", "step_period_s"
 and "landing_sole_rad" (the slope under the stance foot read when it first lay
-flat after landing; NaN when unknown). Only sensed quantities: what the
+flat after landing; NaN when unknown). A 3D robot's events add "rolling_theta_rad"
+and "rolling_theta_dot_rad_s", the rolling state of 6.3.1 at a touch-down (NaN at
+X = 0), which /tfs_balance_agent learns from. Only sensed quantities: what the
 controller saw at that tick.
 """
 
@@ -20,22 +22,31 @@ from tfs_controller.core.supervisor import GaitEvent
 
 EXTRA_NAMES = ("imu_pitch", "stance_leg", "since_touchdown_s", "step_period_s", "landing_sole_rad")
 NAMES = (*JOINT_NAMES, *EXTRA_NAMES)
+NAMES_3D = (*NAMES, "rolling_theta_rad", "rolling_theta_dot_rad_s")
 
 
-def to_msg(ev: GaitEvent) -> JointState:
-    msg = JointState(name=list(NAMES))
+def _nan_if_none(v: float | None) -> float:
+    return math.nan if v is None else float(v)
+
+
+def to_msg(ev: GaitEvent, is_3d: bool = False) -> JointState:
+    """``is_3d``: with the two rolling-state entries (NAMES_3D)."""
+    msg = JointState(name=list(NAMES_3D if is_3d else NAMES))
     msg.header.stamp = to_time(round(ev.time_s * 1e9))
     msg.header.frame_id = ev.kind
-    period = math.nan if ev.step_period_s is None else ev.step_period_s
-    sole = math.nan if ev.landing_sole_rad is None else ev.landing_sole_rad
-    msg.position = [*ev.joint_position_rad, ev.imu_pitch_rad, float(ev.stance), ev.since_touchdown_s, period, sole]
+    values = [*ev.joint_position_rad, ev.imu_pitch_rad, float(ev.stance), ev.since_touchdown_s,
+              _nan_if_none(ev.step_period_s), _nan_if_none(ev.landing_sole_rad)]
+    if is_3d:
+        values += [_nan_if_none(ev.rolling_theta_rad), _nan_if_none(ev.rolling_theta_dot_rad_s)]
+    msg.position = values
     return msg
 
 
 def from_msg(msg: JointState) -> GaitEvent:
     """ValueError on a malformed event."""
-    if tuple(msg.name) != NAMES or len(msg.position) != len(NAMES):
-        raise ValueError(f"a gait event names {list(NAMES)}")
+    names = tuple(msg.name)
+    if names not in (NAMES, NAMES_3D) or len(msg.position) != len(names):
+        raise ValueError(f"a gait event names {list(NAMES)} (3D: then {list(NAMES_3D[len(NAMES):])})")
     if msg.header.frame_id not in ("touchdown", "midstance"):
         raise ValueError(f"unknown gait event kind {msg.header.frame_id!r}")
     p = list(msg.position)
@@ -52,8 +63,13 @@ def from_msg(msg: JointState) -> GaitEvent:
         raise ValueError(f"step_period_s must be > 0 or NaN (unknown), got {period}")
     if math.isinf(sole):
         raise ValueError(f"landing_sole_rad must be finite or NaN (unknown), got {sole}")
+    rolling = p[len(NAMES):]
+    if rolling and (any(math.isinf(v) for v in rolling) or math.isnan(rolling[0]) != math.isnan(rolling[1])):
+        raise ValueError(f"rolling_theta_rad and rolling_theta_dot_rad_s must both be finite or both NaN, "
+                         f"got {rolling}")
+    theta, theta_dot = (None, None) if not rolling or math.isnan(rolling[0]) else rolling
     return GaitEvent(
         msg.header.frame_id,  # type: ignore[arg-type]
         stamp_ns(msg.header.stamp) * 1e-9, round(p[7]), tuple(p[:6]), p[6], p[8],
-        None if math.isnan(period) else period, None if math.isnan(sole) else sole,
+        None if math.isnan(period) else period, None if math.isnan(sole) else sole, theta, theta_dot,
     )

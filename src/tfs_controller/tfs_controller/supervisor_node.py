@@ -19,14 +19,10 @@ re-synchronises its stance phase (``WalkingController.shift_stance_phase``).
 from __future__ import annotations
 
 import sys
-import time
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.parameter import Parameter
-from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray
@@ -39,12 +35,12 @@ from mujoco_bridge.state_msgs import RELIABLE_QOS
 from tfs_controller import gait_event_msg
 from tfs_controller.controller_node import PHASE_SHIFT_TOPIC
 from tfs_controller.episode import make_supervisor
+from tfs_controller.parameter_sender import ParameterSender
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.pattern_msg import pattern_from_array
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 PATTERN_NODE = "/tfs_pattern_gen"
-REPLY_TIMEOUT_S = 1.0  # wall time; a live pattern generator answers within milliseconds
 
 SUPERVISOR_NODE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("robot", "nusbip", "robot name (shipped) or path to a robot YAML", read_only=True),
@@ -66,13 +62,8 @@ class SupervisorNode(Node):
         self.supervisor = make_supervisor(load_robot(p["robot"]), pf.pattern, pf.slope_rad, pf.name)
         for name in ("step_scale_at", "fixed_steps", "phase_shift", "slope_adaptation"):
             self.supervisor.set(name, p[name])
-        self.client = AsyncParameterClient(self, PATTERN_NODE)
+        self.sender = ParameterSender(self, PATTERN_NODE)  # held until discovered; refusals counted
         self.decisions = 0
-        self.refused = 0
-        self._pattern_node_seen = False
-        self._pending: list[tuple[Any, dict[str, float], float]] = []  # (future, changes, wall time sent)
-        self._held: dict[str, float] = {}  # decided before the pattern generator was discovered
-        self.create_timer(0.25, self._expire_requests, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.phase_shifts = 0
         self.rejected_events = 0  # malformed /gait_events: dropped, counted, logged
         self.rejected_patterns = 0  # malformed /tfs_pattern: dropped, counted, logged
@@ -116,73 +107,18 @@ class SupervisorNode(Node):
         if self.supervisor.slope_rad != slope_before:
             changes["slope_rad"] = self.supervisor.slope_rad
         self.decisions += bool(changes)
-        ready = self.client.services_are_ready()
-        self._pattern_node_seen |= ready
-        if ready and self._held:
-            changes, self._held = {**self._held, **changes}, {}
-        if changes and not self._pattern_node_seen:
-            # Not discovered yet (a slow start on a loaded machine): a request now would be lost
-            # unanswered. Held, the latest value of each, and sent once its services appear.
-            if not self._held:
-                self.get_logger().warning(f"{PATTERN_NODE} not discovered yet: {changes} held until its "
-                                          "parameter services appear")
-            self._held.update(changes)
-            changes = {}
-        if changes and self._pattern_node_seen and not ready:
-            # It was there and its services have gone (the node died): a request would wait forever.
-            self.refused += 1
-            self.get_logger().warning(f"{PATTERN_NODE} refused {changes}: it is not running (no "
-                                      "set_parameters service); the controller walks on with the last pattern")
-            return
-        if changes:
-            self._send(changes)
+        if changes and not self.sender.send(changes):
+            return  # the pattern generator has gone: refused, and no shift without its change
         if self.supervisor.phase_shift_s is not None:
             # At once: the controller holds it until the pattern change it goes with arrives, and
             # moves it on by the sim time that passed (controller_node._apply_pending_shift).
             self.phase_shifts += 1
             self.pub_shift.publish(Float64(data=float(self.supervisor.phase_shift_s)))
 
-    def _send(self, changes: dict[str, float]) -> None:
-        # Atomically: one accepted change is one /tfs_pattern message (the controller applies
-        # c_h, c_k and the slope together, as in-process), and a refused value refuses them all.
-        future = self.client.set_parameters_atomically([Parameter(k, value=float(v)) for k, v in changes.items()])
-        future.add_done_callback(lambda f, c=changes: self._on_result(f, c))
-        self._pending.append((future, changes, time.monotonic()))
-
-    def _send_held(self) -> None:
-        if self._held and self.client.services_are_ready():
-            self._pattern_node_seen = True
-            held, self._held = self._held, {}
-            self._send(held)
-
-    def _expire_requests(self) -> None:
-        """A request unanswered for REPLY_TIMEOUT_S of wall time is refused: a killed pattern
-        generator is still listed by DDS until its lease ends (20 s), and would never reply."""
-        self._send_held()
-        now = time.monotonic()
-        for future, changes, sent in list(self._pending):
-            if future.done():
-                self._pending.remove((future, changes, sent))
-            elif now - sent > REPLY_TIMEOUT_S:
-                self._pending.remove((future, changes, sent))
-                future.cancel()
-                self.refused += 1
-                self.get_logger().warning(
-                    f"{PATTERN_NODE} refused {changes}: no reply within {REPLY_TIMEOUT_S:g} s, it is not running; "
-                    "the controller walks on with the last pattern")
-
-    def _on_result(self, future: Any, changes: dict[str, float]) -> None:
-        if future.cancelled():
-            return
-        response = future.result()
-        if response is not None and not response.result.successful:
-            self.refused += 1
-            self.get_logger().warning(f"{PATTERN_NODE} refused {changes}: {response.result.reason}")
-
-
     def _publish_diagnostics(self) -> None:
-        values = {"decisions": self.decisions, "refused_changes": self.refused, "phase_shifts": self.phase_shifts,
-                  "rejected_events": self.rejected_events, "rejected_patterns": self.rejected_patterns}
+        values = {"decisions": self.decisions, "refused_changes": self.sender.refused,
+                  "phase_shifts": self.phase_shifts, "rejected_events": self.rejected_events,
+                  "rejected_patterns": self.rejected_patterns}
         level = DiagnosticStatus.WARN if self.rejected_events or self.rejected_patterns else DiagnosticStatus.OK
         status = DiagnosticStatus(level=level, name="tfs_supervisor: decisions", message="running",
                                   values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])

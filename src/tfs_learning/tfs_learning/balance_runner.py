@@ -27,7 +27,7 @@ from tfs_controller.core.walking import WalkingController
 from tfs_controller.episode import Episode
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.core.balance_agent import BalanceAgent
-from tfs_pattern_gen.core.frontal import FrontalPattern, r1_for_continuity
+from tfs_pattern_gen.core.frontal import FrontalPattern
 from tfs_pattern_gen.core.tfs import TfsPattern
 
 TARGET_STEPS = 50  # the thesis's goal: 50 steps of stable walking (6.3.1, 7.2)
@@ -35,33 +35,20 @@ POLICIES_DIR = Path(__file__).resolve().parent / "policies"  # the shipped, trai
 
 
 def rolling_state(model: CoMModel, s: SensorReading, stance: int) -> tuple[float, float]:
-    """The "robot rolling position and velocity" of 6.3.1 at a touch-down, sensed: the roll angle
-    of fig. 6.5's one-link model, the line from the new stance ankle to the whole-body CoM
-    (``y / h``, stance sense), and its rate.
-
-    The angle comes from the encoders and the IMU roll (core.lateral_damping.CoMModel). The rate
-    is taken through the leg that has carried the robot until now, whose foot is still planted at
-    the touch-down tick: through the landing leg it would read the impact (its hip roll rate
-    jumps within the first millisecond), and the CoM's velocity is the same
-    whichever ankle it is measured from, both being still."""
-    q = [float(v) for v in s.joint_position_rad]
-    qd = [float(v) for v in s.joint_velocity_rad_s]
+    """The rolling state of 6.3.1 at a touch-down from a sensor reading (CoMModel.rolling_state:
+    encoders and IMU; the controller node puts the same values on /gait_events)."""
     x, y, z, w = (float(v) for v in s.imu_orientation_xyzw)
-    roll = roll_from_quaternion(x, y, z, w)
     gyro = (float(s.imu_angular_velocity_rad_s[0]), float(s.imu_angular_velocity_rad_s[1]),
             float(s.imu_angular_velocity_rad_s[2]))
-    y_new, h = model.lateral_position(q, roll, stance)
-    _, v_old = model.lateral(q, qd, roll, gyro, 1 - stance)
-    return y_new / h, -v_old / h  # the old stance sense points the other way
+    return model.rolling_state([float(v) for v in s.joint_position_rad], [float(v) for v in s.joint_velocity_rad_s],
+                               roll_from_quaternion(x, y, z, w), gyro, stance)
 
 
 def with_c1_offset(basic: FrontalPattern, d_c1: float) -> FrontalPattern:
     """Eq 6.11 with c1 moved by ``d_c1`` and R1 from continuity, c2 and R2 kept (6.3.1, fig. 6.6)."""
     if basic.halves is None:
         raise ValueError("the c1 strategy needs a basic frontal pattern in eq 6.11's form (c1, R1, c2)")
-    c1, _, c2 = basic.halves
-    c1 += d_c1
-    return basic.with_halves(c1, r1_for_continuity(basic.d[0], c1, c2, basic.r2), c2)
+    return basic.with_c1(basic.halves[0] + d_c1)
 
 
 def frontal_for_action(basic: FrontalPattern, strategy: str, action: float) -> Any:
@@ -72,6 +59,16 @@ def frontal_for_action(basic: FrontalPattern, strategy: str, action: float) -> A
     if basic.damping is None:
         raise ValueError("the phi strategy needs a damping frontal pattern (frontal: damping: ...)")
     return basic.damping.with_phi(action)
+
+
+def frontal_parameter(basic: Any, strategy: str, action: float) -> tuple[str, float]:
+    """The /tfs_pattern_gen parameter and value that set ``frontal_for_action``'s reference in a
+    graph (pattern_gen_params.BALANCE_PARAMS): c1 itself (the basic c1 plus d c1), or phi."""
+    if strategy == "c1":
+        if basic.halves is None:
+            raise ValueError("the c1 strategy needs a basic frontal pattern in eq 6.11's form (c1, R1, c2)")
+        return "frontal_c1_rad", float(basic.halves[0] + action)
+    return "frontal_phi_m_s", float(action)
 
 
 @dataclass
@@ -189,9 +186,18 @@ def strategy_of(frontal: Any) -> str:
                      "reference: no balance agent can drive it")
 
 
-def hook_from_policy(policy: str | Path | None, robot_name: str, pattern_name: str) -> BalanceAgentHook:
-    """The hook ``tfs walk --agent balance`` runs: the policy (None: the shipped one for the robot and
-    the pattern's strategy), learning off. ValueError (one line) when it does not fit."""
+@dataclass(frozen=True)
+class LoadedPolicy:
+    agent: BalanceAgent
+    basic: Any  # the pattern's basic frontal reference (FrontalPattern)
+    robot: RobotSpec
+    strategy: str
+    path: Path
+
+
+def load_balance_policy(policy: str | Path | None, robot_name: str, pattern_name: str) -> LoadedPolicy:
+    """The policy (None: the shipped one for the robot and the pattern's strategy), learning off,
+    with what it drives. ValueError (one line) when it does not fit the robot, strategy or pattern."""
     from mujoco_bridge.core.robot import load_robot
     from tfs_pattern_gen.core.pattern_file import load_pattern
 
@@ -204,6 +210,12 @@ def hook_from_policy(policy: str | Path | None, robot_name: str, pattern_name: s
     agent = BalanceAgent.load(path, robot.name, strategy)
     if agent.pattern != pf.name:
         raise ValueError(f"policy {path}: learnt on pattern {agent.pattern!r}, not {pf.name!r}")
-    hook = BalanceAgentHook(agent, pf.frontal, robot, strategy)
-    hook.policy = str(path)
+    return LoadedPolicy(agent, pf.frontal, robot, strategy, path)
+
+
+def hook_from_policy(policy: str | Path | None, robot_name: str, pattern_name: str) -> BalanceAgentHook:
+    """The hook ``tfs walk --agent balance`` runs in process (load_balance_policy)."""
+    loaded = load_balance_policy(policy, robot_name, pattern_name)
+    hook = BalanceAgentHook(loaded.agent, loaded.basic, loaded.robot, loaded.strategy)
+    hook.policy = str(loaded.path)
     return hook

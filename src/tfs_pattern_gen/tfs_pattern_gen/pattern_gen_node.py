@@ -30,11 +30,12 @@ from tfs_pattern_gen.core.frontal import FrontalPattern
 from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.pattern_msg import FIELDS, FIELDS_3D, LAYOUT_LABEL, LAYOUT_LABEL_3D, pattern_to_array
 from tfs_pattern_gen.core.tfs import I_CH, I_CK, JOINT_NAMES, TfsPattern
-from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS, PATTERN_FILE_PARAMS, SLOPE_PARAM
+from tfs_pattern_gen.pattern_gen_params import BALANCE_PARAMS, ONLINE_PARAMS, PATTERN_FILE_PARAMS, SLOPE_PARAM
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 CYCLE_SAMPLE_S = 0.01
 CYCLE_EXTRA_NAMES = ("gait_phase", "support_leg")
+FRONTAL_PARAM_NAMES = ("frontal_r", "frontal_c_rad", "frontal_c1_rad", "frontal_phi_m_s")
 
 
 class PatternGenNode(Node):
@@ -46,16 +47,23 @@ class PatternGenNode(Node):
         x = base.chromosome
         from_file = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,
                      "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
-        if loaded.frontal is not None:
-            from_file.update(frontal_r=loaded.frontal.r, frontal_c_rad=loaded.frontal.c)
-        specs = tuple(dataclasses.replace(s, default=from_file.get(s.name, s.default)) for s in ONLINE_PARAMS)
+        f = loaded.frontal
+        if f is not None:
+            from_file.update(frontal_r=f.r, frontal_c_rad=f.c)
+            if f.halves is not None:
+                from_file["frontal_c1_rad"] = f.halves[0]
+            if f.damping is not None:
+                from_file["frontal_phi_m_s"] = f.damping.phi_m_s
+        specs = tuple(dataclasses.replace(s, default=from_file.get(s.name, s.default))
+                      for s in (*ONLINE_PARAMS, *BALANCE_PARAMS))
         # Start: the slope the pattern was made for, as in-process runs.
         slope = dataclasses.replace(SLOPE_PARAM, default=float(loaded.slope_rad))
+        self.frontal_file = f  # None: a planar pattern (the frontal parameters do not apply)
+        self.pattern_name = loaded.name
         p = declare_params(self, (*specs, slope), self._on_change)
         self.slope_rad: float = p["slope_rad"]
         self.pattern = self._apply(base, p)
-        self.frontal = {"frontal_r": p["frontal_r"], "frontal_c_rad": p["frontal_c_rad"]}
-        self.frontal_file = loaded.frontal  # None: a planar pattern (frontal_r / frontal_c_rad unused)
+        self.frontal = {k: p[k] for k in FRONTAL_PARAM_NAMES}
         self.pub_pattern = self.create_publisher(Float64MultiArray, "/tfs_pattern", LATCHED)
         self.pub_cycle = self.create_publisher(JointTrajectory, "/tfs_pattern/cycle", LATCHED)
         self.changes = 0
@@ -71,19 +79,43 @@ class PatternGenNode(Node):
         """Accepted by the ParamSpec ranges; the pattern itself may still refuse (ValueError)."""
         if not hasattr(self, "pub_pattern"):
             return  # start-up values, applied in __init__
+        frontal = {**self.frontal, **{k: v for k, v in changes.items() if k in FRONTAL_PARAM_NAMES}}
+        if frontal != self.frontal:
+            self._frontal_for(frontal, changes)  # ValueError: refused, nothing changed
         self.pattern = self._apply(self.pattern, changes)
         self.slope_rad = float(changes.get("slope_rad", self.slope_rad))
-        self.frontal.update({k: v for k, v in changes.items() if k in self.frontal})
+        self.frontal = frontal
         self.changes += 1
         self.publish()
         self.get_logger().info(f"pattern changed: {changes}")
 
     def frontal_pattern(self) -> FrontalPattern | None:
-        """The file's hip-roll reference with this node's frontal_r and frontal_c_rad (eq 6.8)."""
+        """The file's frontal reference with this node's frontal parameters (eqs 6.8, 6.11, 7.1)."""
+        return self._frontal_for(self.frontal, {})
+
+    def _frontal_for(self, values: dict[str, Any], changes: dict[str, Any]) -> FrontalPattern | None:
+        """``values`` applied to the file's frontal reference; ValueError naming a changed parameter
+        the pattern has no place for (c1 without eq 6.11's halves, phi without damping)."""
         f = self.frontal_file
         if f is None:
+            if any(k in FRONTAL_PARAM_NAMES for k in changes):
+                raise ValueError(f"pattern {self.pattern_name} is planar: it has no frontal reference")
             return None
-        return FrontalPattern(f.d, float(self.frontal["frontal_r"]), float(self.frontal["frontal_c_rad"]), f.halves)
+        out = FrontalPattern(f.d, float(values["frontal_r"]), float(values["frontal_c_rad"]), f.halves, f.damping)
+        c1, phi = float(values["frontal_c1_rad"]), float(values["frontal_phi_m_s"])
+        if f.halves is None:
+            if "frontal_c1_rad" in changes:
+                raise ValueError(f"frontal_c1_rad: pattern {self.pattern_name} has no eq 6.11 two-half frontal "
+                                 "reference (c1, R1, c2)")
+        else:
+            out = out.with_c1(c1)
+        if f.damping is None:
+            if "frontal_phi_m_s" in changes:
+                raise ValueError(f"frontal_phi_m_s: pattern {self.pattern_name} has no damping reference "
+                                 "(frontal: damping:, strategy 2)")
+        else:
+            out = out.with_damping(f.damping.with_phi(phi))
+        return out
 
     def publish(self) -> None:
         msg = Float64MultiArray()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from mujoco_bridge.core.param_spec import ParamSpec
+from tfs_pattern_gen.core.frontal import MAX_PHI_M_S
 
 PATTERN_FILE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("pattern", "x_sym", "pattern name (shipped) or path to a pattern YAML", read_only=True),
@@ -25,3 +26,14 @@ ONLINE_PARAMS: tuple[ParamSpec, ...] = (
 # Not among ONLINE_PARAMS, which scenarios change (and in-process runs apply as pattern changes).
 SLOPE_PARAM = ParamSpec("slope_rad", 0.0, "terrain slope the swing sole follows (5.3; default: the pattern "
                         "file's)", "rad", -0.35, 0.35)
+
+# The frontal parameter a balance learner owns (/tfs_balance_agent sets one a step, 6.3-7.2), 3D
+# patterns only, each for the form it belongs to: c1 of eq 6.11 (R1 from continuity, c2 and R2
+# kept) and phi of the damping reference (eq 7.1). Default: the pattern file's. Not among
+# ONLINE_PARAMS: in-process runs set them through the agent's hook, not as pattern changes.
+BALANCE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("frontal_c1_rad", 0.0, "eq 6.11's first-half offset c1 (strategy 1; R1 from continuity; patterns "
+              "with eq 6.11's two halves)", "rad", -0.5, 0.5),
+    ParamSpec("frontal_phi_m_s", 0.0, "the damping reference's lateral velocity phi (strategy 2, eq 7.1; damping "
+              "patterns)", "m/s", -MAX_PHI_M_S, MAX_PHI_M_S),
+)

@@ -63,9 +63,11 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
                     record: bool = True, extra_args: dict[str, str] | None = None,
                     supervisor: bool = True,
                     monitor: Callable[[Launcher], None] | None = None,
-                    composed: bool = False) -> tuple[LaunchResult, Path]:
+                    composed: bool = False,
+                    extra_nodes: tuple[NodeLaunch, ...] = ()) -> tuple[LaunchResult, Path]:
     """Run the scenario's graph; ``extra_args`` fill launch arguments the scenario cannot
-    (a walking start state, computed from the pattern by tfs_controller)."""
+    (a walking start state, computed from the pattern by tfs_controller); ``extra_nodes`` join
+    it before the bridge (a learner: tfs walk --agent)."""
     bag_dir = (bag or default_bag_dir(sc.name)).resolve()
     if record:
         check_bag_destination(bag_dir, sc.duration_s or None)  # a clear error now, not in the recorder later
@@ -88,6 +90,8 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
 
         nodes.insert(-1, NodeLaunch("mujoco_bridge", "scenario_player", "scenario_player",
                                     params={"changes_yaml": changes_yaml(sc.parameter_changes)}))
+    for extra in extra_nodes:
+        nodes.insert(-1, extra)
     kind = "processes" if composed else "nodes"
     print(f"[launch] {sc.name}: {len(nodes)} {kind}, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
     result = Launcher(nodes, monitor=monitor).run(timeout_s=timeout_s)

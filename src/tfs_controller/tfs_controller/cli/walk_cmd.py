@@ -58,6 +58,10 @@ def add_walk_options(p: argparse.ArgumentParser, defaults: bool = True, graph_mo
     p.add_argument("--seed", type=int, default=0)
 
 
+# Below the bridge's 0.1-s lockstep deadline; a decision takes a few ms (agent, pattern generator).
+DECISION_WAIT_S = 0.08
+
+
 def default_bag_dir(kind: str = "walk") -> Path:
     return Path("bags") / f"{datetime.now(UTC).strftime('%Y%m%dT%H%M%SZ')}_{kind}"
 
@@ -65,7 +69,8 @@ def default_bag_dir(kind: str = "walk") -> Path:
 def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, duration: float,
                push_specs: list[str], bag: Path, timeout_s: float | None = None,
                supervisor: bool = True, changes: tuple[ParameterChange, ...] = (),
-               lateral: LateralStart | None = None, composed: bool = False) -> tuple[str | None, float | None]:
+               lateral: LateralStart | None = None, composed: bool = False,
+               extra_nodes: tuple[Any, ...] = ()) -> tuple[str | None, float | None]:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
     Returns (None, or why the graph failed: the bridge's own error line when it has one, a
@@ -81,7 +86,16 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                   pushes=tuple(parse_push(s) for s in push_specs), pattern=pattern_name, v0_mps=v0,
                   parameter_changes=changes,
                   lateral=None if lateral is None else (lateral.hip_roll_rad, lateral.hip_roll_rate_rad_s))
-    result, _ = launch_scenario(sc, bag, timeout_s, supervisor=supervisor, composed=composed)
+    from tfs_controller.graph_start import start_args
+
+    launch_args = start_args(sc)
+    if extra_nodes:  # a learner deciding at touch-downs: the controller holds the next tick for its pattern,
+        launch_args["decision_wait_s"] = str(DECISION_WAIT_S)  # and tick 0 waits for it to be connected
+        from tfs_learning.balance_agent_node import ACTION_TOPIC  # advertised once it reaches /tfs_pattern_gen
+
+        launch_args["wait_for_topics"] = ACTION_TOPIC
+    result, _ = launch_scenario(sc, bag, timeout_s, extra_args=launch_args, supervisor=supervisor, composed=composed,
+                                extra_nodes=extra_nodes)
     ran_s = bridge_ran_s(result.lines.get("mujoco_bridge", []))
     if result.exit_code == 0:
         return None, ran_s
@@ -111,6 +125,24 @@ def bridge_ran_s(lines: list[str]) -> float | None:
         return None
 
 
+def balance_agent_launch(robot: str, pattern: str, policy: Path) -> Any:
+    """/tfs_balance_agent in a walking graph, learning off (tfs_learning.balance_agent_node)."""
+    from mujoco_bridge.core.launch_description import NodeLaunch
+
+    return NodeLaunch("tfs_learning", "tfs_balance_agent", "tfs_balance_agent",
+                      params={"robot": robot, "pattern": pattern, "policy": str(policy), "use_sim_time": "true"})
+
+
+def graph_agent_actions(bag: Path | None) -> list[float]:
+    """The balance agent's decisions a graph run's bag holds (/tfs_balance_agent/action)."""
+    from mujoco_bridge.bag.reader import open_messages
+    from tfs_learning.balance_agent_node import ACTION_TOPIC
+
+    if bag is None:
+        return []
+    return [float(m.data) for *_, m in open_messages(bag, [ACTION_TOPIC])]  # type: ignore[attr-defined]
+
+
 def check_changes(changes: tuple[ParameterChange, ...], source: str) -> None:
     """Names and ranges: /tfs_pattern_gen's online parameters, /tfs_supervisor's SUPERVISOR_PARAMS."""
     online = {p.name: p for p in ONLINE_PARAMS}
@@ -133,11 +165,12 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
               changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
               pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None,
               lateral: LateralStart | None = None, composed: bool = False,
-              agent_hook: Any = None) -> dict[str, Any]:
+              agent_hook: Any = None, agent_node: Any = None) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
 
     ``lateral`` None: the pattern file's lateral start when it names one (3D).
-    ``agent_hook``: a learner's per-tick hook (in process only), e.g. the balance agent's.
+    ``agent_hook``: a learner's per-tick hook (in process only), e.g. the balance agent's;
+    ``agent_node``: its node (a NodeLaunch) in a graph run.
 
     ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
     values taken live (gait_summary.GaitLog), with ``bag`` None and no ``message_counts``."""
@@ -152,15 +185,12 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
     extra: dict[str, Any] = {}
     log = GaitLog(CONTACT_THRESHOLD_N) if bag is None else None  # no bag: summarised live
-    if mode == "graph" and pf.frontal is not None and pf.frontal.damping is not None:
-        raise ValueError(f"pattern {pf.name} uses the damping frontal reference (thesis 7.1), which walks in "
-                         "process only so far (the /tfs_pattern message has no damping fields): use --mode inproc")
     if mode == "graph":
         assert bag is not None  # refused above
         failure, ran_s = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
                              timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral,
-                             composed=composed)
+                             composed=composed, extra_nodes=() if agent_node is None else (agent_node,))
         fall_reason = None
         try:  # a failed graph run (a node died) is still summarised up to where its bag ends
             extra = {"failure": failure, "recording": recording_losses(bag, ran_s), "run_sim_time_s": ran_s}
@@ -270,23 +300,23 @@ def _walk(args: argparse.Namespace) -> int:
                 raise
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
-    agent_hook = None
+    agent_hook = agent_node = None
     if args.agent == "balance":
-        if args.mode == "graph":
-            print("tfs walk: --agent balance runs in process only (the /tfs_balance_agent node is not built yet)",
-                  file=sys.stderr)
-            return 2
         from tfs_learning.balance_runner import hook_from_policy
 
-        try:
+        try:  # refused here, in one line, before any process starts
             agent_hook = hook_from_policy(args.policy, robot, pattern)
         except ValueError as err:
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
+        if args.mode == "graph":
+            agent_node = balance_agent_launch(robot, pattern, Path(str(agent_hook.policy)).resolve())
+            agent_hook = None
     try:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
-                            timeout_s=args.timeout, lateral=lateral, composed=args.compose, agent_hook=agent_hook)
+                            timeout_s=args.timeout, lateral=lateral, composed=args.compose, agent_hook=agent_hook,
+                            agent_node=agent_node)
     except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
         if isinstance(err, ConfigError):
             raise  # tfs's own one-line "tfs: error: FILE: FIELD: ..." (cli.main)
@@ -300,10 +330,11 @@ def _walk(args: argparse.Namespace) -> int:
     if summary.get("method2_steps"):
         print(f"{'method2_step_lengths_m':26s} {[round(v, 3) for v in summary['method2_steps']]} "
               "(ground truth, the constrained steps)")
-    if agent_hook is not None:
-        acts = agent_hook.log.action
+    if agent_hook is not None or agent_node is not None:
+        acts = agent_hook.log.action if agent_hook is not None else graph_agent_actions(bag)
+        policy = agent_hook.policy if agent_hook is not None else agent_node.params["policy"]  # type: ignore[union-attr]
         print(f"{'balance_agent_decisions':26s} {len(acts)} (action mean {sum(acts) / max(len(acts), 1):+.4f}, "
-              f"policy {agent_hook.policy})")
+              f"policy {policy})")
     if summary.get("applied_changes"):
         print(f"{'parameter_changes':26s} {len(summary['applied_changes'])} applied")
     if summary.get("recording"):

@@ -149,6 +149,21 @@ class CoMModel:
         return side * (c * u[1] - s * u[2]), side * (c * vy - s * vz)
 
 
+    def rolling_state(self, q: list[float], qd: list[float], roll_rad: float, gyro_rad_s: Vec,
+                      stance: int) -> tuple[float, float]:
+        """The "robot rolling position and velocity" of 6.3.1 at a touch-down of ``stance``, sensed:
+        the roll angle of fig. 6.5's one-link model, the line from the new stance ankle to the
+        whole-body CoM (``y / h``, stance sense), and its rate (rad, rad/s).
+
+        The rate is taken through the leg that has carried the robot until now, whose foot is
+        still planted at the touch-down tick: through the landing leg it would read the impact
+        (its hip roll rate jumps within the first millisecond), and the CoM's velocity is the same
+        whichever ankle it is measured from, both being still."""
+        y_new, h = self.lateral_position(q, roll_rad, stance)
+        _, v_old = self.lateral(q, qd, roll_rad, gyro_rad_s, 1 - stance)
+        return y_new / h, -v_old / h  # the old stance sense points the other way
+
+
 def ankle_roll_joint_torque(tau_prime_nm: float, stance: int) -> float:
     """The stance ankle roll joint torque whose reaction on the leg is eq 7.3's ``tau'`` (module docstring)."""
     return -stance_sign(stance) * tau_prime_nm

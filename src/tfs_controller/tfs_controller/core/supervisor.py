@@ -105,6 +105,9 @@ class GaitEvent:
     since_touchdown_s: float  # time since the stance leg's touch-down (0 at a touch-down)
     step_period_s: float | None = None  # at a touch-down: the measured duration of the step just ended
     landing_sole_rad: float | None = None  # at X = 0: slope under the stance foot, read flat after landing
+    # 3D, at a touch-down: the rolling state of 6.3.1 (CoMModel.rolling_state), the balance agent's input
+    rolling_theta_rad: float | None = None
+    rolling_theta_dot_rad_s: float | None = None
 
     def leg(self, leg: int) -> tuple[float, float]:
         """(hip, knee) of a leg."""

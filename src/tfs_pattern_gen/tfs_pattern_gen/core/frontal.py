@@ -187,6 +187,16 @@ class FrontalPattern:
     def with_halves(self, c1: float, r1: float, c2: float) -> FrontalPattern:
         return replace(self, halves=(float(c1), float(r1), float(c2)))
 
+    def with_c1(self, c1: float) -> FrontalPattern:
+        """Eq 6.11 with another c1, R1 from continuity, c2 and R2 kept (6.3.1, fig. 6.6: strategy 1's
+        action moves the first half's offset only)."""
+        if self.halves is None:
+            raise ValueError("c1 exists only for eq 6.11's two-half form (c1, R1, c2)")
+        c1_now, _, c2 = self.halves
+        if c1 == c1_now:
+            return self  # as written, not R1 recomputed (a graph and an in-process run alike)
+        return self.with_halves(c1, r1_for_continuity(self.d[0], c1, c2, self.r2), c2)
+
     def with_damping(self, damping: DampingPattern | None) -> FrontalPattern:
         """The same reference with strategy 2's damping pattern (None: back to eq 6.5)."""
         return replace(self, damping=damping)

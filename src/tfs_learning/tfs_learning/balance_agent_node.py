@@ -1,0 +1,138 @@
+"""/tfs_balance_agent: the frontal balance learner in the walking graph (message plumbing only).
+
+At each touch-down on /gait_events (a 3D controller's carry the rolling state of 6.3.1, sensed)
+the agent (``tfs_learning.core.balance_agent``, the object an in-process ``tfs walk --agent
+balance`` asks) closes its last decision and decides the next step's action. The action goes to
+/tfs_pattern_gen as the frontal parameter the strategy owns (``frontal_c1_rad``: eq 6.11's c1,
+R1 from continuity; ``frontal_phi_m_s``: eq 7.1's phi), through its parameter services like the
+supervisor's changes; the pattern reaches the controller on /tfs_pattern. Each action is also
+published on ``/tfs_balance_agent/action`` (std_msgs/Float64: d c1 rad or phi m/s), so the bag
+holds the decisions.
+
+``learn`` on: the touch-down's reward updates the CMAC online (eqs 6.12-6.13); a fall ends the
+run with the last decision open (this node senses no fall), which is dropped, not learnt.
+``save_on_exit``: the policy is written there when the node stops.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64
+
+from mujoco_bridge.core.param_spec import ParamSpec
+from mujoco_bridge.node_runner import run_node
+from mujoco_bridge.ros_params import declare_params
+from mujoco_bridge.state_msgs import RELIABLE_QOS
+from tfs_controller import gait_event_msg
+from tfs_controller.parameter_sender import ParameterSender
+from tfs_learning.balance_runner import frontal_parameter, load_balance_policy
+
+PATTERN_NODE = "/tfs_pattern_gen"
+ACTION_TOPIC = "/tfs_balance_agent/action"
+
+BALANCE_AGENT_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("robot", "hoap1", "robot name (shipped) or path to a robot YAML", read_only=True),
+    ParamSpec("pattern", "hoap1_c1_shifted", "the basic pattern the policy was trained on", read_only=True),
+    ParamSpec("policy", "", "policy file (.npz; empty: the shipped one for robot, pattern and strategy)",
+              read_only=True),
+    ParamSpec("learn", False, "online CMAC updates at each touch-down (eqs 6.12-6.13)"),
+    ParamSpec("save_on_exit", "", "write the policy here when the node stops (empty: not saved)"),
+)
+
+
+class BalanceAgentNode(Node):
+    def __init__(self) -> None:
+        super().__init__("tfs_balance_agent")
+        p = declare_params(self, BALANCE_AGENT_PARAMS, self._on_params)
+        loaded = load_balance_policy(p["policy"] or None, p["robot"], p["pattern"])  # ValueError: exit 2
+        self.agent, self.basic, self.strategy = loaded.agent, loaded.basic, loaded.strategy
+        self.policy_path = loaded.path
+        self.agent.learning = bool(p["learn"])
+        self.save_on_exit: str = p["save_on_exit"]
+        self.sender = ParameterSender(self, PATTERN_NODE)
+        self.decisions = 0
+        self.rejected_events = 0  # malformed /gait_events: dropped, counted, logged
+        self.events_without_state = 0  # a touch-down without the rolling state (a planar controller)
+        self.last_action = 0.0
+        self.pub_action: Any = None
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
+        self.create_timer(1.0, self._publish_diagnostics)
+        # Connected first: a walk's bridge waits for ACTION_TOPIC before tick 0 (wait_for_topics), so
+        # no touch-down comes before the agent can reach the pattern generator.
+        self._connect_timer = self.create_timer(0.05, self._connect, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.get_logger().info(f"policy {self.policy_path} (strategy {self.strategy}, learning "
+                               f"{'on' if self.agent.learning else 'off'})")
+
+    def _connect(self) -> None:
+        if not self.sender.client.services_are_ready():
+            return
+        self._connect_timer.cancel()
+        self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS)
+        self.pub_action = self.create_publisher(Float64, ACTION_TOPIC, RELIABLE_QOS)
+        self.get_logger().info(f"connected to {PATTERN_NODE}: deciding at each touch-down")
+
+    def _on_params(self, changes: dict[str, Any]) -> None:
+        if "learn" in changes and hasattr(self, "agent"):
+            self.agent.learning = bool(changes["learn"])
+            if not self.agent.learning:
+                self.agent.drop_pending()
+        self.save_on_exit = changes.get("save_on_exit", getattr(self, "save_on_exit", ""))
+
+    def _on_event(self, msg: JointState) -> None:
+        try:
+            event = gait_event_msg.from_msg(msg)
+        except ValueError as err:
+            self.rejected_events += 1
+            self.get_logger().warning(f"/gait_events: dropped: {err}")
+            return
+        if event.kind != "touchdown":
+            return
+        if event.rolling_theta_rad is None or event.rolling_theta_dot_rad_s is None:
+            self.events_without_state += 1
+            return
+        state = self.agent.error_state(event.rolling_theta_rad, event.rolling_theta_dot_rad_s)
+        self.agent.learn(state, fell=False)
+        action = self.agent.decide(state)
+        name, value = frontal_parameter(self.basic, self.strategy, action)
+        self.decisions += 1
+        self.last_action = action
+        self.pub_action.publish(Float64(data=action))
+        self.sender.send({name: value})
+
+    def _publish_diagnostics(self) -> None:
+        values = {"decisions": self.decisions, "refused_changes": self.sender.refused,
+                  "rejected_events": self.rejected_events, "events_without_state": self.events_without_state,
+                  "last_action": f"{self.last_action:+.4f}", "learning": self.agent.learning,
+                  "strategy": self.strategy, "policy": str(self.policy_path)}
+        bad = self.rejected_events or self.events_without_state
+        status = DiagnosticStatus(level=DiagnosticStatus.WARN if bad else DiagnosticStatus.OK,
+                                  name="tfs_balance_agent: decisions", message="running",
+                                  values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(msg)
+
+    def save(self) -> None:
+        if not self.save_on_exit:
+            return
+        self.agent.drop_pending()
+        path = Path(self.save_on_exit)
+        self.agent.save(path, {"saved_by": "tfs_balance_agent", "decisions": self.decisions,
+                               "from_policy": str(self.policy_path)})
+        self.get_logger().info(f"policy saved: {path}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_node("tfs_balance_agent", BalanceAgentNode, lambda n: [], argv=argv,
+                    on_exit=lambda n: n.save())
+
+
+if __name__ == "__main__":
+    sys.exit(main())
