@@ -366,7 +366,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
     p.add_argument("--agent", choices=("none", "balance"), default="none",
                    help="balance: a frontal balance agent chooses the frontal parameter at each touch-down "
-                        "(thesis 6.3, 7.2; in process; learning off)")
+                        "(thesis 6.3, 7.2; learning off; --mode graph: the /tfs_balance_agent node)")
     p.add_argument("--policy", default=None, metavar="FILE",
                    help="--agent balance: its policy (default the shipped one for the robot and pattern)")
     p.add_argument("--compose", action="store_true",
