@@ -103,7 +103,8 @@ class BalanceAgentNode(Node):
         name, value = frontal_parameter(self.basic, self.strategy, action)
         self.decisions += 1
         self.last_action = action
-        self.pub_action.publish(Float64(data=action))
+        if self.pub_action is not None:  # None only before _connect (no /gait_events subscription then)
+            self.pub_action.publish(Float64(data=action))
         self.sender.send({name: value})
 
     def _publish_diagnostics(self) -> None:

@@ -80,7 +80,7 @@ class PatternGenNode(Node):
         if not hasattr(self, "pub_pattern"):
             return  # start-up values, applied in __init__
         frontal = {**self.frontal, **{k: v for k, v in changes.items() if k in FRONTAL_PARAM_NAMES}}
-        if frontal != self.frontal:
+        if any(k in FRONTAL_PARAM_NAMES for k in changes):
             self._frontal_for(frontal, changes)  # ValueError: refused, nothing changed
         self.pattern = self._apply(self.pattern, changes)
         self.slope_rad = float(changes.get("slope_rad", self.slope_rad))
