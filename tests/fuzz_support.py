@@ -12,9 +12,10 @@ from __future__ import annotations
 import array
 import math
 import os
-from collections.abc import Callable, Sequence
-from typing import Any
+from collections.abc import Callable, Iterator, Sequence
+from typing import Any, TypeVar
 
+import rclpy
 from hypothesis import settings
 from hypothesis import strategies as st
 from rclpy.node import Node
@@ -138,3 +139,17 @@ def check_set(node: Node, changes: Sequence[tuple[str, Any]], atomically: bool =
 def param_changes(names: Sequence[str], max_size: int = 4) -> st.SearchStrategy[list[tuple[str, Any]]]:
     """1..max_size (declared name, hostile value) pairs."""
     return st.lists(st.tuples(st.sampled_from(list(names)), hostile_values()), min_size=1, max_size=max_size)
+
+
+N = TypeVar("N", bound=Node)
+
+
+def running_node(make: Callable[[], N], args: Sequence[str] = ()) -> Iterator[N]:
+    """A module fixture's body: rclpy with ``args``, the node ``make()`` builds, torn down after."""
+    rclpy.init(args=list(args))
+    made = make()
+    try:
+        yield made
+    finally:
+        made.destroy_node()
+        rclpy.try_shutdown()

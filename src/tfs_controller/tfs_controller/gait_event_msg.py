@@ -13,6 +13,7 @@ controller saw at that tick.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from sensor_msgs.msg import JointState
 
@@ -73,3 +74,19 @@ def from_msg(msg: JointState) -> GaitEvent:
         stamp_ns(msg.header.stamp) * 1e-9, round(p[7]), tuple(p[:6]), p[6], p[8],
         None if math.isnan(period) else period, None if math.isnan(sole) else sole, theta, theta_dot,
     )
+
+
+class EventReader:
+    """/gait_events as a node reads them: a malformed message is dropped, counted and logged."""
+
+    def __init__(self, logger: Any) -> None:
+        self.logger = logger
+        self.rejected = 0
+
+    def read(self, msg: JointState) -> GaitEvent | None:
+        try:
+            return from_msg(msg)
+        except ValueError as err:
+            self.rejected += 1
+            self.logger.warning(f"/gait_events: dropped: {err}")
+            return None

@@ -65,7 +65,7 @@ class SupervisorNode(Node):
         self.sender = ParameterSender(self, PATTERN_NODE)  # held until discovered; refusals counted
         self.decisions = 0
         self.phase_shifts = 0
-        self.rejected_events = 0  # malformed /gait_events: dropped, counted, logged
+        self.events = gait_event_msg.EventReader(self.get_logger())  # malformed: dropped, counted, logged
         self.rejected_patterns = 0  # malformed /tfs_pattern: dropped, counted, logged
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         self.create_timer(1.0, self._publish_diagnostics)
@@ -94,12 +94,13 @@ class SupervisorNode(Node):
                                  "c_h_rad": float(pattern.effective_chromosome()[15]),
                                  "c_k_rad": float(pattern.effective_chromosome()[16])})
 
+    @property
+    def rejected_events(self) -> int:
+        return self.events.rejected
+
     def _on_event(self, msg: JointState) -> None:
-        try:
-            event = gait_event_msg.from_msg(msg)
-        except ValueError as err:
-            self.rejected_events += 1
-            self.get_logger().warning(f"/gait_events: dropped: {err}")
+        event = self.events.read(msg)
+        if event is None:
             return
         slope_before = self.supervisor.slope_rad
         handler = self.supervisor.on_touchdown if event.kind == "touchdown" else self.supervisor.on_midstance

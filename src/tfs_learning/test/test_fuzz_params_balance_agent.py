@@ -8,8 +8,7 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
-import rclpy
-from fuzz_support import FUZZ, check_set, param_changes
+from fuzz_support import FUZZ, check_set, param_changes, running_node
 from hypothesis import given
 from hypothesis import strategies as st
 from sensor_msgs.msg import JointState
@@ -21,13 +20,7 @@ SPECS = {s.name: s for s in BALANCE_AGENT_PARAMS}
 
 @pytest.fixture(scope="module")
 def node() -> Iterator[BalanceAgentNode]:
-    rclpy.init(args=[])
-    made = BalanceAgentNode()  # hoap1, hoap1_c1_shifted, the shipped policy
-    try:
-        yield made
-    finally:
-        made.destroy_node()
-        rclpy.try_shutdown()
+    yield from running_node(BalanceAgentNode, [])  # hoap1, hoap1_c1_shifted, the shipped policy
 
 
 @FUZZ

@@ -58,7 +58,7 @@ class BalanceAgentNode(Node):
         self.save_on_exit: str = p["save_on_exit"]
         self.sender = ParameterSender(self, PATTERN_NODE)
         self.decisions = 0
-        self.rejected_events = 0  # malformed /gait_events: dropped, counted, logged
+        self.events = gait_event_msg.EventReader(self.get_logger())  # malformed: dropped, counted, logged
         self.events_without_state = 0  # a touch-down without the rolling state (a planar controller)
         self.last_action = 0.0
         self.pub_action: Any = None
@@ -85,12 +85,13 @@ class BalanceAgentNode(Node):
                 self.agent.drop_pending()
         self.save_on_exit = changes.get("save_on_exit", getattr(self, "save_on_exit", ""))
 
+    @property
+    def rejected_events(self) -> int:
+        return self.events.rejected
+
     def _on_event(self, msg: JointState) -> None:
-        try:
-            event = gait_event_msg.from_msg(msg)
-        except ValueError as err:
-            self.rejected_events += 1
-            self.get_logger().warning(f"/gait_events: dropped: {err}")
+        event = self.events.read(msg)
+        if event is None:
             return
         if event.kind != "touchdown":
             return

@@ -13,8 +13,7 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
-import rclpy
-from fuzz_support import FUZZ, check_set, param_changes
+from fuzz_support import FUZZ, check_set, param_changes, running_node
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -27,13 +26,7 @@ SPECS = {s.name: s for s in (*PATTERN_FILE_PARAMS, *ONLINE_PARAMS, SLOPE_PARAM)}
 
 @pytest.fixture(scope="module")
 def node() -> Iterator[PatternGenNode]:
-    rclpy.init(args=[])
-    made = PatternGenNode()
-    try:
-        yield made
-    finally:
-        made.destroy_node()
-        rclpy.try_shutdown()
+    yield from running_node(PatternGenNode, [])
 
 
 @FUZZ

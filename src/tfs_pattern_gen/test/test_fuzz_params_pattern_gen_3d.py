@@ -13,7 +13,7 @@ from typing import Any
 
 import pytest
 import rclpy
-from fuzz_support import FUZZ, check_set, param_changes
+from fuzz_support import FUZZ, check_set, param_changes, running_node
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -26,13 +26,7 @@ SPECS = {s.name: s for s in (*ONLINE_PARAMS, *BALANCE_PARAMS)}
 
 @pytest.fixture(scope="module")
 def node() -> Iterator[PatternGenNode]:
-    rclpy.init(args=["--ros-args", "-p", "pattern:=hoap1_c1_shifted"])
-    made = PatternGenNode()
-    try:
-        yield made
-    finally:
-        made.destroy_node()
-        rclpy.try_shutdown()
+    yield from running_node(PatternGenNode, ["--ros-args", "-p", "pattern:=hoap1_c1_shifted"])
 
 
 def rule(name: str, value: Any) -> str | None:
