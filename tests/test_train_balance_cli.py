@@ -52,3 +52,11 @@ def test_bad_balance_arguments_are_one_line_errors(tmp_path: Path) -> None:
         done = tfs("train", "balance", *args, "--out", str(tmp_path / "p.npz"))
         assert done.returncode == 2, (args, done.stderr)
         assert "Traceback" not in done.stderr and done.stderr.count("\n") == 1, (args, done.stderr)
+
+
+def test_a_scenario_names_its_agent_and_no_agent_gives_the_baseline(tmp_path: Path) -> None:
+    with_agent = tfs("walk", "walk_hoap1_balance", "--duration", "2", "--bag", str(tmp_path / "a"), timeout_s=300)
+    baseline = tfs("walk", "walk_hoap1_balance", "--duration", "2", "--no-agent", "--bag", str(tmp_path / "b"),
+                   timeout_s=300)
+    assert with_agent.returncode == 0 and "balance_agent_decisions" in with_agent.stdout, with_agent.stderr
+    assert baseline.returncode == 0 and "balance_agent_decisions" not in baseline.stdout, baseline.stderr

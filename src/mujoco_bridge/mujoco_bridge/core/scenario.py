@@ -14,7 +14,8 @@ from mujoco_bridge.core.pushes import Push, parse_push
 from mujoco_bridge.core.terrain import parse_terrain
 
 _FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
-           "parameter_changes", "supervisor", "start_hip_roll_rad", "start_roll_rate_rad_s"}
+           "parameter_changes", "supervisor", "start_hip_roll_rad", "start_roll_rate_rad_s", "agent"}
+AGENTS = ("none", "balance")  # a scenario's learner (tfs walk --agent)
 NODES = ("/tfs_pattern_gen", "/tfs_supervisor")  # nodes whose parameters a scenario may change
 
 
@@ -55,6 +56,7 @@ class Scenario:
     supervisor: bool = True  # walking scenarios: run the gait-event supervisor (thesis ch. 5)
     # 3D walking scenarios: (stance hip roll rad, its rate rad/s) at the first touch-down; None: default
     lateral: tuple[float, float] | None = None
+    agent: str = "none"  # walking scenarios: a learner in the walk (tfs walk --agent), its shipped policy
 
     def launch_args(self) -> dict[str, str]:
         extra = {} if self.pattern is None else {"pattern": self.pattern}
@@ -123,6 +125,9 @@ def load_scenario(name_or_path: str) -> Scenario:
     supervisor = doc.get("supervisor", True)
     if not isinstance(supervisor, bool):
         raise ConfigError(source, "supervisor", f"must be true or false, got {supervisor!r}")
+    agent = doc.get("agent", "none")
+    if agent not in AGENTS:
+        raise ConfigError(source, "agent", f"must be one of {', '.join(AGENTS)}, got {_short(agent)}")
     lateral = None
     if "start_hip_roll_rad" in doc or "start_roll_rate_rad_s" in doc:
         for key in ("start_hip_roll_rad", "start_roll_rate_rad_s"):
@@ -147,6 +152,7 @@ def load_scenario(name_or_path: str) -> Scenario:
         parameter_changes=changes,
         supervisor=supervisor,
         lateral=lateral,
+        agent=str(agent),
     )
 
 

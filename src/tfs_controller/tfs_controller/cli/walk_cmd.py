@@ -301,7 +301,8 @@ def _walk(args: argparse.Namespace) -> int:
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
     agent_hook = agent_node = None
-    if args.agent == "balance":
+    agent = "none" if args.no_agent else args.agent or (sc.agent if sc is not None else "none")
+    if agent == "balance":
         from tfs_learning.balance_runner import hook_from_policy
 
         try:  # refused here, in one line, before any process starts
@@ -364,9 +365,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
-    p.add_argument("--agent", choices=("none", "balance"), default="none",
+    p.add_argument("--agent", choices=("none", "balance"), default=None,
                    help="balance: a frontal balance agent chooses the frontal parameter at each touch-down "
-                        "(thesis 6.3, 7.2; learning off; --mode graph: the /tfs_balance_agent node)")
+                        "(thesis 6.3, 7.2; learning off; --mode graph: the /tfs_balance_agent node); default "
+                        "the scenario's agent, else none")
+    p.add_argument("--no-agent", action="store_true", help="no learner, whatever the scenario names (the baseline)")
     p.add_argument("--policy", default=None, metavar="FILE",
                    help="--agent balance: its policy (default the shipped one for the robot and pattern)")
     p.add_argument("--compose", action="store_true",

@@ -1,0 +1,13 @@
+# HOAP-I in 3D with the frontal balance agent of strategy 2 (thesis 7.1-7.2; issue #14): the damping
+# pattern hoap1_damping, its shipped phi policy choosing phi at each touch-down, learning off.
+# `tfs walk walk_hoap1_balance [--mode graph]`; `--no-agent` gives the baseline (phi 0 every step).
+name: walk_hoap1_balance
+launch: walk.launch.yaml
+robot: hoap1
+terrain: flat
+pattern: hoap1_damping
+v0_mps: 0.3
+supervisor: false
+agent: balance
+duration_s: 60.0
+pushes: []
