@@ -20,9 +20,9 @@ DURATION_S = 12.0
 FAULT_AFTER_S = 3.0  # wall time after tick 0
 
 
-def _walk(tmp: Path) -> tuple[subprocess.Popen[bytes], Path]:
+def _walk(tmp: Path, *args: str) -> tuple[subprocess.Popen[bytes], Path]:
     log = tmp / "walk.log"
-    proc = subprocess.Popen([str(BIN / "tfs"), "walk", "--mode", "graph", "--duration", str(DURATION_S),
+    proc = subprocess.Popen([str(BIN / "tfs"), "walk", *args, "--mode", "graph", "--duration", str(DURATION_S),
                              "--timeout", "300", "--bag", str(tmp / "bag"), "--json", str(tmp / "walk.json")],
                             stdout=log.open("wb"), stderr=subprocess.STDOUT, cwd=REPO, env=dict(os.environ))
     wait_for_text(log, "tick 0: the graph is ready", 120)
@@ -81,6 +81,24 @@ def test_a_killed_pattern_generator_leaves_the_robot_walking_on_its_last_pattern
     assert summarize(tmp_path / "bag", None)["sim_time_s"] == pytest.approx(DURATION_S, abs=0.01)
     refusal = next(ln for ln in text.splitlines() if "it is not running" in ln)
     print(f"FIGURE kill pattern gen: exit {code}, {summary['steps']} steps, fell {summary['fell']}; {refusal!r}")
+
+
+@pytest.mark.timeout(400)
+def test_a_killed_balance_agent_leaves_the_robot_walking_and_the_controller_stops_waiting(tmp_path: Path) -> None:
+    proc, log = _walk(tmp_path, "walk_hoap1_balance")  # hoap1_damping with its phi agent, 3D
+    os.kill(node_pids(proc.pid)["tfs_balance_agent"], signal.SIGKILL)
+    code, text = _finish(proc, log)
+    assert code == 1, text[-3000:]  # a node died: the run is not clean
+    assert "tfs_balance_agent died with exit code -9" in text and "the run goes on without it" in text
+    summary = json.loads((tmp_path / "walk.json").read_text())
+    assert not summary["fell"] and summary["sim_time_s"] == pytest.approx(DURATION_S, abs=0.01)
+    # The first touch-down after the kill waits decision_wait_s in vain, the later ones not at all.
+    assert text.count("no /tfs_pattern within decision_wait_s") == 1, text[-3000:]
+    late = int(next(ln for ln in text.splitlines() if "slowest round trip" in ln).split("late commands ")[1]
+               .split()[0])
+    assert late <= 1
+    print(f"FIGURE kill balance agent: exit {code}, {summary['steps']} steps, fell {summary['fell']}, "
+          f"late commands {late}")
 
 
 @pytest.mark.timeout(400)

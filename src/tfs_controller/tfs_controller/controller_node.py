@@ -78,6 +78,7 @@ class ControllerNode(Node):
         # After a 3D touch-down with decision_wait_s: the wall time the wait began, the tick held.
         self._decision_since: float | None = None
         self._held_tick: tuple[Any, ...] | None = None
+        self._decider_lost = False  # a decision timed out: no waiting until a pattern comes again
         self.decisions_awaited = 0
         self.decision_timeouts = 0
         # Until /tfs_pattern arrives (walk mode) the controller stands on x_sym's table; it
@@ -133,8 +134,10 @@ class ControllerNode(Node):
             return True
         self.decision_timeouts += 1  # none came: the tick goes on with the pattern it has
         self.get_logger().warning(f"no /tfs_pattern within decision_wait_s {self.decision_wait_s:g} s of the "
-                                  "touch-down: the step goes on without a decision")
+                                  "touch-down: the step goes on without a decision, and the next touch-downs "
+                                  "wait for none until a pattern comes again (the agent may have gone)")
         self._decision_since = None
+        self._decider_lost = True
         return False
 
     def _on_gains(self, changes: dict[str, Any]) -> None:
@@ -160,6 +163,7 @@ class ControllerNode(Node):
         self.have_pattern = True
         self._apply_pending_shift()
         self._decision_since = None
+        self._decider_lost = False
         if self._held_tick is not None:  # the step's decision came: the tick held for it goes on
             held, self._held_tick = self._held_tick, None
             self._control(*held)
@@ -251,7 +255,7 @@ class ControllerNode(Node):
             if event is not None:
                 if self.robot.is_3d and event.kind == "touchdown":
                     event = self._with_rolling_state(event, position, velocity, quat_xyzw, gyro)
-                    if self.decision_wait_s > 0.0:
+                    if self.decision_wait_s > 0.0 and not self._decider_lost:
                         self._decision_since = time.monotonic()
                         self.decisions_awaited += 1
                 self.pub_events.publish(gait_event_msg.to_msg(event, self.robot.is_3d))
