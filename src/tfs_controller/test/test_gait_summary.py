@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from tfs_controller.cli.sweep_cmd import converging_range, steps_to_converge
 from tfs_controller.core.support import FOOT_SWITCHES, LEFT, RIGHT
@@ -104,3 +106,24 @@ def test_a_graph_walk_without_a_bag_is_refused() -> None:
 
     with pytest.raises(ValueError, match="always recorded"):
         walk_once("nusbip", "flat", "x_sym", 0.8, 1.0, [], 0, None, mode="graph")
+
+
+def test_lateral_speed_spread_is_per_landing_leg_and_needs_50_touchdowns() -> None:
+    from tfs_controller.gait_summary import lateral_speed_spread
+
+    legs = np.arange(50) % 2
+    two_step = np.where(legs == 0, -0.30, 0.20)  # left and right landings need not mirror
+    assert lateral_speed_spread(two_step, legs) == pytest.approx(0.0, abs=1e-12)
+    wobbly = two_step * np.where(np.arange(50) == 49, 1.1, 1.0)  # one right landing 10 % faster
+    mean = 0.2 + 0.02 / 25
+    assert np.isclose(lateral_speed_spread(wobbly, legs), (0.22 - mean) / mean, rtol=1e-9)
+    assert lateral_speed_spread(two_step[:49], legs[:49]) is None
+
+
+@given(yaw=st.floats(-3.0, 3.0), vx=st.floats(-2.0, 2.0), vy=st.floats(-2.0, 2.0))
+def test_heading_lateral_velocity_turns_with_the_trunk(yaw: float, vx: float, vy: float) -> None:
+    from tfs_controller.gait_summary import heading_lateral_velocity
+
+    quat = np.array([[0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)]])  # xyzw, a pure yaw
+    wx, wy = np.cos(yaw) * vx - np.sin(yaw) * vy, np.sin(yaw) * vx + np.cos(yaw) * vy  # heading -> world
+    assert np.isclose(heading_lateral_velocity(quat, [wx], [wy])[0], vy, atol=1e-9)

@@ -25,6 +25,26 @@ from tfs_controller.core.support import RIGHT, SupportConfig, SupportTracker
 G = 9.81
 LAST_STEPS = 10  # steps used for the steady-state medians and the limit cycle test
 CYCLE_TOLERANCE = 0.03  # touch-down speeds within 3 % of their mean = converged
+LATERAL_STEPS = 50  # 3D: the touch-downs whose lateral speed tells a periodic lateral motion (#14)
+
+
+def lateral_speed_spread(vy_at_touchdowns: ArrayLike, legs: ArrayLike, last: int = LATERAL_STEPS) -> float | None:
+    """3D: how periodic the lateral motion is. Over the last ``last`` touch-downs, each landing
+    leg's lateral speeds against their own mean (left and right landings need not mirror: a
+    two-step cycle is periodic too); the largest deviation as a fraction of that mean's size.
+    None below ``last`` touch-downs."""
+    v = np.asarray(vy_at_touchdowns, dtype=float)[-last:]
+    leg = np.asarray(legs)[-last:]
+    if v.size < last:
+        return None
+    worst = 0.0
+    for side in np.unique(leg):
+        vs = v[leg == side]
+        mean = abs(float(np.mean(vs)))
+        if not mean > 0.0:
+            return None
+        worst = max(worst, float(np.max(np.abs(vs - np.mean(vs)))) / mean)
+    return worst
 
 
 @dataclass
@@ -40,6 +60,9 @@ class GaitArrays:
     joint_velocity: NDArray[np.float64]  # (N, joints)
     joint_effort: NDArray[np.float64]  # (N, joints) applied torques
     trunk_roll_rad: NDArray[np.float64] | None = None  # 3D robots (None: planar, no roll)
+    # 3D robots: lateral velocity in the heading frame (world y turned by the trunk's yaw, so a
+    # turning walk's forward speed does not read as sway)
+    trunk_vy_mps: NDArray[np.float64] | None = None
 
 
 def roll_pitch(quat_xyzw: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -106,13 +129,21 @@ def cost_of_transport(effort: ArrayLike, joint_velocity: ArrayLike, dt_s: ArrayL
     return float(np.sum(power * np.asarray(dt_s)) / (mass_kg * G * distance_m))
 
 
+def heading_lateral_velocity(quat_xyzw: ArrayLike, vx: ArrayLike, vy: ArrayLike) -> NDArray[np.float64]:
+    """World (vx, vy) of (N,) samples in the heading frame's lateral axis (yaw of (N, 4) quaternions)."""
+    q = np.asarray(quat_xyzw, dtype=float)
+    x, y, z, w = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return -np.sin(yaw) * np.asarray(vx, dtype=float) + np.cos(yaw) * np.asarray(vy, dtype=float)
+
+
 def summarize_arrays(a: GaitArrays, *, mass_kg: float, duration_s: float | None = None,
                      fall_height_m: float | None = None, fall_pitch_rad: float = 0.8) -> dict[str, Any]:
     """The gait summary (see the module docstring) of recorded arrays."""
     n = a.t_s.size
     dt = float(np.median(np.diff(a.t_s))) if n > 1 else 0.001
     sim_time = float(a.t_s[-1] - a.t_s[0] + dt) if n else 0.0
-    td, _legs = touchdowns(a.t_s, a.switches)
+    td, legs = touchdowns(a.t_s, a.switches)
     fall_time = None
     bad = np.abs(a.trunk_pitch_rad) > fall_pitch_rad
     if a.trunk_roll_rad is not None:  # 3D: the episode's roll limit is its pitch limit (core.episode_end)
@@ -147,6 +178,9 @@ def summarize_arrays(a: GaitArrays, *, mass_kg: float, duration_s: float | None 
         "cost_of_transport": cost_of_transport(a.joint_effort, a.joint_velocity, np.full(n, dt), mass_kg, distance),
         **({} if a.trunk_roll_rad is None else
            {"trunk_roll_max_abs_rad": float(np.max(np.abs(a.trunk_roll_rad))) if n else 0.0}),
+        **({} if a.trunk_vy_mps is None else
+           {"touchdown_lateral_speeds_mps": a.trunk_vy_mps[td].tolist(),
+            "touchdown_lateral_speed_spread": lateral_speed_spread(a.trunk_vy_mps[td], legs)}),
     }
 
 
@@ -167,20 +201,21 @@ class GaitLog:
         self._is_3d = bool(sim.robot.is_3d)
         self._rows.append((sim.clock_ns, sensed.contact_normal_force_n > self.contact_threshold_n,
                            float(g.trunk_position_m[0]), float(g.trunk_position_m[2]),
-                           float(g.trunk_linear_velocity_m_s[0]),
+                           float(g.trunk_linear_velocity_m_s[0]), float(g.trunk_linear_velocity_m_s[1]),
                            g.trunk_quat_wxyz[[1, 2, 3, 0]],  # the odom quaternion, read as the bag's is
                            sensed.joint_velocity_rad_s.copy(), sensed.joint_effort_nm.copy()))
 
     def arrays(self) -> GaitArrays:
         if not self._rows:
             raise ValueError("no tick was logged")
-        ns, sw, x, z, vx, quat, qd, tau = zip(*self._rows, strict=True)
+        ns, sw, x, z, vx, vy, quat, qd, tau = zip(*self._rows, strict=True)
         stamps = np.asarray(ns, dtype=np.int64)
         roll, pitch = roll_pitch(np.asarray(quat))
         return GaitArrays(t_s=(stamps - stamps[0]) * 1e-9, switches=np.asarray(sw, dtype=float),
                           trunk_x_m=np.asarray(x), trunk_z_m=np.asarray(z), trunk_vx_mps=np.asarray(vx),
                           trunk_pitch_rad=pitch, joint_velocity=np.asarray(qd),
-                          joint_effort=np.asarray(tau), trunk_roll_rad=roll if self._is_3d else None)
+                          joint_effort=np.asarray(tau), trunk_roll_rad=roll if self._is_3d else None,
+                          trunk_vy_mps=heading_lateral_velocity(quat, vx, vy) if self._is_3d else None)
 
 
 def load_gait_arrays(bag: Path | str) -> GaitArrays:
@@ -215,6 +250,8 @@ def load_gait_arrays(bag: Path | str) -> GaitArrays:
         trunk_pitch_rad=pitch,
         joint_velocity=joints["velocity"][j], joint_effort=joints["effort"][j],
         trunk_roll_rad=roll if is_3d else None,
+        trunk_vy_mps=(heading_lateral_velocity(odom["orientation"][o], odom["linear"][o, 0], odom["linear"][o, 1])
+                      if is_3d else None),
     )
 
 

@@ -260,6 +260,10 @@ def print_gait(summary: dict[str, Any]) -> None:
         if key == "trunk_pitch_max_abs_rad" and "trunk_roll_max_abs_rad" in summary:  # a 3D robot
             print(f"{'trunk_roll_max_abs_rad':26s} {rounded(summary['trunk_roll_max_abs_rad'])}")
     print(f"{'touchdown_speeds_mps':26s} {rounded(summary['touchdown_speeds_mps'][-10:], 3)} (last 10)")
+    if "touchdown_lateral_speeds_mps" in summary:  # a 3D robot: is the lateral motion periodic?
+        spread = summary["touchdown_lateral_speed_spread"]
+        print(f"{'touchdown_lateral_speeds':26s} {rounded(summary['touchdown_lateral_speeds_mps'][-6:], 3)} (last 6); "
+              f"spread over the last 50: {'n/a (fewer steps)' if spread is None else f'{100 * spread:.1f} %'}")
 
 
 def start_from(hip_roll: float | None, roll_rate: float | None, scenario: tuple[float, float] | None,
