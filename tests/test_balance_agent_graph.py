@@ -40,12 +40,12 @@ def _controller_diag(bag: Path) -> dict[str, str]:
 
 
 @pytest.mark.timeout(900)
-@pytest.mark.parametrize("pattern, duration_s, index", [("hoap1_c1_shifted", "20", C1), ("hoap1_damping", "8", PHI)])
+@pytest.mark.parametrize("pattern, duration_s, index", [("hoap1_c1_shifted", "32", C1), ("hoap1_damping", "8", PHI)])
 def test_the_agent_node_walks_the_graph_step_for_step_as_in_process(tmp_path: Path, pattern: str, duration_s: str,
                                                                     index: int) -> None:
     # In lockstep the controller holds the tick after a touch-down for the agent's pattern, as the
     # in-process agent acts from that tick: the two runs are the same run (c1's policy falls at
-    # 15.17 s, after 30 steps, in both).
+    # 29.04 s, after 57 steps, in both).
     common = ("--pattern", pattern, "--agent", "balance", "--duration", duration_s)
     inproc = _walk(tmp_path, "i", *common)
     graph = _walk(tmp_path, "g", *common, "--mode", "graph")

@@ -13,6 +13,10 @@ common:
   bound_theta_rad: 0.05
   bound_theta_dot_rad_s: 0.4
   fail_reward: -5.0
+  # learning off: the greedy choice among actions at least this much of whose CMAC fields are
+  # trained (else the basic pattern's). 0.5 let once-tried large actions through (the shipped phi
+  # policy fell at 120 s after phi 0.032, tried once); 0.95 walks the same weights 300 s.
+  known_fraction: 0.95
 c1:
   action_max: 0.02   # d c1 in {0.001 n : -0.02 <= 0.001 n <= 0.02} (table 6.2)
 phi:

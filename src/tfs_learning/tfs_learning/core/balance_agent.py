@@ -60,7 +60,7 @@ class BalanceAgentConfig:
     bound_theta_rad: float = 0.05
     bound_theta_dot_rad_s: float = 0.4
     fail_reward: float = -5.0  # R_f: below any -E inside the bounds (at most 0.05^2 + 2.5 0.4^2 = 0.40)
-    known_fraction: float = 0.5  # learning off: an action counts as known when this much of it is trained
+    known_fraction: float = 0.95  # learning off: an action counts as known when this much of it is trained
     # Q of an untried action. 0 is above every reward (all are <= 0): fully optimistic, every action
     # is tried in every state cell. Below 0 it is satisficing: an action known to pay more than
     # q_init is kept, and untried ones are tried only where every known one pays less.
