@@ -12,7 +12,9 @@ from pathlib import Path
 
 import pytest
 import rclpy
-from graph_harness import node_process, stop, tfs, wait_for_text, wait_until
+from graph_harness import node_process, stop, wait_for_text, wait_until
+from rclpy.parameter import Parameter
+from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
@@ -45,7 +47,12 @@ def test_a_change_decided_before_the_pattern_generator_appears_reaches_it(tmp_pa
             rclpy.spin_once(node, timeout_sec=0.05)
 
         assert wait_until(lambda: events.get_subscription_count() >= 1, 60.0, spin)
-        assert tfs("param", "set", "/tfs_supervisor", "step_scale", "1.1").returncode == 0
+        # Through this probe's own client, discovered already: a new `tfs param` participant has
+        # to discover the supervisor first, which late in a loaded test run took over 10 s once.
+        client = AsyncParameterClient(node, "/tfs_supervisor")
+        assert wait_until(client.services_are_ready, 60.0, spin)
+        future = client.set_parameters([Parameter("step_scale", value=1.1)])
+        assert wait_until(future.done, 30.0, spin) and future.result().results[0].successful
         events.publish(gait_event_msg.to_msg(TOUCHDOWN))  # method 1 at touch-down: R_I = R_II = 1.1
         wait_for_text(tmp_path / "supervisor.log", "held until its parameter services appear", 30.0)
         time.sleep(1.0)
