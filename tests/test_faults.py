@@ -16,6 +16,7 @@ from graph_harness import BIN, REPO, node_pids, stop, wait_for_text
 
 from mujoco_bridge.run_summary import TICK_TOPICS, summarize
 
+ROS_DOMAIN_PER_TEST = True  # each test kills a node: its leftover ports stay in that test's domain (conftest.py)
 DURATION_S = 12.0
 FAULT_AFTER_S = 3.0  # wall time after tick 0
 

@@ -80,6 +80,7 @@ class Launcher:
         self.env = dict(os.environ if env is None else env)
         ensure_local_dds(self.env)
         self.env.setdefault("PYTHONUNBUFFERED", "1")
+        self.env.setdefault("PYTHONFAULTHANDLER", "1")  # a node's crash in native code logs its Python stack
         self.running: list[RunningNode] = []
         self.gone: list[RunningNode] = []  # nodes without on_exit: shutdown that ended mid-run
         self._stop_requested = False

@@ -2,7 +2,8 @@
 
 rclpy's own signal handler shuts the context down under a running callback
 (a publish then raises), so nodes install their own: SIGINT/SIGTERM only set
-a flag, the loop ends, and the node is destroyed in order; exit 0. A bad
+a flag, the loop ends, the node's ``on_exit`` runs (a bag is closed) and the process
+leaves without tearing DDS down (``leave``); exit 0. A bad
 parameter or robot file at start is one line on stderr and exit 2. A set
 request with an unknown parameter type is refused (ros_params.guard_parameter_services)
 instead of raising in rclpy's parameter service, which would end the node; a
@@ -17,7 +18,7 @@ import sys
 import threading
 from collections.abc import Callable, Sequence
 from types import FrameType
-from typing import TypeVar
+from typing import NoReturn, TypeVar
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
@@ -30,9 +31,6 @@ from mujoco_bridge.ros_params import guard_parameter_services, guard_sim_clock
 from mujoco_bridge.rosenv import ensure_local_dds
 
 N = TypeVar("N", bound=Node)
-
-
-TEARDOWN_LIMIT_S = 5.0  # wall time the rclpy/DDS teardown may take after the loop
 
 
 def init_with_stop_flag(args: list[str]) -> threading.Event:
@@ -63,7 +61,7 @@ def run_node(
 ) -> int:
     """Run ``make_node()`` until a signal or ``finished(node)``; then ``on_finished(node, spin)``.
 
-    ``on_exit(node)`` runs however the loop ended, before the node is destroyed (a
+    ``on_exit(node)`` runs however the loop ended, before the process leaves (a
     recorder closes its bag there). ``startup_errors`` raised by ``make_node`` are one
     line on stderr and exit 2. ``exit_status(node)``: the exit code once the loop has ended
     (default 0), e.g. a bridge whose simulation diverged.
@@ -89,19 +87,17 @@ def run_node(
         if on_exit is not None:
             on_exit(node)
         status = 0 if exit_status is None else exit_status(node)
-        # DDS teardown has been seen to hang past the launcher's 10-s SIGINT grace once the
-        # node's work was done (bag closed): then exit with the status the run earned.
-        watchdog = threading.Timer(TEARDOWN_LIMIT_S, _exit_now, (status,))
-        watchdog.daemon = True
-        watchdog.start()
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown()
-        watchdog.cancel()
-    return status
+    leave(status)
 
 
-def _exit_now(status: int) -> None:
+def leave(status: int) -> NoReturn:
+    """End the process with ``status`` once a node's work is done, without destroying its DDS entities.
+
+    After a peer was SIGKILLed, Fast DDS 2.14 (Jazzy's) has hung in ``delete_datawriter`` holding
+    the GIL (so no Python watchdog could run) and crashed with SIGSEGV in ``rcl_node_fini``: together
+    in 3 runs of 15 of tests/test_faults.py's bridge kill, each time after the bag was closed. The
+    kernel frees what the process held, as for a killed one; peers drop this participant when its
+    lease ends, and a parameter client sees no reply within its timeout (parameter_sender.py)."""
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(status)

@@ -15,16 +15,14 @@ builds them for separate processes.
 
 from __future__ import annotations
 
-import os
 import sys
-import threading
 import time
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 
 from mujoco_bridge.bridge_node import BridgeNode, report_and_drain
-from mujoco_bridge.node_runner import TEARDOWN_LIMIT_S, init_with_stop_flag
+from mujoco_bridge.node_runner import init_with_stop_flag, leave
 from mujoco_bridge.ros_params import guard_parameter_services, guard_sim_clock
 from tfs_controller.controller_node import ControllerNode
 
@@ -90,15 +88,7 @@ def main(argv: list[str] | None = None) -> int:
             report_and_drain(bridge, lambda seconds: _spin_for(executor, seconds))
     finally:
         status = bridge.exit_status
-        watchdog = threading.Timer(TEARDOWN_LIMIT_S, os._exit, (status,))
-        watchdog.daemon = True
-        watchdog.start()
-        executor.shutdown()
-        controller.destroy_node()
-        bridge.destroy_node()
-        rclpy.try_shutdown()
-        watchdog.cancel()
-    return status
+    leave(status)  # no DDS teardown: see node_runner.leave
 
 
 def _spin_for(executor: SingleThreadedExecutor, seconds: float) -> None:
