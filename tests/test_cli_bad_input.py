@@ -20,6 +20,8 @@ CASES = {  # the command, and what its one line must name
                                   "--pop", "4", "--out", "{tmp}/p.yaml"], "op9"),
     "walk nan v0": (["walk", "--v0", "nan", "--duration", "1", "--bag", "{tmp}/b"], "--v0"),
     "walk negative duration": (["walk", "--duration", "-5", "--bag", "{tmp}/b"], "--duration"),
+    "walk heading gain above 1": (["walk", "--robot", "hoap1", "--pattern", "hoap1_damping", "--heading-gain", "2",
+                                   "--duration", "1", "--bag", "{tmp}/b"], "--heading-gain"),
     "launch zero timeout": (["launch", "walk", "--timeout", "0"], "--timeout"),
     "render negative fps": (["render", "{tmp}/nobag", "--out", "{tmp}/r.mp4", "--fps", "-1"], "--fps"),
 }
@@ -34,6 +36,14 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path: Path, case: str) -> None:
     last = run.stderr.strip().splitlines()[-1]
     assert "error" in last and names in last, last
     assert not (tmp_path / "b").exists(), "a refused run must not start"
+
+
+@pytest.mark.parametrize("mode", ["inproc", "graph"])
+def test_a_heading_gain_for_a_planar_robot_is_refused_before_anything_starts(tmp_path: Path, mode: str) -> None:
+    run = tfs("walk", "--heading-gain", "0.5", "--mode", mode, "--duration", "1", "--bag", str(tmp_path / "b"))
+    assert run.returncode == 2 and "Traceback" not in run.stderr
+    assert "planar" in run.stderr.strip().splitlines()[-1] and "--heading-gain" in run.stderr
+    assert not (tmp_path / "b").exists()
 
 
 def test_bag_recover_refuses_a_file_that_is_no_mcap(tmp_path: Path) -> None:

@@ -15,6 +15,8 @@ launch:
   # 3D: wall time the controller holds a tick after a touch-down for the step's pattern (a balance
   # agent's decision; tfs walk --agent balance sets it); 0: no wait
   - arg: {name: decision_wait_s, default: "0.0"}
+  # 3D: the controller's heading hold (swing hip yaw per rad of heading error; 0: eq 6.7)
+  - arg: {name: heading_gain, default: "0.0"}
   # topics the bridge waits for a publisher of before tick 0 (a learner's, once it is connected)
   - arg: {name: wait_for_topics, default: ""}
   - arg: {name: initial_qpos}
@@ -49,6 +51,7 @@ launch:
         - {name: robot, value: "$(var robot)"}
         - {name: mode, value: walk}
         - {name: decision_wait_s, value: "$(var decision_wait_s)"}
+        - {name: heading_gain, value: "$(var heading_gain)"}
 
   - node:
       pkg: tfs_controller

@@ -55,6 +55,12 @@ def test_scenario_validation(tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="agent: must be one of none, balance"):
         load_scenario(str(f))
     assert load_scenario("walk_hoap1_balance").agent == "balance"
+    for bad in ("1.5", "-0.1", ".nan", "yes"):
+        f.write_text(f"name: s\nheading_gain: {bad}\n")
+        with pytest.raises(ConfigError, match=r"heading_gain: must be a number within 0 \.\. 1"):
+            load_scenario(str(f))
+    f.write_text("name: s\nheading_gain: 0.5\n")
+    assert load_scenario(str(f)).heading_gain == 0.5
 
 
 def test_param_spec_refuses_with_a_reason() -> None:

@@ -52,7 +52,7 @@ from tfs_controller.core.step_length import LegGeometry
 from tfs_controller.core.supervisor import GaitEvent, GaitEventDetector
 from tfs_controller.core.tick_sync import TickSync
 from tfs_controller.core.walking import WalkingController
-from tfs_controller.core.walking3d import WalkingController3D
+from tfs_controller.core.walking3d import WalkingController3D, check_heading_gain
 from tfs_controller.episode import make_controller
 from tfs_pattern_gen.core.frontal import FrontalPattern
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -86,7 +86,7 @@ class ControllerNode(Node):
         # (a 3D robot stands with a level hip-roll reference until its pattern comes)
         still = FrontalPattern((0.0,)) if self.robot.is_3d else None
         self.controller: WalkingController = make_controller(self.robot, load_pattern("x_sym").pattern, self.gains,
-                                                             frontal=still)
+                                                             frontal=still, heading_gain=p["heading_gain"])
         self.controller.stand()
         self.have_pattern = False
         self.dt = 0.001
@@ -123,6 +123,13 @@ class ControllerNode(Node):
         self.create_timer(1.0, self._publish_diagnostics)
 
     def _on_params(self, changes: dict[str, Any]) -> None:
+        if "heading_gain" in changes:  # ValueError: refused with its reason, the old value kept
+            gain = float(changes["heading_gain"])
+            if not isinstance(self.controller, WalkingController3D):
+                if gain != 0.0:
+                    raise ValueError(f"heading_gain: robot {self.robot.name} is planar (no hip yaw joints); only 0")
+            else:
+                self.controller.heading_gain = check_heading_gain(gain)
         if "decision_wait_s" in changes:
             self.decision_wait_s = float(changes["decision_wait_s"])
 

@@ -15,6 +15,9 @@ CONTROLLER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("decision_wait_s", 0.0, "3D, walking: wall time to hold the tick after a touch-down for the step's "
               "/tfs_pattern (a balance agent's decision), as an in-process agent acts at the touch-down tick "
               "(0: no wait)", "s", 0.0, 5.0),
+    ParamSpec("heading_gain", 0.0, "3D: swing hip yaw per rad of heading error (IMU yaw against the first walking "
+              "tick's), so steps turn back to the start heading (0: eq 6.7, hip yaws held at 0; planar robots: 0 only)",
+              "rad/rad", 0.0, 1.0),
 )
 
 # eqs 4.3 (stance) and 4.4 (swing); default: the robot file's gains, else the gain rule.

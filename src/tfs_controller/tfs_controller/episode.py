@@ -182,10 +182,12 @@ def make_controller(
     gains: WalkingGains | None = None,
     slope_rad: float = 0.0,
     frontal: FrontalPattern | None = None,
+    heading_gain: float = 0.0,
 ) -> WalkingController:
     """The controller an episode (and the ROS node) uses for ``robot`` (3D: ``frontal`` required;
     its ``damping``, when set, selects strategy 2's stance ankle, eqs 7.1-7.3, with the robot's
-    mass model for the sensed CoM velocity)."""
+    mass model for the sensed CoM velocity; ``heading_gain``: the swing hip yaw's heading hold,
+    0 = eq 6.7, ``WalkingController3D``)."""
     leg = robot.thigh.length_m + robot.shank.length_m
     standing = StandingController(StandingGains.for_robot(robot.total_mass_kg(), leg))
     common: dict[str, Any] = dict(
@@ -196,13 +198,15 @@ def make_controller(
         ankle_budget_nm=ankle_budget(robot, slope_rad),
         ankle_budget_for=lambda slope: ankle_budget(robot, slope),
     )
+    if heading_gain and not robot.is_3d:
+        raise ValueError(f"robot {robot.name} is planar: heading_gain needs a 3D robot (hip yaw joints)")
     if robot.is_3d:
         if frontal is None:
             raise ValueError(f"robot {robot.name} is 3D: its controller needs a frontal (hip-roll) pattern")
         roll_budget = robot.total_mass_kg() * 9.81 * 0.5 * robot.foot.width_m
         return WalkingController3D(pattern, gains or gains_for_robot(robot), frontal=frontal,
                                    frontal_gains=frontal_gains_for_robot(robot), ankle_roll_budget_nm=roll_budget,
-                                   com_model=CoMModel.for_robot(robot), **common)
+                                   com_model=CoMModel.for_robot(robot), heading_gain=heading_gain, **common)
     return WalkingController(pattern, gains or gains_for_robot(robot), **common)
 
 
@@ -224,6 +228,7 @@ def run_episode(
     tick_hook: Callable[[BipedSim, SensorReading, WalkingController], None] | None = None,
     frontal: FrontalPattern | None = None,
     lateral: LateralStart | None = None,
+    heading_gain: float = 0.0,
 ) -> EpisodeResult:
     """One walking episode. ``bag_dir`` None: nothing recorded (for searches).
 
@@ -236,7 +241,8 @@ def run_episode(
     """
     episode = Episode(robot, terrain, pattern, v0, duration_s, pushes, seed, bag_dir, gains=gains,
                       slope_rad=slope_rad, stop_on_fall=stop_on_fall, parameter_changes=parameter_changes,
-                      supervisor=supervisor, tick_hook=tick_hook, frontal=frontal, lateral=lateral)
+                      supervisor=supervisor, tick_hook=tick_hook, frontal=frontal, lateral=lateral,
+                      heading_gain=heading_gain)
     try:
         while episode.tick():
             pass
@@ -268,12 +274,13 @@ class Episode:
         tick_hook: Callable[[BipedSim, SensorReading, WalkingController], None] | None = None,
         frontal: FrontalPattern | None = None,
         lateral: LateralStart | None = None,
+        heading_gain: float = 0.0,
     ) -> None:
         np.random.default_rng(seed)  # no stochastic element yet: a fixed seed documents that
         self.sim = sim = BipedSim(robot, terrain, SimConfig(control_rate_hz=1000.0, physics_timestep_s=0.0005),
                                   PushSchedule(pushes))
         sim.reset(*start_state(robot, terrain, pattern, v0, slope_rad, lateral))
-        self.ctrl = make_controller(robot, pattern, gains, slope_rad, frontal)
+        self.ctrl = make_controller(robot, pattern, gains, slope_rad, frontal, heading_gain)
         self.dt = 1.0 / sim.config.control_rate_hz
         self.n_ticks = round(duration_s / self.dt)
         self.stand_z = standing_hip_height(robot)

@@ -70,14 +70,16 @@ def _next_touchdown(ep: Episode) -> tuple[float, float] | None:
 
 def prelearn(robot: RobotSpec, pattern: TfsPattern, basic: Any, config: BalanceAgentConfig,
              target: tuple[float, float], v0: float, lateral: LateralStart | None = None, states: int = 50,
-             progress: Callable[[PrelearnState], None] = lambda s: None) -> PrelearnResult:
+             progress: Callable[[PrelearnState], None] = lambda s: None,
+             heading_gain: float = 0.0) -> PrelearnResult:
     """The search of the module docstring, until ``states`` touch-down states are collected."""
     actions = config.actions()
     period = math.pi / pattern.omega_h_rad_s
     out = PrelearnResult()
     while len(out.states) < states:
         ep = Episode(robot, parse_terrain("flat"), pattern, v0, 4.0 * period * (states + 2), frontal=basic,
-                     lateral=lateral, tick_hook=BalanceAgentHook(None, basic, robot, config.strategy))
+                     lateral=lateral, tick_hook=BalanceAgentHook(None, basic, robot, config.strategy),
+                     heading_gain=heading_gain)
         first = True
         try:
             now = _next_touchdown(ep)

@@ -144,13 +144,15 @@ class BalanceTrial:
 
 def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent | None, v0: float,
                       lateral: LateralStart | None = None, max_steps: int = TARGET_STEPS,
-                      max_duration_s: float | None = None, strategy: str = "c1") -> BalanceTrial:
-    """Walk from the touch-down start until a fall, ``max_steps`` touch-downs or ``max_duration_s``."""
+                      max_duration_s: float | None = None, strategy: str = "c1",
+                      heading_gain: float = 0.0) -> BalanceTrial:
+    """Walk from the touch-down start until a fall, ``max_steps`` touch-downs or ``max_duration_s``
+    (``heading_gain``: the controller's heading hold, ``WalkingController3D``)."""
     period = math.pi / pattern.omega_h_rad_s
     duration = max_duration_s if max_duration_s is not None else 2.0 * period * (max_steps + 2)
     hook = BalanceAgentHook(agent, basic, robot, strategy)
     ep = Episode(robot, parse_terrain("flat"), pattern, v0, duration, gains=None, frontal=basic, lateral=lateral,
-                 tick_hook=hook)
+                 tick_hook=hook, heading_gain=heading_gain)
     try:
         while ep.tick():
             if ep.ctrl.support.touchdowns >= max_steps:
@@ -164,10 +166,11 @@ def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: 
 
 
 def measure_target(robot: RobotSpec, pattern: TfsPattern, basic: Any, v0: float,
-                   lateral: LateralStart | None = None, strategy: str = "c1") -> tuple[float, float]:
+                   lateral: LateralStart | None = None, strategy: str = "c1",
+                   heading_gain: float = 0.0) -> tuple[float, float]:
     """(theta_b, theta_dot_b): the basic pattern's own touch-down state, the mean over its unadjusted
     walk's touch-downs (the last one before a fall left out: the fall has begun there)."""
-    trial = run_balance_trial(robot, pattern, basic, None, v0, lateral, strategy=strategy)
+    trial = run_balance_trial(robot, pattern, basic, None, v0, lateral, strategy=strategy, heading_gain=heading_gain)
     th, thd = trial.log.theta_rad, trial.log.theta_dot_rad_s
     if trial.fell and len(th) > 2:
         th, thd = th[:-1], thd[:-1]

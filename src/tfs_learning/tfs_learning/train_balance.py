@@ -59,13 +59,15 @@ def _decisions(log: BalanceLog) -> list[tuple[float, float, float]]:
 
 def train_balance(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent, v0: float,
                   trials: int, lateral: LateralStart | None = None, target_steps: int = TARGET_STEPS,
-                  progress: Callable[[BalanceTrialRecord], None] = lambda r: None) -> BalanceTrainingRun:
+                  progress: Callable[[BalanceTrialRecord], None] = lambda r: None,
+                  heading_gain: float = 0.0) -> BalanceTrainingRun:
     """The loop of the module docstring; ``progress(record)`` after every trial."""
     run = BalanceTrainingRun()
     start = time.perf_counter()
     for k in range(1, trials + 1):
         t0 = time.perf_counter()
-        trial = run_balance_trial(robot, pattern, basic, agent, v0, lateral, max_steps=target_steps)
+        trial = run_balance_trial(robot, pattern, basic, agent, v0, lateral, max_steps=target_steps,
+                                  heading_gain=heading_gain)
         rec = BalanceTrialRecord(k, trial.steps, round(trial.time_walked_s, 3), trial.fell, trial.fall_reason,
                                  round(time.perf_counter() - t0, 2))
         run.trials.append(rec)

@@ -14,7 +14,8 @@ from mujoco_bridge.core.pushes import Push, parse_push
 from mujoco_bridge.core.terrain import parse_terrain
 
 _FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
-           "parameter_changes", "supervisor", "start_hip_roll_rad", "start_roll_rate_rad_s", "agent"}
+           "parameter_changes", "supervisor", "start_hip_roll_rad", "start_roll_rate_rad_s", "agent",
+           "heading_gain"}
 AGENTS = ("none", "balance")  # a scenario's learner (tfs walk --agent)
 NODES = ("/tfs_pattern_gen", "/tfs_supervisor")  # nodes whose parameters a scenario may change
 
@@ -57,6 +58,7 @@ class Scenario:
     # 3D walking scenarios: (stance hip roll rad, its rate rad/s) at the first touch-down; None: default
     lateral: tuple[float, float] | None = None
     agent: str = "none"  # walking scenarios: a learner in the walk (tfs walk --agent), its shipped policy
+    heading_gain: float = 0.0  # 3D walking scenarios: the controller's heading hold (tfs walk --heading-gain)
 
     def launch_args(self) -> dict[str, str]:
         extra = {} if self.pattern is None else {"pattern": self.pattern}
@@ -128,6 +130,10 @@ def load_scenario(name_or_path: str) -> Scenario:
     agent = doc.get("agent", "none")
     if agent not in AGENTS:
         raise ConfigError(source, "agent", f"must be one of {', '.join(AGENTS)}, got {_short(agent)}")
+    heading_gain = doc.get("heading_gain", 0.0)
+    if not _finite(heading_gain) or not 0.0 <= heading_gain <= 1.0:
+        raise ConfigError(source, "heading_gain", f"must be a number within 0 .. 1 (rad of swing hip yaw per rad "
+                                                  f"of heading error), got {_short(heading_gain)}")
     lateral = None
     if "start_hip_roll_rad" in doc or "start_roll_rate_rad_s" in doc:
         for key in ("start_hip_roll_rad", "start_roll_rate_rad_s"):
@@ -153,6 +159,7 @@ def load_scenario(name_or_path: str) -> Scenario:
         supervisor=supervisor,
         lateral=lateral,
         agent=str(agent),
+        heading_gain=float(heading_gain),
     )
 
 

@@ -30,6 +30,7 @@ from mujoco_bridge.core.scenario import ParameterChange, Scenario, load_scenario
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.supervisor import SUPERVISOR_PARAMS
+from tfs_controller.core.walking3d import check_heading_gain
 from tfs_controller.episode import PATTERN_NODE, make_supervisor, run_episode
 from tfs_controller.gait_summary import GaitLog, summarize_arrays, summarize_bag
 from tfs_controller.initial_state_3d import LateralStart, natural_roll_rate_rad_s
@@ -70,7 +71,7 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                push_specs: list[str], bag: Path, timeout_s: float | None = None,
                supervisor: bool = True, changes: tuple[ParameterChange, ...] = (),
                lateral: LateralStart | None = None, composed: bool = False,
-               extra_nodes: tuple[Any, ...] = ()) -> tuple[str | None, float | None]:
+               extra_nodes: tuple[Any, ...] = (), heading_gain: float = 0.0) -> tuple[str | None, float | None]:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
     Returns (None, or why the graph failed: the bridge's own error line when it has one, a
@@ -89,6 +90,7 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
     from tfs_controller.graph_start import start_args
 
     launch_args = start_args(sc)
+    launch_args["heading_gain"] = repr(float(heading_gain))
     if extra_nodes:  # a learner deciding at touch-downs: the controller holds the next tick for its pattern,
         launch_args["decision_wait_s"] = str(DECISION_WAIT_S)  # and tick 0 waits for it to be connected
         from tfs_learning.balance_agent_node import ACTION_TOPIC  # advertised once it reaches /tfs_pattern_gen
@@ -165,12 +167,13 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
               changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
               pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None,
               lateral: LateralStart | None = None, composed: bool = False,
-              agent_hook: Any = None, agent_node: Any = None) -> dict[str, Any]:
+              agent_hook: Any = None, agent_node: Any = None, heading_gain: float = 0.0) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
 
     ``lateral`` None: the pattern file's lateral start when it names one (3D).
     ``agent_hook``: a learner's per-tick hook (in process only), e.g. the balance agent's;
-    ``agent_node``: its node (a NodeLaunch) in a graph run.
+    ``agent_node``: its node (a NodeLaunch) in a graph run. ``heading_gain``: the 3D controller's
+    heading hold (``WalkingController3D``; 0: eq 6.7).
 
     ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
     values taken live (gait_summary.GaitLog), with ``bag`` None and no ``message_counts``."""
@@ -180,6 +183,8 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
     terrain = parse_terrain(terrain_spec)
     pf = load_pattern(pattern_name)
     pf.check_robot(robot.name, robot.is_3d)  # ValueError: a 3D pattern on a planar robot, or the reverse
+    if heading_gain and not robot.is_3d:  # before any process starts
+        raise ValueError(f"--heading-gain {heading_gain:g}: robot {robot.name} is planar (no hip yaw joints)")
     if lateral is None and robot.is_3d:
         lateral = LateralStart.from_pattern_meta(pf.meta)  # None: the robot's natural start (episode.start_state)
     pushes = [*pushes_extra, *(parse_push(s) for s in push_specs)]
@@ -190,7 +195,8 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
         failure, ran_s = walk_graph(robot_name, terrain_spec, pattern_name, v0, duration,
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
                              timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral,
-                             composed=composed, extra_nodes=() if agent_node is None else (agent_node,))
+                             composed=composed, extra_nodes=() if agent_node is None else (agent_node,),
+                             heading_gain=heading_gain)
         fall_reason = None
         try:  # a failed graph run (a node died) is still summarised up to where its bag ends
             extra = {"failure": failure, "recording": recording_losses(bag, ran_s), "run_sim_time_s": ran_s}
@@ -208,7 +214,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
 
         result = run_episode(robot, terrain, pf.pattern, v0, duration, pushes, seed, bag, slope_rad=pf.slope_rad,
                              parameter_changes=changes, supervisor=sup, tick_hook=tick_hook if hooks else None,
-                             frontal=pf.frontal, lateral=lateral)
+                             frontal=pf.frontal, lateral=lateral, heading_gain=heading_gain)
         fall_reason = result.fall_reason
         extra = {"failure": result.diverged,"touchdown_step_lengths_m": result.touchdown_step_lengths_m,
                  "touchdown_times_s": result.touchdown_times_s,
@@ -321,7 +327,7 @@ def _walk(args: argparse.Namespace) -> int:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
                             timeout_s=args.timeout, lateral=lateral, composed=args.compose, agent_hook=agent_hook,
-                            agent_node=agent_node)
+                            agent_node=agent_node, heading_gain=pick(args.heading_gain, sc and sc.heading_gain, 0.0))
     except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
         if isinstance(err, ConfigError):
             raise  # tfs's own one-line "tfs: error: FILE: FIELD: ..." (cli.main)
@@ -355,6 +361,14 @@ def _walk(args: argparse.Namespace) -> int:
     return 1 if summary["fell"] else 0
 
 
+def heading_gain_arg(text: str) -> float:
+    """argparse type of ``--heading-gain`` (tfs walk, tfs train balance)."""
+    try:
+        return check_heading_gain(finite_float(text))
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("walk", help="one walking episode (in-process or as a ROS 2 graph), recorded and summarised")
     p.add_argument("scenario", nargs="?", help="scenario name or YAML (ros2_ws/scenarios/); options override it")
@@ -366,6 +380,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="3D: its rate then (default: the pattern file's start_roll_rate_rad_s when it names "
                         "one, else the robot's natural rate for the pattern, initial_state_3d; the thesis's "
                         "HOAP-I start is 1.32, 6.3.1)")
+    p.add_argument("--heading-gain", type=heading_gain_arg, default=None, metavar="G",
+                   help="3D: heading hold, the swing hip yaw per rad of heading error (0 .. 1; default the "
+                        "scenario's, else 0: eq 6.7, hip yaws at 0; the README's 3D walks use 0.5)")
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")

@@ -21,7 +21,12 @@ leg, as the planar controller), then per leg hip yaw, hip roll, ankle roll.
 - Swing hip roll and ankle roll, eq 6.6: PD, the swing leg parallel to the stance leg (its
   hip roll follows the stance hip roll as sensed) and its sole level (ankle roll = minus the
   hip roll minus the trunk roll).
-- Hip yaws, eq 6.7: PD to zero on both legs.
+- Hip yaws, eq 6.7: PD to zero on both legs. Beyond the thesis, ``heading_gain`` > 0 (off by
+  default): the swing hip yaw's target is ``-heading_gain`` times the heading error (IMU yaw
+  against the yaw of the first walking tick), within ``HEADING_LIMIT_RAD``, so each footstep
+  lands turned back toward the heading the walk began with and the stance hip's eq 6.7 turns the
+  trunk onto it. Eq 6.7 alone lets the heading wander (hoap1_damping: +-30 deg over 300 s), and
+  with it the lateral motion (README, 3D walking).
 
 Signs: a positive joint torque turns the child by +axis and the parent by -axis; roll is about
 +x (a positive trunk roll lowers its right side). Only sensed inputs: joint encoders, the IMU's
@@ -38,7 +43,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tfs_controller.core.gains import check_gains, scales
-from tfs_controller.core.imu import pitch_from_quaternion, roll_from_quaternion
+from tfs_controller.core.imu import pitch_from_quaternion, roll_from_quaternion, yaw_from_quaternion
 from tfs_controller.core.lateral_damping import CoMModel, ankle_roll_joint_torque, stance_sign
 from tfs_controller.core.support import LEFT, RIGHT
 from tfs_controller.core.walking import HIP, WalkingController, leg_slice
@@ -47,6 +52,8 @@ from tfs_pattern_gen.core.frontal import DampingPattern, FrontalPattern
 N_SAGITTAL = 6
 # Indices of the frontal joints within a 12-vector (JOINT_NAMES_3D order).
 HIP_YAW, HIP_ROLL, ANKLE_ROLL = 0, 1, 2
+HEADING_LIMIT_RAD = 0.1  # the most swing hip yaw a heading error asks for
+HEADING_GAIN_MAX = 1.0  # swing hip yaw per heading error: 1 turns a step by the whole error
 
 
 def frontal_index(leg: int, joint: int) -> int:
@@ -107,6 +114,14 @@ def frontal_gains_for_robot(robot: Any, coefficients: dict[str, float] | None = 
     return FrontalGains(**{**derived, **own})
 
 
+def check_heading_gain(value: float) -> float:
+    """``value`` when it is a heading gain the controller takes (0 .. HEADING_GAIN_MAX), else ValueError."""
+    v = float(value)
+    if not 0.0 <= v <= HEADING_GAIN_MAX:
+        raise ValueError(f"heading_gain {value!r}: must be within 0 .. {HEADING_GAIN_MAX:g}")
+    return v
+
+
 def hip_axes(yaw: float, roll: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Pitch and roll axes of a hip in the trunk frame: ``R_hz R_hx y`` and ``R_hz x`` (eqs 6.1, 6.4)."""
     cy, sy, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(roll), math.sin(roll)
@@ -147,9 +162,12 @@ class WalkingController3D(WalkingController):
 
     def __init__(self, *args: Any, frontal: FrontalPattern, frontal_gains: FrontalGains,
                  ankle_roll_budget_nm: float | None = None, com_model: CoMModel | None = None,
-                 **kwargs: Any) -> None:
+                 heading_gain: float = 0.0, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.frontal_gains = frontal_gains
+        self.heading_gain = check_heading_gain(heading_gain)
+        self.heading_ref_rad: float | None = None  # the IMU yaw of the first walking tick
+        self.heading_error_rad = 0.0
         # What the sole can transmit about its long edge before it rolls onto it (m g w / 2).
         self.ankle_roll_budget_nm = ankle_roll_budget_nm
         # The mass model strategy 2 estimates the CoM's lateral velocity with (core.lateral_damping).
@@ -246,10 +264,16 @@ class WalkingController3D(WalkingController):
                    + fg.swing_hip_roll_kd_nm_s_rad * (qds[st_hr] - qds[sw_hr]))
         tau[sw_ar] = (fg.swing_ankle_roll_kp_nm_rad * (ar_ref - qs[sw_ar])
                       + fg.swing_ankle_roll_kd_nm_s_rad * (ar_rate - qds[sw_ar]))
-        # eq 6.7: both hip yaws held at zero.
+        # eq 6.7: both hip yaws held at zero, the swing one's turned by a heading error (heading_gain).
+        yaw = yaw_from_quaternion(x, y, z, w)
+        if self.heading_ref_rad is None:
+            self.heading_ref_rad = yaw
+        self.heading_error_rad = math.remainder(yaw - self.heading_ref_rad, math.tau)
+        sw_yaw_ref = min(max(-self.heading_gain * self.heading_error_rad, -HEADING_LIMIT_RAD), HEADING_LIMIT_RAD)
+        q_ref[frontal_index(swing, HIP_YAW)] = sw_yaw_ref
         for leg in (LEFT, RIGHT):
             i = frontal_index(leg, HIP_YAW)
-            tau[i] = -fg.hip_yaw_kp_nm_rad * qs[i] - fg.hip_yaw_kd_nm_s_rad * qds[i]
+            tau[i] = fg.hip_yaw_kp_nm_rad * (float(q_ref[i]) - qs[i]) - fg.hip_yaw_kd_nm_s_rad * qds[i]
         if self.limits is not None:
             lim = float(self.limits[sw_hr])
             t_sw_hr = min(max(t_sw_hr, -lim), lim)  # the reaction below must be the torque really applied

@@ -21,6 +21,7 @@ import numpy as np
 from mujoco_bridge.cli.argtypes import finite_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
+from tfs_controller.cli.walk_cmd import heading_gain_arg
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_prelearn import PrelearnState, prelearn
 from tfs_learning.balance_runner import TARGET_STEPS, measure_target
@@ -110,7 +111,8 @@ def _setup(args: argparse.Namespace) -> tuple[Any, ...]:
 
 def _train(args: argparse.Namespace) -> int:
     robot, pf, config, basic, v0, lateral = _setup(args)
-    target = measure_target(robot, pf.pattern, basic, v0, lateral, strategy=args.strategy)
+    target = measure_target(robot, pf.pattern, basic, v0, lateral, strategy=args.strategy,
+                            heading_gain=args.heading_gain)
     print(f"basic pattern's touch-down state (the target): theta_b {target[0]:+.4f} rad, "
           f"theta_dot_b {target[1]:+.4f} rad/s")
     if args.prelearn:
@@ -131,22 +133,25 @@ def _train(args: argparse.Namespace) -> int:
                   f"({rec.fall_reason or 'target reached'}); best {best[0]}", file=sys.stderr, flush=True)
 
     run = train_balance(robot, pf.pattern, basic, agent, v0, args.trials, lateral, target_steps=args.target_steps,
-                        progress=progress)
+                        progress=progress, heading_gain=args.heading_gain)
     bar.close()
     command = (f"tfs train balance --robot {shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} "
                f"--strategy {args.strategy} --trials {args.trials} --target-steps {args.target_steps} "
                f"--seed {args.seed}" + ("" if args.v0 is None else f" --v0 {args.v0}")
-               + ("" if args.q_init is None else f" --q-init {args.q_init}"))
+               + ("" if args.q_init is None else f" --q-init {args.q_init}")
+               + ("" if not args.heading_gain else f" --heading-gain {args.heading_gain:g}"))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
-                          "trials_to_target": run.trials_to_target, "v0_mps": v0})
+                          "trials_to_target": run.trials_to_target, "v0_mps": v0,
+                          "heading_gain": args.heading_gain})
     reached = (f"reached {args.target_steps} steps at trial {run.trials_to_target}" if run.trials_to_target
                else f"did not reach {args.target_steps} steps in {len(run.trials)} trials (best {run.best_steps})")
     print(f"{reached}, {run.wall_time_s:.0f} s; policy {args.out}")
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         doc = run.to_dict() | {"policy": str(args.out), "strategy": args.strategy, "seed": args.seed,
-                               "robot": robot.name, "pattern": pf.name, "target": list(target), "command": command}
+                               "robot": robot.name, "pattern": pf.name, "target": list(target), "command": command,
+                               "heading_gain": args.heading_gain}
         if run.decisions:
             _, _, xi, r = u_indicator(run.decisions)
             doc["action_u"] = {"xi_s": xi, "correlation": r}
@@ -163,7 +168,8 @@ def _prelearn(args: argparse.Namespace, robot: Any, pf: Any, config: BalanceAgen
               f"{s.surviving_actions} of {config.actions().size} actions walk on"
               + ("" if s.best_action is None else f", best {s.best_action:+.3f}"), file=sys.stderr, flush=True)
 
-    result = prelearn(robot, pf.pattern, basic, config, target, v0, lateral, states=args.states, progress=progress)
+    result = prelearn(robot, pf.pattern, basic, config, target, v0, lateral, states=args.states, progress=progress,
+                      heading_gain=args.heading_gain)
     b_theta, b_rate = result.bounds()
     ok = sum(s.walked_on for s in result.states)
     print(f"pre-learning: {len(result.states)} states ({ok} walked on, {len(result.states) - ok} failed, "
@@ -191,6 +197,9 @@ def register_balance(agents: argparse._SubParsersAction) -> None:
     b.add_argument("--q-init", type=finite_float, default=None, metavar="Q",
                    help="Q of untried actions (default the config's 0: fully optimistic; below 0, e.g. -0.05: "
                         "satisficing, an action paying more than Q is kept)")
+    b.add_argument("--heading-gain", type=heading_gain_arg, default=0.0, metavar="G",
+                   help="the controller's heading hold in every trial (as tfs walk --heading-gain; default 0: "
+                        "eq 6.7); kept in the policy file")
     b.add_argument("--out", type=Path, default=None, help="policy file to write (.npz; required unless --prelearn)")
     b.add_argument("--json", type=Path, default=None, help="run record; plots go next to it (.png)")
     b.add_argument("--prelearn", action="store_true", help="run the pre-learning boundary search instead")
