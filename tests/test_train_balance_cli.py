@@ -60,3 +60,16 @@ def test_a_scenario_names_its_agent_and_no_agent_gives_the_baseline(tmp_path: Pa
                    timeout_s=300)
     assert with_agent.returncode == 0 and "balance_agent_decisions" in with_agent.stdout, with_agent.stderr
     assert baseline.returncode == 0 and "balance_agent_decisions" not in baseline.stdout, baseline.stderr
+
+
+def test_a_policy_keeps_the_heading_gain_it_was_trained_with(tmp_path: Path) -> None:
+    policy, run = tmp_path / "p.npz", tmp_path / "run.json"
+    done = tfs("train", "balance", "--pattern", "hoap1_c1_shifted", "--trials", "1", "--target-steps", "3",
+               "--heading-gain", "0.5", "--out", str(policy), "--json", str(run), timeout_s=300)
+    assert done.returncode in (0, 1), done.stderr
+    doc = json.loads(run.read_text())
+    assert doc["heading_gain"] == 0.5 and "--heading-gain 0.5" in doc["command"]
+    assert BalanceAgent.load(policy, "hoap1", "c1").heading_gain == 0.5
+    walk = tfs("walk", "--robot", "hoap1", "--pattern", "hoap1_c1_shifted", "--agent", "balance", "--policy",
+               str(policy), "--duration", "1", "--no-supervisor", "--bag", str(tmp_path / "bag"), timeout_s=300)
+    assert "trained with heading gain 0.5; this walk uses 0" in walk.stderr, walk.stderr

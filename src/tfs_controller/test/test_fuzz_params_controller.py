@@ -84,3 +84,29 @@ def test_controller_still_answers_a_tick_after_the_fuzz(nodes: dict[str, Any]) -
     tau = node.controller.torques(np.zeros(6), np.zeros(6), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0),
                                   np.ones(8, dtype=bool), 0.001)
     assert np.all(np.isfinite(tau))
+
+
+def test_a_planar_controller_refuses_a_heading_gain_with_a_reason(nodes: dict[str, Any]) -> None:
+    from rclpy.parameter import Parameter
+
+    node: ControllerNode = nodes["controller"]  # nusbip: no hip yaw joints
+    (refused,) = node.set_parameters([Parameter("heading_gain", value=0.5)])
+    assert not refused.successful and "planar" in refused.reason
+    assert node.get_parameter("heading_gain").value == 0.0
+    (accepted,) = node.set_parameters([Parameter("heading_gain", value=0.0)])
+    assert accepted.successful
+
+
+def test_a_3d_controller_takes_a_heading_gain_while_it_walks() -> None:
+    from rclpy.parameter import Parameter
+
+    node = ControllerNode(cli_args=["--ros-args", "-p", "robot:=hoap1", "-p", "heading_gain:=0.25"],
+                          use_global_arguments=False)
+    try:
+        assert node.controller.heading_gain == 0.25  # type: ignore[attr-defined]
+        (ok,) = node.set_parameters([Parameter("heading_gain", value=0.5)])
+        assert ok.successful and node.controller.heading_gain == 0.5  # type: ignore[attr-defined]
+        (bad,) = node.set_parameters([Parameter("heading_gain", value=1.5)])
+        assert not bad.successful and node.controller.heading_gain == 0.5  # type: ignore[attr-defined]
+    finally:
+        node.destroy_node()

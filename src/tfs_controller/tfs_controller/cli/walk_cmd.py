@@ -310,6 +310,7 @@ def _walk(args: argparse.Namespace) -> int:
                 raise
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
+    heading_gain = pick(args.heading_gain, sc and sc.heading_gain, 0.0)
     agent_hook = agent_node = None
     agent = "none" if args.no_agent else args.agent or (sc.agent if sc is not None else "none")
     if agent == "balance":
@@ -320,6 +321,10 @@ def _walk(args: argparse.Namespace) -> int:
         except ValueError as err:
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
+        trained_with = agent_hook.agent.heading_gain  # type: ignore[union-attr]
+        if trained_with != heading_gain:
+            print(f"tfs walk: note: policy {agent_hook.policy} was trained with heading gain {trained_with:g}; "
+                  f"this walk uses {heading_gain:g}", file=sys.stderr)
         if args.mode == "graph":
             agent_node = balance_agent_launch(robot, pattern, Path(str(agent_hook.policy)).resolve())
             agent_hook = None
@@ -327,7 +332,7 @@ def _walk(args: argparse.Namespace) -> int:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
                             timeout_s=args.timeout, lateral=lateral, composed=args.compose, agent_hook=agent_hook,
-                            agent_node=agent_node, heading_gain=pick(args.heading_gain, sc and sc.heading_gain, 0.0))
+                            agent_node=agent_node, heading_gain=heading_gain)
     except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
         if isinstance(err, ConfigError):
             raise  # tfs's own one-line "tfs: error: FILE: FIELD: ..." (cli.main)

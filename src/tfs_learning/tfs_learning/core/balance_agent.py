@@ -126,6 +126,7 @@ class BalanceAgent:
             actions=tuple(self.actions), gamma=0.0, alpha=config.alpha, layers=config.layers,
             table_size=config.table_size, initial_q=config.q_init), seed=seed)
         self.learning = True
+        self.heading_gain = 0.0  # the controller's heading hold it was trained with (its policy file's)
         self._pending: tuple[np.ndarray, int] | None = None
 
     def error_state(self, theta_rad: float, theta_dot_rad_s: float) -> np.ndarray:
@@ -185,4 +186,5 @@ class BalanceAgent:
         agent = cls(config, robot, str(header.get("pattern")), tuple(header["target"]), seed)  # type: ignore[arg-type]
         agent.learner.q.load_state_dict(state)
         agent.learning = False
+        agent.heading_gain = float(header.get("heading_gain", 0.0))  # policies from before it: eq 6.7
         return agent
