@@ -52,7 +52,7 @@ from tfs_controller.core.step_length import LegGeometry
 from tfs_controller.core.supervisor import GaitEvent, GaitEventDetector
 from tfs_controller.core.tick_sync import TickSync
 from tfs_controller.core.walking import WalkingController
-from tfs_controller.core.walking3d import WalkingController3D, check_heading_gain
+from tfs_controller.core.walking3d import WalkingController3D
 from tfs_controller.episode import make_controller
 from tfs_pattern_gen.core.frontal import FrontalPattern
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -123,13 +123,12 @@ class ControllerNode(Node):
         self.create_timer(1.0, self._publish_diagnostics)
 
     def _on_params(self, changes: dict[str, Any]) -> None:
-        if "heading_gain" in changes:  # ValueError: refused with its reason, the old value kept
+        if "heading_gain" in changes:  # in range (its ParamSpec); a ValueError refuses it, the old value kept
             gain = float(changes["heading_gain"])
-            if not isinstance(self.controller, WalkingController3D):
-                if gain != 0.0:
-                    raise ValueError(f"heading_gain: robot {self.robot.name} is planar (no hip yaw joints); only 0")
-            else:
-                self.controller.heading_gain = check_heading_gain(gain)
+            if isinstance(self.controller, WalkingController3D):
+                self.controller.heading_gain = gain
+            elif gain != 0.0:
+                raise ValueError(f"heading_gain: robot {self.robot.name} is planar (no hip yaw joints); only 0")
         if "decision_wait_s" in changes:
             self.decision_wait_s = float(changes["decision_wait_s"])
 

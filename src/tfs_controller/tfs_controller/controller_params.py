@@ -6,6 +6,7 @@ from dataclasses import fields
 
 from mujoco_bridge.core.param_spec import ParamSpec
 from tfs_controller.core.gains import WalkingGains
+from tfs_controller.core.walking3d import HEADING_GAIN_MAX
 
 CONTROLLER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("robot", "nusbip", "robot name (shipped) or path to a robot YAML", read_only=True),
@@ -17,7 +18,7 @@ CONTROLLER_PARAMS: tuple[ParamSpec, ...] = (
               "(0: no wait)", "s", 0.0, 5.0),
     ParamSpec("heading_gain", 0.0, "3D: swing hip yaw per rad of heading error (IMU yaw against the first walking "
               "tick's), so steps turn back to the start heading (0: eq 6.7, hip yaws held at 0; planar robots: 0 only)",
-              "rad/rad", 0.0, 1.0),
+              "rad/rad", 0.0, HEADING_GAIN_MAX),
 )
 
 # eqs 4.3 (stance) and 4.4 (swing); default: the robot file's gains, else the gain rule.

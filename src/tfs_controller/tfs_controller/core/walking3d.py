@@ -167,7 +167,6 @@ class WalkingController3D(WalkingController):
         self.frontal_gains = frontal_gains
         self.heading_gain = check_heading_gain(heading_gain)
         self.heading_ref_rad: float | None = None  # the IMU yaw of the first walking tick
-        self.heading_error_rad = 0.0
         # What the sole can transmit about its long edge before it rolls onto it (m g w / 2).
         self.ankle_roll_budget_nm = ankle_roll_budget_nm
         # The mass model strategy 2 estimates the CoM's lateral velocity with (core.lateral_damping).
@@ -268,12 +267,13 @@ class WalkingController3D(WalkingController):
         yaw = yaw_from_quaternion(x, y, z, w)
         if self.heading_ref_rad is None:
             self.heading_ref_rad = yaw
-        self.heading_error_rad = math.remainder(yaw - self.heading_ref_rad, math.tau)
-        sw_yaw_ref = min(max(-self.heading_gain * self.heading_error_rad, -HEADING_LIMIT_RAD), HEADING_LIMIT_RAD)
+        error = math.remainder(yaw - self.heading_ref_rad, math.tau)
+        sw_yaw_ref = min(max(-self.heading_gain * error, -HEADING_LIMIT_RAD), HEADING_LIMIT_RAD)
         q_ref[frontal_index(swing, HIP_YAW)] = sw_yaw_ref
         for leg in (LEFT, RIGHT):
             i = frontal_index(leg, HIP_YAW)
-            tau[i] = fg.hip_yaw_kp_nm_rad * (float(q_ref[i]) - qs[i]) - fg.hip_yaw_kd_nm_s_rad * qds[i]
+            ref_yaw = sw_yaw_ref if leg == swing else 0.0
+            tau[i] = fg.hip_yaw_kp_nm_rad * (ref_yaw - qs[i]) - fg.hip_yaw_kd_nm_s_rad * qds[i]
         if self.limits is not None:
             lim = float(self.limits[sw_hr])
             t_sw_hr = min(max(t_sw_hr, -lim), lim)  # the reaction below must be the torque really applied
