@@ -21,11 +21,13 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
 
 from mujoco_bridge.bridge_params import BRIDGE_PARAMS
+from mujoco_bridge.cdr_reader import LearnedLayout
 from mujoco_bridge.core.commands import CommandValidator
 from mujoco_bridge.core.episode_end import FALL_CHECK_TICKS, SimulationDivergedError, fall_reason
 from mujoco_bridge.core.mjcf import standing_hip_height
@@ -98,8 +100,9 @@ class BridgeNode(Node):
         }
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         # Composed: the commands come by function call; /joint_commands is then only recorded.
+        self.command_layout = LearnedLayout(JOINT_COMMANDS.type_name, ("effort",))
         self.sub_commands = None if composed else self.create_subscription(
-            JointState, JOINT_COMMANDS.name, self._on_command, JOINT_COMMANDS.qos
+            JointState, JOINT_COMMANDS.name, self._on_command, JOINT_COMMANDS.qos, raw=True
         )
         self.create_subscription(Float64MultiArray, "/push", self._on_push, RELIABLE_QOS)
         self.create_service(Trigger, "~/reset", self._on_reset)
@@ -216,15 +219,25 @@ class BridgeNode(Node):
                 return False
         return True
 
-    def _on_command(self, msg: JointState) -> None:
-        efforts = self.validator.validate(msg.name, msg.effort)
+    def _on_command(self, raw: bytes) -> None:
+        """A command payload: read in place if shaped like the last accepted one (cdr_reader)."""
+        fast = self.command_layout.read(raw)
+        if fast is not None:
+            stamp, (effort,) = fast
+            efforts = self.validator.validate_ordered(effort)
+        else:
+            msg = deserialize_message(raw, JointState)
+            stamp = stamp_ns(msg.header.stamp)
+            efforts = self.validator.validate(msg.name, msg.effort)
+            if efforts is not None and tuple(msg.name) == self.validator.joint_names:
+                self.command_layout.learn(raw)
         if self.mode == "realtime":
             if efforts is not None:
                 self.efforts = efforts
             return
         if not self._started or self.finished:
             return
-        if stamp_ns(msg.header.stamp) != self.sim.clock_ns:
+        if stamp != self.sim.clock_ns:
             if efforts is not None:
                 self.stale_commands += 1
             return

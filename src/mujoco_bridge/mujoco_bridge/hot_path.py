@@ -23,12 +23,20 @@ from rclpy.subscription import Subscription
 
 class HotPathSpinner:
     def __init__(self, node: Node, hot: Sequence[Subscription], executor: Executor,
-                 housekeeping_period_s: float = 0.01) -> None:
-        """``hot`` may grow later (a recorder subscribing to new topics): it is read each spin."""
+                 housekeeping_period_s: float = 0.01, trigger_last: bool = False) -> None:
+        """``hot`` may grow later (a recorder subscribing to new topics): it is read each spin.
+
+        ``trigger_last``: the last hot subscription is the tick's trigger, its topic published
+        after the others' (the controller's /joint_states): the loop waits on it alone and then
+        takes from every hot subscription, one wake-up a tick instead of one per topic. If one
+        of the others had nothing yet (DDS keeps no order across topics), the next wait is on
+        all of them again."""
         self.node = node
         self.hot = hot
         self.executor = executor
         self.period_s = housekeeping_period_s
+        self.trigger_last = trigger_last
+        self._wait_all = True
         self._wait_set: Any = None  # rclpy's C-extension WaitSet (untyped)
         self._wait_set_size = -1
         self._last_housekeeping = 0.0
@@ -39,22 +47,27 @@ class HotPathSpinner:
         if now - self._last_housekeeping >= self.period_s:
             self._last_housekeeping = now
             self.executor.spin_once(timeout_sec=0.0)
-        if not self.hot:
+        hot = self.hot
+        if not hot:
             time.sleep(min(timeout_s, self.period_s))
             return
-        if self._wait_set_size != len(self.hot):
-            self._wait_set_size = len(self.hot)
+        if self._wait_set_size != len(hot):
+            self._wait_set_size = len(hot)
             self._wait_set = _rclpy.WaitSet(self._wait_set_size, 0, 0, 0, 0, 0, self.node.context.handle)
         ws = self._wait_set
         ws.clear_entities()
-        for sub in self.hot:
+        for sub in hot if self._wait_all or not self.trigger_last else hot[-1:]:
             with sub.handle:
                 ws.add_subscription(sub.handle)
         ws.wait(int(min(timeout_s, self.period_s) * 1e9))
         ready = ws.get_ready_entities("subscription")
         if not ready:
             return
-        for sub in self.hot:
+        if self.trigger_last:
+            took = [take_one(sub) for sub in hot]
+            self._wait_all = not all(took[:-1])
+            return
+        for sub in hot:
             if sub.handle.pointer in ready:
                 take_one(sub)
 

@@ -102,7 +102,7 @@ def test_bridge_drops_and_counts_malformed_commands_and_holds_the_last_valid_eff
         tick, rejected, stale = bridge.sim.tick, bridge.validator.rejected_total, bridge.stale_commands
         held = bridge.efforts.copy()
         msg, what = data.draw(a_command(bridge.sim.clock_ns))
-        bridge._on_command(wire(msg))
+        bridge._on_command(serialize_message(msg))
         if what == "stale":
             assert bridge.sim.tick == tick and bridge.stale_commands == stale + 1
         elif what == "bad":  # dropped and counted; the tick is stepped on the last valid efforts

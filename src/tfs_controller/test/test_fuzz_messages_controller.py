@@ -192,7 +192,7 @@ def test_controller_answers_each_real_tick_once_and_counts_every_malformed_messa
     sent.sent.clear()
     rejected, stale, future = node.sensors.rejected_total, node.sync.dropped_stale, node.sync.dropped_future
     for kind, msg, _what in run:
-        node._on_part(kind, wire(_shift(msg, base)))
+        node._on_raw(kind, serialize_message(_shift(msg, base)))
     ticks = sorted({stamp_ns(m.header.stamp) for _k, m, w in run if w == "tick"})
     assert [s for s, _ in sent.sent] == ticks, "one command per real tick, none for anything else"
     assert all(e.shape == (6,) and np.all(np.isfinite(e)) for _, e in sent.sent)
@@ -223,7 +223,7 @@ def test_controller_pattern_and_phase_shift_topics_drop_and_count_malformed(
     sent: Published = node.pub_cmd  # type: ignore[assignment]
     sent.sent.clear()
     for kind, msg in (("joints", joints_msg(base)), ("imu", imu_msg(base)), ("contacts", contacts_msg(base))):
-        node._on_part(kind, wire(msg))
+        node._on_raw(kind, serialize_message(msg))
     assert len(sent.sent) == 1 and np.all(np.isfinite(sent.sent[0][1])), (accepted, data)
     if accepted:
         node._on_pattern(wire(Float64MultiArray(data=pattern_to_array(load_pattern("x_sym").pattern))))

@@ -26,9 +26,11 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from numpy.typing import NDArray
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64, Float64MultiArray
 
+from mujoco_bridge.cdr_reader import LearnedLayout
 from mujoco_bridge.core.robot import CONTACT_POINTS, load_robot
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N
 from mujoco_bridge.node_runner import run_node
@@ -60,6 +62,7 @@ from tfs_pattern_gen.core.pattern_msg import frontal_from_array, pattern_from_ar
 
 PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
 PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s goes alone
+_SENSOR_TYPES = {"joints": JointState, "imu": Imu, "contacts": JointState}
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
@@ -99,12 +102,19 @@ class ControllerNode(Node):
         self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
         self.pub_ref = self.create_publisher(JointState, REFERENCE.name, REFERENCE.qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
+        # Raw: a payload shaped like the last fully checked one is read in place (cdr_reader).
+        self.layouts = {
+            "joints": LearnedLayout(JOINT_STATES.type_name, ("position", "velocity")),
+            "imu": LearnedLayout(IMU.type_name, ("orientation", "angular_velocity")),
+            "contacts": LearnedLayout(FOOT_CONTACTS.type_name, ("position",)),
+        }
+        # /joint_states last: the bridge publishes it after the tick's other sensor topics.
         self.hot_subscriptions = [] if composed else [
-            self.create_subscription(JointState, JOINT_STATES.name, lambda m: self._on_part("joints", m),
-                                     JOINT_STATES.qos),
-            self.create_subscription(Imu, IMU.name, lambda m: self._on_part("imu", m), IMU.qos),
-            self.create_subscription(JointState, FOOT_CONTACTS.name, lambda m: self._on_part("contacts", m),
-                                     FOOT_CONTACTS.qos),
+            self.create_subscription(Imu, IMU.name, lambda m: self._on_raw("imu", m), IMU.qos, raw=True),
+            self.create_subscription(JointState, FOOT_CONTACTS.name, lambda m: self._on_raw("contacts", m),
+                                     FOOT_CONTACTS.qos, raw=True),
+            self.create_subscription(JointState, JOINT_STATES.name, lambda m: self._on_raw("joints", m),
+                                     JOINT_STATES.qos, raw=True),
         ]
         self.cmd_cdr = JointStateCdr(joint_names, ("effort",))
         self.ref_cdr = JointStateCdr(joint_names, ("position", "velocity"))
@@ -216,18 +226,40 @@ class ControllerNode(Node):
             return self.sensors.imu((q.x, q.y, q.z, q.w), (w.x, w.y, w.z))
         return self.sensors.contacts(msg.name, msg.position)
 
-    def _on_part(self, kind: str, msg: Any) -> None:
+    def _on_raw(self, kind: str, raw: Any) -> None:
+        """One sensor payload (bytes): read in place if shaped like the last accepted one, else in full."""
+        values: tuple[Any, ...]
+        fast = self.layouts[kind].read(raw)
+        if fast is not None:
+            stamp, values = fast
+            if kind == "imu":
+                values = (tuple(values[0].tolist()), tuple(values[1].tolist()))
+                ok = self.sensors.imu(*values)
+            else:
+                ok = self.sensors.finite(kind, values)  # names and lengths are the learned ones
+            if ok:
+                self._on_part(kind, stamp, values)
+            return
+        msg = deserialize_message(raw, _SENSOR_TYPES[kind])
         if not self._valid(kind, msg):
             return
-        stamp = stamp_ns(msg.header.stamp)
-        parts = self.sync.put(kind, stamp, msg)
+        self.layouts[kind].learn(raw)
+        if kind == "joints":
+            values = (np.asarray(msg.position), np.asarray(msg.velocity))
+        elif kind == "imu":
+            q, w = msg.orientation, msg.angular_velocity
+            values = ((q.x, q.y, q.z, q.w), (w.x, w.y, w.z))
+        else:
+            values = (np.asarray(msg.position),)
+        self._on_part(kind, stamp_ns(msg.header.stamp), values)
+
+    def _on_part(self, kind: str, stamp: int, values: tuple[Any, ...]) -> None:
+        parts = self.sync.put(kind, stamp, values)
         if parts is None or (self.walking and not self.have_pattern):
             return
-        joints: JointState = parts["joints"]
-        imu: Imu = parts["imu"]
-        q, w = imu.orientation, imu.angular_velocity
-        tick = (stamp, np.asarray(joints.position), np.asarray(joints.velocity), (q.x, q.y, q.z, q.w),
-                (w.x, w.y, w.z), np.asarray(parts["contacts"].position) > 0.5)  # closed > CONTACT_THRESHOLD_N
+        position, velocity = parts["joints"]
+        quat_xyzw, gyro = parts["imu"]
+        tick = (stamp, position, velocity, quat_xyzw, gyro, parts["contacts"][0] > 0.5)  # closed > CONTACT_THRESHOLD_N
         if self._awaiting_decision():
             self._held_tick = tick  # served when the pattern comes (or at the bridge's re-send, timed out)
             return
@@ -307,7 +339,7 @@ class ControllerNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    return run_node("tfs_controller", ControllerNode, lambda n: n.hot_subscriptions, argv=argv)
+    return run_node("tfs_controller", ControllerNode, lambda n: n.hot_subscriptions, argv=argv, trigger_last=True)
 
 
 if __name__ == "__main__":

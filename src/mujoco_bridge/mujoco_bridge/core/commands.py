@@ -39,6 +39,15 @@ class CommandValidator:
             out[self._index[name]] = effort
         return out.copy()
 
+    def validate_ordered(self, efforts: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64] | None:
+        """Efforts already in joint order, every joint once (a payload shaped like an accepted
+        command, mujoco_bridge.cdr_reader): a copy, or None (counted) unless all are finite."""
+        values = efforts.tolist() if isinstance(efforts, np.ndarray) else list(efforts)
+        if not all(math.isfinite(e) for e in values):
+            self.rejected["non_finite_effort"] += 1
+            return None
+        return np.array(values, dtype=np.float64)
+
     def _check(self, names: Sequence[str], efforts: Sequence[float]) -> str | None:
         if len(names) != len(efforts):
             return "length_mismatch"

@@ -12,6 +12,9 @@ from __future__ import annotations
 import math
 from collections import Counter
 from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
 
 UNIT_QUATERNION_TOLERANCE = 0.01  # |q| of a rotation; the bridge sends MuJoCo's, normalised to ~1e-15
 
@@ -46,6 +49,12 @@ class SensorValidator:
         elif abs(math.sqrt(sum(v * v for v in orientation_xyzw)) - 1.0) > UNIT_QUATERNION_TOLERANCE:
             reason = "not_unit_quaternion"
         return self._count("imu", reason)
+
+    def finite(self, kind: str, arrays: Sequence[Any]) -> bool:
+        """Only the values of a ``kind`` message whose names and lengths are known good (a payload
+        shaped like an accepted one, mujoco_bridge.cdr_reader): all finite."""
+        finite = all(_finite(a.tolist() if isinstance(a, np.ndarray) else a) for a in arrays)  # no numpy scalars
+        return self._count(kind, None if finite else "non_finite")
 
     @staticmethod
     def _named(names: Sequence[str], expected: tuple[str, ...], *arrays: Sequence[float]) -> str | None:
