@@ -71,6 +71,11 @@ def node_pids(launcher_pid: int) -> dict[str, int]:
     for line in out.stdout.splitlines():
         pid, args = line.strip().split(maxsplit=1)
         exe = args.split(" --ros-args")[0].rsplit("/", 1)[-1] if " --ros-args" in args else None
-        if exe:
+        if exe and exe.startswith("tfs_composed "):  # several nodes in one process: each name maps to it
+            words = args.split()
+            for i, word in enumerate(words[:-1]):
+                if word == "--node":
+                    pids[words[i + 1]] = int(pid)
+        elif exe:
             pids[exe] = int(pid)
     return pids

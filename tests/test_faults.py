@@ -104,7 +104,7 @@ def test_a_killed_balance_agent_leaves_the_robot_walking_and_the_controller_stop
 
 @pytest.mark.timeout(400)
 def test_a_stalled_recorder_crashes_nothing_and_its_losses_are_counted(tmp_path: Path) -> None:
-    proc, log = _walk(tmp_path)
+    proc, log = _walk(tmp_path, "--recorder-process")  # in the bridge's process it stalls with the bridge
     recorder = node_pids(proc.pid)["recorder"]
     os.kill(recorder, signal.SIGSTOP)
     time.sleep(2.0)

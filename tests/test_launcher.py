@@ -29,7 +29,7 @@ def test_sigint_stops_every_node_and_the_bag_is_closed(tmp_path: Path) -> None:
     assert code == 130, text[-2000:]
     assert "died" not in text
     assert (bag / "metadata.yaml").is_file(), "the recorder closed the bag"
-    assert "[recorder] bag closed" in text
+    assert "[mujoco_bridge] bag closed" in text  # the recorder runs in the bridge's process
 
 
 def test_a_node_that_dies_fails_the_launch(tmp_path: Path) -> None:

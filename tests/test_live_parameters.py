@@ -14,20 +14,21 @@ from tfs_controller.gait_summary import load_gait_arrays, touchdowns
 
 def test_omega_h_set_while_walking_shortens_the_steps_and_bad_values_are_refused(tmp_path: Path) -> None:
     bag, log = tmp_path / "bag", tmp_path / "launch.log"
-    proc = launch("walk", "--duration", "20", "--bag", str(bag), log=log)  # room for the three tfs calls
+    # Sim time runs 0.5-2x the wall clock here: room for the four tfs calls at either end of that.
+    proc = launch("walk", "--duration", "60", "--bag", str(bag), log=log)
     try:
         end = time.monotonic() + 60
-        while "lockstep at" not in log.read_text(errors="replace"):
+        while "tick 0: the graph is ready" not in log.read_text(errors="replace"):
             assert time.monotonic() < end and proc.poll() is None, log.read_text()[-3000:]
             time.sleep(0.2)
-        time.sleep(8.0)  # a few steps at the pattern's own omega_h (tick 0 comes after the start-up waits)
+        time.sleep(3.0)  # two steps or more at the pattern's own omega_h (0.72 s each)
         ok = tfs("param", "set", "/tfs_pattern_gen", "omega_h", "4.8")
         assert ok.returncode == 0, ok.stderr
         for bad in ("nan", "40"):
             r = tfs("param", "set", "/tfs_pattern_gen", "omega_h", bad)
             assert r.returncode == 1 and "refused" in r.stderr and "omega_h_rad_s" in r.stderr, r.stderr
         assert tfs("param", "get", "/tfs_pattern_gen", "omega_h").stdout.strip() == "4.8"
-        assert proc.wait(timeout=120) == 0, log.read_text()[-3000:]
+        assert proc.wait(timeout=240) == 0, log.read_text()[-3000:]
     finally:
         stop(proc)
     a = load_gait_arrays(bag)

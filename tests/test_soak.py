@@ -20,7 +20,8 @@ def test_three_minute_soak_passes(tmp_path: Path) -> None:
     print(f"soak: late commands {report['late_commands']}, failed checks {report['failed']}")
     assert set(report["failed"]) <= {"no_late_commands"}, (report["failed"], run.stdout[-3000:])
     assert run.returncode == (0 if not report["failed"] else 1)
-    assert {"mujoco_bridge", "tfs_controller", "recorder", "tfs_pattern_gen", "tfs_supervisor"} <= set(report["rss"])
+    # (the recorder runs in the bridge's process: its memory is mujoco_bridge's)
+    assert {"mujoco_bridge", "tfs_controller", "tfs_pattern_gen", "tfs_supervisor"} <= set(report["rss"])
     assert report["per_tick_min_share_pct"] >= 100.0
     assert report["readers"]["same_counts"] and report["readers"]["rosbags_messages"] > 180_000 * 4
     assert (tmp_path / "soak" / "soak_rss.png").stat().st_size > 10_000

@@ -14,7 +14,7 @@ import math
 import sys
 import time
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -40,16 +40,24 @@ from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_cdr import StateCdr
 from mujoco_bridge.state_msgs import (
+    FOOT_CONTACTS,
     GROUND_TRUTH_TOPICS,
+    IMU,
     JOINT_COMMANDS,
+    JOINT_STATES,
     RELIABLE_QOS,
     STATE_TOPICS,
     StateMessages,
+    Topic,
     stamp_ns,
     to_time,
 )
 
+if TYPE_CHECKING:
+    from mujoco_bridge.recorder_node import Recorder
+
 START_SETTLE_S = 1.0
+CONTROLLER_INPUTS = (JOINT_STATES, IMU, FOOT_CONTACTS)  # what a separate controller must subscribe to
 
 
 class BridgeNode(Node):
@@ -92,6 +100,7 @@ class BridgeNode(Node):
         self._wall_start = 0.0
         self._clock_start_ns = 0
 
+        self.recorder: Recorder | None = None  # attach_recorder
         self.messages = StateMessages(self.sim)
         self.cdr = StateCdr(self.sim)
         self.pub = {
@@ -204,7 +213,9 @@ class BridgeNode(Node):
         controller publishes commands, and the ``wait_for_node`` recorder subscribes to every topic
         that has a publisher, so nothing of the run goes unrecorded."""
         # (composed: the controller reads the state by function call, only a recorder subscribes)
-        if not self.composed and not all(pub.get_subscription_count() > 0 for pub in self.pub.values()):
+        # (a recorder in this process takes every topic by call: then only the controller's inputs)
+        sensed = self.pub.values() if self.recorder is None else [self.pub[t.name] for t in CONTROLLER_INPUTS]
+        if not self.composed and not all(pub.get_subscription_count() > 0 for pub in sensed):
             return False
         if self.mode == "lockstep" and self.count_publishers(JOINT_COMMANDS.name) == 0:
             return False
@@ -212,8 +223,9 @@ class BridgeNode(Node):
             return False
         if not self.recorder_node:
             return True
+        direct = set() if self.recorder is None else self.recorder.direct_topics
         for topic, _types in self.get_topic_names_and_types():
-            if not self.get_publishers_info_by_topic(topic):
+            if topic in direct or not self.get_publishers_info_by_topic(topic):
                 continue
             if not any(s.node_name == self.recorder_node for s in self.get_subscriptions_info_by_topic(topic)):
                 return False
@@ -221,6 +233,8 @@ class BridgeNode(Node):
 
     def _on_command(self, raw: bytes) -> None:
         """A command payload: read in place if shaped like the last accepted one (cdr_reader)."""
+        if self.recorder is not None:  # every command taken, as a subscribed recorder would log it
+            self.recorder.write_direct(self.sim.clock_ns, ((JOINT_COMMANDS, raw),))
         fast = self.command_layout.read(raw)
         if fast is not None:
             stamp, (effort,) = fast
@@ -295,11 +309,29 @@ class BridgeNode(Node):
         self._published_at = time.monotonic()
         sim, pub = self.sim, self.pub
         stamp = sim.clock_ns
-        for topic, data in self.cdr.state(stamp, sim.sense()):
+        payloads = self.cdr.state(stamp, sim.sense())
+        for topic, data in payloads:
             pub[topic.name].publish(data)
         if sim.tick % self.gt_decimation == 0:
-            for topic, data in self.cdr.ground_truth(stamp, sim.ground_truth()):
+            truth = self.cdr.ground_truth(stamp, sim.ground_truth())
+            for topic, data in truth:
                 pub[topic.name].publish(data)
+            payloads = payloads + truth
+        if self.recorder is not None:
+            self.recorder.write_direct(stamp, payloads)
+
+    @staticmethod
+    def direct_topics(composed: bool) -> tuple[Topic, ...]:
+        """What a recorder in this process records from this node's calls: the per-tick topics and,
+        unless the controller is composed too, the commands taken."""
+        return (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, *(() if composed else (JOINT_COMMANDS,)))
+
+    def attach_recorder(self, recorder: Recorder) -> None:
+        """Hand ``recorder`` (made with ``direct_topics``) every tick's payloads (tfs_composed)."""
+        missing = {t.name for t in self.direct_topics(self.composed)} - recorder.direct_topics
+        if missing:
+            raise ValueError(f"the recorder does not record {sorted(missing)} directly")
+        self.recorder = recorder
 
     # --- pushes, services, diagnostics ----------------------------------------
 

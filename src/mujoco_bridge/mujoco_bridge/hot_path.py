@@ -23,14 +23,18 @@ from rclpy.subscription import Subscription
 
 class HotPathSpinner:
     def __init__(self, node: Node, hot: Sequence[Subscription], executor: Executor,
-                 housekeeping_period_s: float = 0.01, trigger_last: bool = False) -> None:
+                 housekeeping_period_s: float = 0.01, trigger_last: bool = False,
+                 drained: Sequence[Subscription] = ()) -> None:
         """``hot`` may grow later (a recorder subscribing to new topics): it is read each spin.
 
         ``trigger_last``: the last hot subscription is the tick's trigger, its topic published
         after the others' (the controller's /joint_states): the loop waits on it alone and then
         takes from every hot subscription, one wake-up a tick instead of one per topic. If one
         of the others had nothing yet (DDS keeps no order across topics), the next wait is on
-        all of them again."""
+        all of them again.
+
+        ``drained``: subscriptions served at housekeeping only, every message waiting taken (a
+        recorder composed with the bridge: its topics are not the tick's); may grow too."""
         self.node = node
         self.hot = hot
         self.executor = executor
@@ -40,13 +44,37 @@ class HotPathSpinner:
         self._wait_set: Any = None  # rclpy's C-extension WaitSet (untyped)
         self._wait_set_size = -1
         self._last_housekeeping = 0.0
+        self.drained = drained
+        self._drain_set: Any = None
+        self._drain_set_size = -1
+
+    def housekeeping(self) -> None:
+        """Once a housekeeping period: one executor spin, and the drained subscriptions emptied."""
+        now = time.monotonic()
+        if now - self._last_housekeeping < self.period_s:
+            return
+        self._last_housekeeping = now
+        self.executor.spin_once(timeout_sec=0.0)
+        if not self.drained:
+            return
+        if self._drain_set_size != len(self.drained):
+            self._drain_set_size = len(self.drained)
+            self._drain_set = _rclpy.WaitSet(self._drain_set_size, 0, 0, 0, 0, 0, self.node.context.handle)
+        ws = self._drain_set
+        ws.clear_entities()
+        for sub in self.drained:
+            with sub.handle:
+                ws.add_subscription(sub.handle)
+        ws.wait(0)
+        ready = ws.get_ready_entities("subscription")
+        for sub in self.drained:
+            if sub.handle.pointer in ready:
+                while take_one(sub):
+                    pass
 
     def spin_once(self, timeout_s: float) -> None:
         """Wait up to ``timeout_s`` (never longer than the housekeeping period) for a hot message."""
-        now = time.monotonic()
-        if now - self._last_housekeeping >= self.period_s:
-            self._last_housekeeping = now
-            self.executor.spin_once(timeout_sec=0.0)
+        self.housekeeping()
         hot = self.hot
         if not hot:
             time.sleep(min(timeout_s, self.period_s))

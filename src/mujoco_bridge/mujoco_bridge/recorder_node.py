@@ -21,6 +21,7 @@ import re
 import sys
 import time
 from collections import deque
+from collections.abc import Sequence
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -35,6 +36,7 @@ from rclpy.serialization import deserialize_message
 
 from mujoco_bridge.bag import BagWriter, qos_yaml
 from mujoco_bridge.node_runner import run_node
+from mujoco_bridge.state_msgs import Topic
 
 DISCOVERY_PERIOD_S = 0.2  # wall time between graph polls
 HISTORY_DEPTH = 1000  # deep enough that a busy executor never drops best-effort samples
@@ -99,8 +101,11 @@ def check_flush_period(value: object) -> str | None:
 class Recorder(Node):
     """Subscribes (raw) to matching topics as they appear and writes them to a bag."""
 
-    def __init__(self, context: Context | None = None) -> None:
-        super().__init__("recorder", context=context)
+    def __init__(self, context: Context | None = None, direct_topics: Sequence[Topic] = (), **node_kwargs: Any) -> None:
+        """``direct_topics``: recorded from ``write_direct`` calls by a node of this process, never
+        subscribed to (see ``record_directly``). ``node_kwargs`` go to rclpy's Node (a composed
+        process gives each node its own cli_args)."""
+        super().__init__("recorder", context=context, **node_kwargs)
         self.writer: BagWriter | None = None
         # Registered before declaring, so command-line overrides are validated too.
         self.add_on_set_parameters_callback(self._on_set_parameters)
@@ -137,6 +142,9 @@ class Recorder(Node):
         self._ignored: set[str] = set()
         self._pending: deque[tuple[int, int, bytes]] = deque(maxlen=PRE_CLOCK_LIMIT)
         self._last_wall_flush = time.monotonic()
+        # Topics a node of this process hands over by call (record_directly): never subscribed to.
+        self._direct: dict[str, tuple[int, Any]] = {}  # topic -> (handle, its /tf feed or None)
+        self.record_directly(direct_topics)  # before the first poll subscribes to them
         # Steady clock: discovery must run even while sim time is paused or absent.
         self.create_timer(DISCOVERY_PERIOD_S, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self._poll()
@@ -151,7 +159,41 @@ class Recorder(Node):
                     self.writer.flush_period_ns = int(p.value * 1e9)
         return SetParametersResult(successful=True)
 
+    def record_directly(self, topics: Sequence[Topic]) -> None:
+        """Record ``topics`` from ``write_direct`` calls by a node of this process (the bridge: its
+        per-tick state, the commands it takes), not from a subscription: the bag is written where
+        the bytes are made, with no DDS hop and no deserialization. Their QoS is the publisher's."""
+        assert self.writer is not None
+        for t in topics:
+            if t.name in self._subs:
+                raise ValueError(f"{t.name} is already recorded from a subscription")
+            handle = self.writer.add_topic(t.name, t.type_name, qos_yaml([qos_to_dict(t.qos)]))
+            self._direct[t.name] = (handle, self._tf_feed(t.name, t.type_name, t.msg_type))
+
+    def write_direct(self, stamp_ns: int, payloads: Sequence[tuple[Topic, bytes]]) -> None:
+        """The payloads of one tick, logged at its sim time ``stamp_ns`` (the caller's clock is the
+        bag's: there is no /clock subscription to follow)."""
+        assert self.writer is not None
+        self._sim_now_ns = stamp_ns
+        while self._pending:
+            h, _wall, data = self._pending.popleft()
+            self.writer.write_raw(h, stamp_ns, data)
+        direct = self._direct
+        items: list[tuple[int, bytes]] = []
+        for topic, data in payloads:
+            handle, tf_feed = direct[topic.name]
+            items.append((handle, data))
+            if tf_feed is not None:
+                items += tf_feed(data)
+        self.writer.write_batch(stamp_ns, items)
+
+    @property
+    def direct_topics(self) -> set[str]:
+        return set(self._direct)
+
     def _matches(self, topic: str) -> bool:
+        if topic in self._direct:
+            return False
         if self.tf is not None and topic in ("/tf", "/robot_description"):
             return False  # written by this recorder itself (mujoco_bridge.robot_tf)
         if self.wanted:
@@ -210,26 +252,43 @@ class Recorder(Node):
         """For /joint_states and /ground_truth/odom when writing /tf: raw message -> /tf records.
 
         The header stamp is read from the CDR directly, so only the messages of a tick that gets
-        a tree (one per 10 ms) are deserialized."""
+        a tree (one per 10 ms) are read; those shaped like one already deserialized are read in
+        place (cdr_reader)."""
+        from mujoco_bridge.cdr_reader import LearnedLayout
         from mujoco_bridge.robot_tf import JOINT_STATES_TOPIC, ODOM_TOPIC, header_stamp_ns
 
         tf = self.tf
         if tf is None:
             return None
         if topic == JOINT_STATES_TOPIC and msgtype == "sensor_msgs/msg/JointState":
+            joint_layout = LearnedLayout(msgtype, ("position",))
+            names: list[str] = []
+
             def joints(raw: bytes) -> list[tuple[int, bytes]]:
                 stamp = header_stamp_ns(raw)
                 if not tf.due(stamp):
                     return []
+                fast = joint_layout.read(raw)
+                if fast is not None:
+                    return tf.joints(stamp, names, fast[1][0])  # type: ignore[no-any-return]
                 m = deserialize_message(raw, cls)
+                if len(m.name) == len(m.position):
+                    names[:] = m.name
+                    joint_layout.learn(raw)
                 return tf.joints(stamp, m.name, m.position)  # type: ignore[no-any-return]
             return joints
         if topic == ODOM_TOPIC and msgtype == "nav_msgs/msg/Odometry":
+            odom_layout = LearnedLayout(msgtype, ("position", "orientation"))
+
             def base(raw: bytes) -> list[tuple[int, bytes]]:
                 stamp = header_stamp_ns(raw)
                 if not tf.due(stamp):
                     return []
+                fast = odom_layout.read(raw)
+                if fast is not None:
+                    return tf.base(stamp, fast[1][0].tolist(), fast[1][1].tolist())  # type: ignore[no-any-return]
                 pose = deserialize_message(raw, cls).pose.pose
+                odom_layout.learn(raw)
                 p, q = pose.position, pose.orientation
                 return tf.base(stamp, (p.x, p.y, p.z), (q.x, q.y, q.z, q.w))  # type: ignore[no-any-return]
             return base
@@ -258,7 +317,8 @@ class Recorder(Node):
         return self.bag_dir.resolve()
 
 
-def _close(node: Recorder) -> None:
+def close(node: Recorder) -> None:
+    """Close the bag and say where it is (and what was not followed)."""
     print(f"bag closed: {node.close()}", flush=True)
     if node.negative_clocks:
         print(f"/clock messages at a negative time (recorded, not followed): {node.negative_clocks}", flush=True)
@@ -269,7 +329,7 @@ def main(argv: list[str] | None = None) -> int:
 
     A bad parameter or an existing bag_dir is one line and exit 2, no traceback."""
     os.environ.setdefault(FASTDDS_PROFILES_ENV, str(FASTDDS_PROFILE))  # before rclpy.init() reads it
-    return run_node("recorder", Recorder, lambda n: n.hot, argv=argv, on_exit=_close, startup_errors=(Exception,))
+    return run_node("recorder", Recorder, lambda n: n.hot, argv=argv, on_exit=close, startup_errors=(Exception,))
 
 
 if __name__ == "__main__":

@@ -63,9 +63,13 @@ class Sampler:
 
 
 def rss_verdict(samples: list[Sample]) -> dict[str, dict[str, Any]]:
-    """Per node: RSS at minute 2 (the first sample from RSS_BASE_WALL_S on), at the end, and ok."""
-    base = next((s for s in samples if s.wall_s >= RSS_BASE_WALL_S), None)
+    """Per node: RSS at minute 2 (the first sample from RSS_BASE_WALL_S on; half-way through a run of
+    less than twice that wall time, as a short soak faster than real time is), at the end, and ok."""
     out: dict[str, dict[str, Any]] = {}
+    if not samples:
+        return out
+    base_s = min(RSS_BASE_WALL_S, samples[-1].wall_s / 2)
+    base = next((s for s in samples if s.wall_s >= base_s), None)
     if base is None:
         return out
     end = samples[-1]

@@ -44,7 +44,17 @@ class PayloadTemplate:
 
     def __init__(self, msgtype: str, example_cdr: bytes, fields: dict[str, Fill]) -> None:
         layout = payload_layout(example_cdr, msgtype)
-        self.template = bytes(example_cdr[: layout.length])
+        # Padding zeroed: rclpy leaves it uninitialised, and a bag's bytes should not depend on
+        # which process made the template (everything but the header, stamp, lengths and strings,
+        # and the float64 fields is padding).
+        keep = layout.structure[: layout.length].copy()
+        keep[:4] = True
+        keep[layout.stamp : layout.stamp + 8] = True
+        for offset, count in layout.offsets.values():  # covariances and other fields not filled stay
+            keep[offset : offset + 8 * count] = True
+        template = np.frombuffer(bytes(example_cdr[: layout.length]), np.uint8).copy()
+        template[~keep] = 0
+        self.template = template.tobytes()
         self.stamp_offset = layout.stamp
         # One buffer reused: float64 views into it at each field (numpy writes them in place).
         self._buf = bytearray(self.template)

@@ -216,3 +216,17 @@ def test_writer_rejects_unknown_type(tmp_path: Path) -> None:
     with BagWriter(tmp_path / "b") as w, pytest.raises(ValueError, match="unknown"):
         w.add_topic("/x", "my_msgs/msg/Nope")
     assert callable(register)
+
+
+def test_the_packed_chunk_close_writes_the_bytes_rosbags_writes(tmp_path: Path,
+                                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    """BagWriter's own close_chunk (message indexes packed in one call) against rosbags' original:
+    the same messages give the same file, byte for byte (flushes close chunks mid-run too)."""
+    from mujoco_bridge.bag import writer as writer_module
+
+    _record(tmp_path / "ours" / "run", 300, flush_ns=200_000_000)
+    monkeypatch.setattr(writer_module, "MethodType", lambda _fn, storage: storage.close_chunk)  # rosbags' own
+    _record(tmp_path / "rosbags" / "run", 300, flush_ns=200_000_000)
+    ours = (tmp_path / "ours" / "run" / "run.mcap").read_bytes()
+    assert ours == (tmp_path / "rosbags" / "run" / "run.mcap").read_bytes()
+    assert len(_rosbags_messages(tmp_path / "ours" / "run")) == 600

@@ -27,7 +27,8 @@ def layout() -> LearnedLayout:
     return reader
 
 
-@given(stamp=st.integers(0, 2**62), q=st.lists(finite, min_size=6, max_size=6),
+@given(stamp=st.integers(0, (2**31 - 1) * 10**9),  # builtin_interfaces/Time: int32 seconds
+       q=st.lists(finite, min_size=6, max_size=6),
        qd=st.lists(finite, min_size=6, max_size=6))
 def test_a_payload_of_the_learned_shape_reads_back_its_stamp_and_values(stamp: int, q: list[float],
                                                                       qd: list[float]) -> None:

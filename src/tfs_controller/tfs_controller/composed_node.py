@@ -1,16 +1,23 @@
-"""The bridge and the walking controller as two nodes in one process (``tfs walk --mode graph
---compose``, ``tfs launch --compose``), the tick handed over by a function call, as
+"""Nodes of the walking graph in one process, the tick handed over by function calls, as
 gz_ros2_control runs its controllers inside the simulator's step.
 
-Each node keeps its name, parameters, services and topics: the state is still published (the
-recorder and any other subscriber get every tick), the controller still publishes
-/joint_commands and its reference, and the supervisor and pattern generator still talk to it
-over DDS. Only the two hops of a lockstep tick (state to the controller, command back) become
-a call: ``BridgeNode.direct_command(ControllerNode.direct_tick(stamp, sim.sense()))``.
+- ``mujoco_bridge`` + ``tfs_controller`` (``tfs walk --mode graph --compose``, ``tfs launch
+  --compose``): only the two hops of a lockstep tick (state to the controller, command back)
+  become a call: ``BridgeNode.direct_command(ControllerNode.direct_tick(stamp, sim.sense()))``.
+- ``mujoco_bridge`` + ``recorder`` (every recorded graph run; ``--recorder-process`` keeps the
+  recorder apart): the bag is written where the bytes are made. The bridge hands the recorder
+  its per-tick payloads and the commands it takes (``Recorder.write_direct``) instead of
+  sending twelve topics a tick to another process; the recorder still subscribes to every
+  other topic of the graph. With the controller composed too, it hands over its command and
+  reference the same way.
 
-Command line: ``tfs_composed --node mujoco_bridge ROS_ARGS... --node tfs_controller ROS_ARGS...``;
-each group is that node's ``--ros-args`` (name, parameter files, ``-p``), as the launcher
-builds them for separate processes.
+Each node keeps its name, parameters, services and topics: the state is still published (any
+other subscriber gets every tick), and the supervisor and pattern generator still talk to the
+controller over DDS.
+
+Command line: ``tfs_composed --node mujoco_bridge ROS_ARGS... [--node tfs_controller
+ROS_ARGS...] [--node recorder ROS_ARGS...]``; each group is that node's ``--ros-args`` (name,
+parameter files, ``-p``), as the launcher builds them for separate processes.
 """
 
 from __future__ import annotations
@@ -20,18 +27,24 @@ import time
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
+from rclpy.subscription import Subscription
 
 from mujoco_bridge.bridge_node import BridgeNode, report_and_drain
+from mujoco_bridge.hot_path import HotPathSpinner
 from mujoco_bridge.node_runner import init_with_stop_flag, leave
+from mujoco_bridge.recorder_node import Recorder
+from mujoco_bridge.recorder_node import close as close_recorder
 from mujoco_bridge.ros_params import guard_parameter_services, guard_sim_clock
+from tfs_controller.controller_node import DIRECT_TOPICS as CONTROLLER_DIRECT_TOPICS
 from tfs_controller.controller_node import ControllerNode
 
-NODES = ("mujoco_bridge", "tfs_controller")
+NODES = ("mujoco_bridge", "tfs_controller", "recorder")
 HOUSEKEEPING_PERIOD_S = 0.01  # wall time between executor spins (services, parameters, patterns)
 
 
 def split_node_args(argv: list[str]) -> dict[str, list[str]]:
-    """``--node NAME args... --node NAME args...`` -> {NAME: args}; ValueError when malformed."""
+    """``--node NAME args... --node NAME args...`` -> {NAME: args}; ValueError when malformed
+    (the bridge and at least one other node are needed)."""
     groups: dict[str, list[str]] = {}
     current: list[str] | None = None
     it = iter(argv)
@@ -45,9 +58,8 @@ def split_node_args(argv: list[str]) -> dict[str, list[str]]:
             raise ValueError(f"argument {arg!r} before any --node NAME")
         else:
             current.append(arg)
-    missing = [n for n in NODES if n not in groups]
-    if missing:
-        raise ValueError(f"missing --node {' and --node '.join(missing)}")
+    if "mujoco_bridge" not in groups or len(groups) < 2:
+        raise ValueError("needs --node mujoco_bridge and --node tfs_controller or --node recorder")
     return groups
 
 
@@ -59,42 +71,61 @@ def main(argv: list[str] | None = None) -> int:
         print(f"tfs_composed: error: {err}", file=sys.stderr)
         return 2
     stopping = init_with_stop_flag([sys.argv[0]])
+    recorder: Recorder | None = None
+    controller: ControllerNode | None = None
     try:
-        bridge = BridgeNode(composed=True, cli_args=groups["mujoco_bridge"], use_global_arguments=False)
-        controller = ControllerNode(composed=True, cli_args=groups["tfs_controller"], use_global_arguments=False)
-    except ValueError as err:  # ConfigError included: names the file and field
+        composed = "tfs_controller" in groups
+        if "recorder" in groups:  # first: a bag destination that cannot be written stops the start
+            direct = BridgeNode.direct_topics(composed) + (CONTROLLER_DIRECT_TOPICS if composed else ())
+            recorder = Recorder(direct_topics=direct, cli_args=groups["recorder"], use_global_arguments=False)
+        bridge = BridgeNode(composed=composed, cli_args=groups["mujoco_bridge"], use_global_arguments=False)
+        if "tfs_controller" in groups:
+            controller = ControllerNode(composed=True, cli_args=groups["tfs_controller"], use_global_arguments=False)
+    except Exception as err:  # ConfigError included: names the file and field; a bag_dir that exists
         print(f"tfs_composed: error: {err}", file=sys.stderr)
         rclpy.try_shutdown()
         return 2
+    if recorder is not None:
+        bridge.attach_recorder(recorder)
+        if controller is not None:
+            controller.attach_recorder(recorder)
+    nodes = [n for n in (bridge, controller, recorder) if n is not None]
     executor = SingleThreadedExecutor()
-    for node in (bridge, controller):
+    for node in nodes:
         guard_parameter_services(node)
         guard_sim_clock(node)
         executor.add_node(node)
-    last_housekeeping = 0.0
+    drained: list[Subscription] = [] if recorder is None else recorder.hot  # grows as it discovers topics
+    spinner = HotPathSpinner(bridge, [] if controller is not None or bridge.sub_commands is None
+                             else [bridge.sub_commands], executor, HOUSEKEEPING_PERIOD_S, drained=drained)
     try:
         while not stopping.is_set() and not bridge.finished:
-            now = time.monotonic()
-            if now - last_housekeeping >= HOUSEKEEPING_PERIOD_S:
-                last_housekeeping = now
-                executor.spin_once(timeout_sec=0.0)
+            if controller is None:
+                spinner.spin_once(timeout_s=0.1)
+                continue
+            spinner.housekeeping()
             if bridge.awaiting_command():
                 tau = controller.direct_tick(bridge.sim.clock_ns, bridge.sim.sense())
                 if tau is not None:
                     bridge.direct_command(tau)
                     continue
             executor.spin_once(timeout_sec=0.001)  # waiting: the start, a pattern, a pause
+        if controller is not None and bridge.finished and not bridge.exit_status:
+            controller.direct_tick(bridge.sim.clock_ns, bridge.sim.sense())  # the last state answered
+            # too, unused, as a controller process answers it
         if not stopping.is_set():
-            report_and_drain(bridge, lambda seconds: _spin_for(executor, seconds))
+            report_and_drain(bridge, lambda seconds: _spin_for(spinner, seconds))
     finally:
+        if recorder is not None:
+            close_recorder(recorder)
         status = bridge.exit_status
     leave(status)  # no DDS teardown: see node_runner.leave
 
 
-def _spin_for(executor: SingleThreadedExecutor, seconds: float) -> None:
+def _spin_for(spinner: HotPathSpinner, seconds: float) -> None:
     end = time.monotonic() + seconds
     while time.monotonic() < end:
-        executor.spin_once(timeout_sec=0.02)
+        spinner.spin_once(timeout_s=0.02)
 
 
 if __name__ == "__main__":

@@ -34,6 +34,7 @@ from mujoco_bridge.cdr_reader import LearnedLayout
 from mujoco_bridge.core.robot import CONTACT_POINTS, load_robot
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N
 from mujoco_bridge.node_runner import run_node
+from mujoco_bridge.recorder_node import Recorder
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_cdr import JointStateCdr
 from mujoco_bridge.state_msgs import (
@@ -62,6 +63,7 @@ from tfs_pattern_gen.core.pattern_msg import frontal_from_array, pattern_from_ar
 
 PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
 PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s goes alone
+DIRECT_TOPICS = (JOINT_COMMANDS, REFERENCE)  # what a composed recorder takes from this node by call
 _SENSOR_TYPES = {"joints": JointState, "imu": Imu, "contacts": JointState}
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
@@ -99,6 +101,7 @@ class ControllerNode(Node):
         joint_names = list(self.robot.joint_names)
         self.sensors = SensorValidator(joint_names, CONTACT_POINTS)
         self.rejected_patterns = 0
+        self.recorder: Recorder | None = None  # attach_recorder
         self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
         self.pub_ref = self.create_publisher(JointState, REFERENCE.name, REFERENCE.qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
@@ -283,11 +286,14 @@ class ControllerNode(Node):
             self._apply_pending_shift()  # its pattern change was refused: the shift alone
         self._last_stamp = stamp
         tau = self.controller.torques(position, velocity, quat_xyzw, gyro, switches, self.dt)
-        self.pub_cmd.publish(self.cmd_cdr.encode(stamp, tau))
+        command = self.cmd_cdr.encode(stamp, tau)
+        self.pub_cmd.publish(command)
         self.ticks += 1
+        reference = None
         if self.walking:  # after the command: off the lockstep path
             c = self.controller
-            self.pub_ref.publish(self.ref_cdr.encode(stamp, c.q_ref, c.qd_ref))
+            reference = self.ref_cdr.encode(stamp, c.q_ref, c.qd_ref)
+            self.pub_ref.publish(reference)
             event = self.detector.update(stamp * 1e-9, c.stance, np.asarray(position)[:6], c.pitch_rad,
                                          c.landing_sole_rad)
             if event is not None:
@@ -297,7 +303,18 @@ class ControllerNode(Node):
                         self._decision_since = time.monotonic()
                         self.decisions_awaited += 1
                 self.pub_events.publish(gait_event_msg.to_msg(event, self.robot.is_3d))
+        if self.recorder is not None:
+            self.recorder.write_direct(stamp, ((JOINT_COMMANDS, command),) if reference is None else
+                                       ((JOINT_COMMANDS, command), (REFERENCE, reference)))
         return tau
+
+    def attach_recorder(self, recorder: Recorder) -> None:
+        """Composed with a recorder node (made with ``DIRECT_TOPICS``): the command and the
+        reference handed to it by call."""
+        missing = {t.name for t in DIRECT_TOPICS} - recorder.direct_topics
+        if missing:
+            raise ValueError(f"the recorder does not record {sorted(missing)} directly")
+        self.recorder = recorder
 
     def _with_rolling_state(self, event: GaitEvent, position: Any, velocity: Any, quat_xyzw: Any,
                             gyro: Any) -> GaitEvent:

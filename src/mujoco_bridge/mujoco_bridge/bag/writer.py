@@ -3,15 +3,18 @@
 from __future__ import annotations
 
 import struct
+from collections import defaultdict
 from collections.abc import Mapping, Sequence
-from io import StringIO
+from io import BytesIO, StringIO
 from pathlib import Path
-from types import TracebackType
+from types import MethodType, TracebackType
 from typing import Any, Literal, Self
 
+import numpy as np
 from rosbags.interfaces import Connection
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.rosbag2.metadata import parse_qos
+from rosbags.rosbag2.storage_mcap import PendingChunk
 from rosbags.typesys import Stores, get_typestore
 from rosbags.typesys.store import Typestore
 from ruamel.yaml import YAML
@@ -35,6 +38,40 @@ def qos_yaml(profiles: Sequence[Mapping[str, Any]]) -> str:
     return stream.getvalue().strip()
 
 
+def _close_chunk(storage: Any) -> None:
+    """rosbags 0.11.9's ``McapWriter.close_chunk`` with the same bytes, but each channel's
+    message index packed in one call: rosbags writes two ``int.to_bytes`` per message there,
+    which was a seventh of an in-process tick's recording. Installed on the writer instance
+    by ``BagWriter`` (rosbags' own ``write`` and ``close`` call it too)."""
+    chunk = storage.chunk
+    data = chunk.bio.getvalue()
+    compressed = storage.compressor(data)
+    compression = storage.compression.encode()
+    tail = struct.pack("<I", len(compression)) + compression + struct.pack("<Q", len(compressed))
+    rec = struct.pack("<QQQI", chunk.message_start_time, chunk.message_end_time, len(data), 0) + tail
+    bio = storage.bio
+    chunk_start = bio.tell()
+    bio.write(struct.pack("<BQ", 0x06, len(rec) + len(compressed)))
+    bio.write(rec)
+    bio.write(compressed)
+    chunk_end = bio.tell()
+    offsets: list[tuple[int, int]] = []
+    for cid, msgs in chunk.msgs.items():
+        offsets.append((cid, bio.tell()))
+        index = np.array(msgs, dtype="<u8").tobytes()  # (log time, offset) pairs
+        bio.write(struct.pack("<BQHI", 0x07, 2 + 4 + len(index), cid, len(index)))
+        bio.write(index)
+    info = BytesIO()
+    info.write(struct.pack("<QQQQI", chunk.message_start_time, chunk.message_end_time, chunk_start,
+                           chunk_end - chunk_start, len(offsets) * 10))
+    for cid, offset in offsets:
+        info.write(struct.pack("<HQ", cid, offset))
+    info.write(struct.pack("<Q", bio.tell() - chunk_end))
+    info.write(tail + struct.pack("<Q", len(data)))
+    storage.chunks.append(info)
+    storage.chunk = PendingChunk(2**63 - 1, 0, BytesIO(), defaultdict(list))
+
+
 class BagWriter:
     """rosbag2 directory writer (one ``.mcap``, serialization cdr, ros2msg schemas).
 
@@ -53,6 +90,8 @@ class BagWriter:
         self._typestore = get_typestore(Stores.ROS2_JAZZY)
         self._writer = Writer(self.bag_dir, version=ROSBAG2_VERSION, storage_plugin=StoragePlugin.MCAP)
         self._writer.open()
+        storage = self._writer.storage
+        storage.close_chunk = MethodType(_close_chunk, storage)  # type: ignore[union-attr]
         self._connections: list[Connection] = []
         self._cids: list[int] = []  # each handle's MCAP channel id
         self._last_flush_ns: int | None = None

@@ -35,6 +35,9 @@ def add_run_options(p: argparse.ArgumentParser, default_scenario: str = "walk", 
     p.add_argument("--no-supervisor", action="store_true", help="leave the high-level supervisor out")
     p.add_argument("--compose", action="store_true",
                    help="bridge and controller as two nodes in one process, the tick handed over by a call")
+    p.add_argument("--recorder-process", action="store_true",
+                   help="the recorder as a process of its own (default: in the bridge's process, which "
+                        "hands it the per-tick topics by call)")
 
 
 def resolve_scenario(args: argparse.Namespace) -> Scenario:
@@ -64,10 +67,14 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
                     supervisor: bool = True,
                     monitor: Callable[[Launcher], None] | None = None,
                     composed: bool = False,
-                    extra_nodes: tuple[NodeLaunch, ...] = ()) -> tuple[LaunchResult, Path]:
+                    extra_nodes: tuple[NodeLaunch, ...] = (),
+                    recorder_process: bool = False) -> tuple[LaunchResult, Path]:
     """Run the scenario's graph; ``extra_args`` fill launch arguments the scenario cannot
     (a walking start state, computed from the pattern by tfs_controller); ``extra_nodes`` join
-    it before the bridge (a learner: tfs walk --agent)."""
+    it before the bridge (a learner: tfs walk --agent). ``composed``: the controller in the
+    bridge's process. The recorder runs in the bridge's process too (the bag written where the
+    bytes are made, tfs_controller.composed_node), or as a process of its own with
+    ``recorder_process``."""
     bag_dir = (bag or default_bag_dir(sc.name)).resolve()
     if record:
         check_bag_destination(bag_dir, sc.duration_s or None)  # a clear error now, not in the recorder later
@@ -83,8 +90,10 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
         nodes = [n for n in nodes if n.executable != "recorder"]
     if not supervisor or not getattr(sc, "supervisor", True):
         nodes = [n for n in nodes if n.executable != "tfs_supervisor"]
-    if composed:  # bridge and controller in one process (tfs_controller.composed_node)
-        nodes = compose(nodes)
+    together = ("mujoco_bridge", *(("tfs_controller",) if composed else ()),
+                *(("recorder",) if record and not recorder_process else ()))
+    if len(together) > 1:  # one process (tfs_controller.composed_node)
+        nodes = compose(nodes, together)
     if sc.parameter_changes:  # played on sim time by a node of their own, through the parameter services
         from mujoco_bridge.scenario_player_node import changes_yaml
 
@@ -92,17 +101,34 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
                                     params={"changes_yaml": changes_yaml(sc.parameter_changes)}))
     for extra in extra_nodes:
         nodes.insert(-1, extra)
-    kind = "processes" if composed else "nodes"
-    print(f"[launch] {sc.name}: {len(nodes)} {kind}, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
+    shared = f" ({' + '.join(together)} in one)" if len(together) > 1 else ""
+    print(f"[launch] {sc.name}: {len(nodes)} processes{shared}, {sc.duration_s:g} s on {sc.terrain}, robot {sc.robot}")
     result = Launcher(nodes, monitor=monitor).run(timeout_s=timeout_s)
+    if record and not (bag_dir / "metadata.yaml").exists() and any(bag_dir.glob("*.mcap")):
+        recover_cut_off_bag(bag_dir)
     return result, bag_dir
+
+
+def recover_cut_off_bag(bag_dir: Path) -> None:
+    """The recorder's process ended without closing the bag (killed; in the bridge's process, a
+    killed bridge): keep what it had flushed (``tfs bag recover``), and say so."""
+    from mujoco_bridge.bag import BagError, recover_bag
+
+    try:
+        res = recover_bag(bag_dir)
+    except BagError as err:
+        print(f"[launch] the recording was cut off and cannot be recovered: {err}")
+        return
+    print(f"[launch] the recording was cut off (its process did not close the bag): recovered "
+          f"{res.message_count} messages, {(res.end_ns - res.start_ns) / 1e9:.3f} s of sim time")
 
 
 def _run(args: argparse.Namespace) -> int:
     sc = resolve_scenario(args)
     try:
         result, bag = launch_scenario(sc, args.bag, args.timeout, record=not args.no_record,
-                                      supervisor=not args.no_supervisor, composed=args.compose)
+                                      supervisor=not args.no_supervisor, composed=args.compose,
+                                      recorder_process=args.recorder_process)
     except ValueError as err:  # --compose on a graph without a bridge and a controller
         print(f"tfs launch: {err}", file=sys.stderr)
         return 2

@@ -15,7 +15,8 @@ from mujoco_bridge.run_summary import format_summary, summarize
 
 def _run(args: argparse.Namespace) -> int:
     sc = resolve_scenario(args)
-    result, bag = launch_scenario(sc, args.bag, args.timeout, composed=args.compose)
+    result, bag = launch_scenario(sc, args.bag, args.timeout, composed=args.compose,
+                                  recorder_process=args.recorder_process)
     if result.exit_code != 0:
         print(f"tfs run: the graph failed (exit {result.exit_code}); bag so far: {bag}", file=sys.stderr)
         return result.exit_code

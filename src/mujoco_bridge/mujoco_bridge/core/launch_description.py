@@ -56,21 +56,21 @@ class ComposedLaunch(NodeLaunch):
 COMPOSED_NODES = ("mujoco_bridge", "tfs_controller")
 
 
-def compose(nodes: list[NodeLaunch]) -> list[NodeLaunch]:
-    """The bridge and the controller as one ``tfs_composed`` process where the bridge was (named
-    ``mujoco_bridge``, so the run ends when it does); the other nodes unchanged. ValueError when
-    the graph lacks either of them."""
-    parts = {n.name: n for n in nodes if n.name in COMPOSED_NODES}
-    missing = [name for name in COMPOSED_NODES if name not in parts]
+def compose(nodes: list[NodeLaunch], names: tuple[str, ...] = COMPOSED_NODES) -> list[NodeLaunch]:
+    """The nodes ``names`` (the bridge first) as one ``tfs_composed`` process where the bridge
+    was (named ``mujoco_bridge``, so the run ends when it does); the other nodes unchanged.
+    ValueError when the graph lacks one of them."""
+    parts = {n.name: n for n in nodes if n.name in names}
+    missing = [name for name in names if name not in parts]
     if missing:
-        raise ValueError(f"--compose needs nodes named {' and '.join(COMPOSED_NODES)}; missing {', '.join(missing)}")
+        raise ValueError(f"composing needs nodes named {' and '.join(names)}; missing {', '.join(missing)}")
     composed = ComposedLaunch("tfs_controller", "tfs_composed", "mujoco_bridge", on_exit="shutdown",
-                              parts=tuple(parts[name] for name in COMPOSED_NODES))
+                              parts=tuple(parts[name] for name in names))
     out: list[NodeLaunch] = []
     for n in nodes:
         if n.name == "mujoco_bridge":
             out.append(composed)
-        elif n.name not in COMPOSED_NODES:
+        elif n.name not in names:
             out.append(n)
     return out
 

@@ -71,7 +71,8 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                push_specs: list[str], bag: Path, timeout_s: float | None = None,
                supervisor: bool = True, changes: tuple[ParameterChange, ...] = (),
                lateral: LateralStart | None = None, composed: bool = False,
-               extra_nodes: tuple[Any, ...] = (), heading_gain: float = 0.0) -> tuple[str | None, float | None]:
+               extra_nodes: tuple[Any, ...] = (), heading_gain: float = 0.0,
+               recorder_process: bool = False) -> tuple[str | None, float | None]:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
     Returns (None, or why the graph failed: the bridge's own error line when it has one, a
@@ -97,7 +98,7 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
 
         launch_args["wait_for_topics"] = ACTION_TOPIC
     result, _ = launch_scenario(sc, bag, timeout_s, extra_args=launch_args, supervisor=supervisor, composed=composed,
-                                extra_nodes=extra_nodes)
+                                extra_nodes=extra_nodes, recorder_process=recorder_process)
     ran_s = bridge_ran_s(result.lines.get("mujoco_bridge", []))
     if result.exit_code == 0:
         return None, ran_s
@@ -167,7 +168,8 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
               changes: tuple[ParameterChange, ...] = (), supervisor: bool = True,
               pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None,
               lateral: LateralStart | None = None, composed: bool = False,
-              agent_hook: Any = None, agent_node: Any = None, heading_gain: float = 0.0) -> dict[str, Any]:
+              agent_hook: Any = None, agent_node: Any = None, heading_gain: float = 0.0,
+              recorder_process: bool = False) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
 
     ``lateral`` None: the pattern file's lateral start when it names one (3D).
@@ -196,7 +198,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
                              timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral,
                              composed=composed, extra_nodes=() if agent_node is None else (agent_node,),
-                             heading_gain=heading_gain)
+                             heading_gain=heading_gain, recorder_process=recorder_process)
         fall_reason = None
         try:  # a failed graph run (a node died) is still summarised up to where its bag ends
             extra = {"failure": failure, "recording": recording_losses(bag, ran_s), "run_sim_time_s": ran_s}
@@ -332,7 +334,8 @@ def _walk(args: argparse.Namespace) -> int:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
                             timeout_s=args.timeout, lateral=lateral, composed=args.compose, agent_hook=agent_hook,
-                            agent_node=agent_node, heading_gain=heading_gain)
+                            agent_node=agent_node, heading_gain=heading_gain,
+                            recorder_process=args.recorder_process)
     except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
         if isinstance(err, ConfigError):
             raise  # tfs's own one-line "tfs: error: FILE: FIELD: ..." (cli.main)
@@ -401,6 +404,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--compose", action="store_true",
                    help="--mode graph: bridge and controller as two nodes in one process, the tick handed "
                         "over by a function call (every topic still published and recorded)")
+    p.add_argument("--recorder-process", action="store_true",
+                   help="--mode graph: the recorder as a process of its own (default: in the bridge's "
+                        "process, which hands it the per-tick topics by call)")
     p.add_argument("--timeout", type=positive_float, metavar="S",
                    help="--mode graph: give up after this much wall time (s), exit 1")
     p.set_defaults(func=_walk)
