@@ -24,7 +24,8 @@ from rclpy.subscription import Subscription
 class HotPathSpinner:
     def __init__(self, node: Node, hot: Sequence[Subscription], executor: Executor,
                  housekeeping_period_s: float = 0.01, trigger_last: bool = False,
-                 drained: Sequence[Subscription] = ()) -> None:
+                 drained: Sequence[Subscription] = (), slow_executor: Executor | None = None,
+                 slow_every: int = 10) -> None:
         """``hot`` may grow later (a recorder subscribing to new topics): it is read each spin.
 
         ``trigger_last``: the last hot subscription is the tick's trigger, its topic published
@@ -34,7 +35,9 @@ class HotPathSpinner:
         all of them again.
 
         ``drained``: subscriptions served at housekeeping only, every message waiting taken (a
-        recorder composed with the bridge: its topics are not the tick's); may grow too."""
+        recorder composed with the bridge: its topics are not the tick's); may grow too.
+        ``slow_executor``: spun every ``slow_every`` housekeeping periods only (a composed
+        recorder's services and timers: its wait set alone costs more than a tick)."""
         self.node = node
         self.hot = hot
         self.executor = executor
@@ -45,6 +48,9 @@ class HotPathSpinner:
         self._wait_set_size = -1
         self._last_housekeeping = 0.0
         self.drained = drained
+        self.slow_executor = slow_executor
+        self.slow_every = slow_every
+        self._housekeepings = 0
         self._drain_set: Any = None
         self._drain_set_size = -1
 
@@ -55,6 +61,9 @@ class HotPathSpinner:
             return
         self._last_housekeeping = now
         self.executor.spin_once(timeout_sec=0.0)
+        self._housekeepings += 1
+        if self.slow_executor is not None and self._housekeepings % self.slow_every == 0:
+            self.slow_executor.spin_once(timeout_sec=0.0)
         if not self.drained:
             return
         if self._drain_set_size != len(self.drained):

@@ -89,15 +89,20 @@ def main(argv: list[str] | None = None) -> int:
         bridge.attach_recorder(recorder)
         if controller is not None:
             controller.attach_recorder(recorder)
-    nodes = [n for n in (bridge, controller, recorder) if n is not None]
     executor = SingleThreadedExecutor()
-    for node in nodes:
+    # The recorder's services and timers (discovery, wall-time flush) every 0.1 s, on an executor
+    # of their own; its subscriptions are drained every housekeeping period.
+    recorder_executor = None if recorder is None else SingleThreadedExecutor()
+    for node in (bridge, controller, recorder):
+        if node is None:
+            continue
         guard_parameter_services(node)
         guard_sim_clock(node)
-        executor.add_node(node)
+        (recorder_executor if node is recorder else executor).add_node(node)  # type: ignore[union-attr]
     drained: list[Subscription] = [] if recorder is None else recorder.hot  # grows as it discovers topics
     spinner = HotPathSpinner(bridge, [] if controller is not None or bridge.sub_commands is None
-                             else [bridge.sub_commands], executor, HOUSEKEEPING_PERIOD_S, drained=drained)
+                             else [bridge.sub_commands], executor, HOUSEKEEPING_PERIOD_S, drained=drained,
+                             slow_executor=recorder_executor)
     try:
         while not stopping.is_set() and not bridge.finished:
             if controller is None:
