@@ -21,9 +21,9 @@ DURATION_S = 12.0
 FAULT_AFTER_S = 3.0  # wall time after tick 0
 
 
-def _walk(tmp: Path, *args: str) -> tuple[subprocess.Popen[bytes], Path]:
+def _walk(tmp: Path, *args: str, duration_s: float = DURATION_S) -> tuple[subprocess.Popen[bytes], Path]:
     log = tmp / "walk.log"
-    proc = subprocess.Popen([str(BIN / "tfs"), "walk", *args, "--mode", "graph", "--duration", str(DURATION_S),
+    proc = subprocess.Popen([str(BIN / "tfs"), "walk", *args, "--mode", "graph", "--duration", str(duration_s),
                              "--timeout", "300", "--bag", str(tmp / "bag"), "--json", str(tmp / "walk.json")],
                             stdout=log.open("wb"), stderr=subprocess.STDOUT, cwd=REPO, env=dict(os.environ))
     wait_for_text(log, "tick 0: the graph is ready", 120)
@@ -65,7 +65,10 @@ def test_a_killed_controller_or_bridge_ends_the_run_naming_it(tmp_path: Path, no
 
 @pytest.mark.timeout(400)
 def test_a_killed_pattern_generator_leaves_the_robot_walking_on_its_last_pattern(tmp_path: Path) -> None:
-    proc, log = _walk(tmp_path)
+    # Long enough that the supervisor's decision after the request (3 s + 1 s + a tfs call of wall
+    # time after tick 0) comes within the run on a graph up to 2x faster than real time.
+    duration_s = 30.0
+    proc, log = _walk(tmp_path, duration_s=duration_s)
     os.kill(node_pids(proc.pid)["tfs_pattern_gen"], signal.SIGKILL)
     time.sleep(1.0)
     # A step-length request: the supervisor's next decision needs the pattern generator.
@@ -77,9 +80,9 @@ def test_a_killed_pattern_generator_leaves_the_robot_walking_on_its_last_pattern
     assert "tfs_pattern_gen died with exit code -9" in text and "the run goes on without it" in text
     assert "refused" in text and "it is not running" in text, "the supervisor's changes are refused, with why"
     summary = json.loads((tmp_path / "walk.json").read_text())
-    assert not summary["fell"] and summary["sim_time_s"] == pytest.approx(DURATION_S, abs=0.01)
+    assert not summary["fell"] and summary["sim_time_s"] == pytest.approx(duration_s, abs=0.01)
     assert summary["steps"] >= 14
-    assert summarize(tmp_path / "bag", None)["sim_time_s"] == pytest.approx(DURATION_S, abs=0.01)
+    assert summarize(tmp_path / "bag", None)["sim_time_s"] == pytest.approx(duration_s, abs=0.01)
     refusal = next(ln for ln in text.splitlines() if "it is not running" in ln)
     print(f"FIGURE kill pattern gen: exit {code}, {summary['steps']} steps, fell {summary['fell']}; {refusal!r}")
 
