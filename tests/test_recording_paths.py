@@ -5,6 +5,7 @@ and the same summaries (issue #15: bags of the new path are byte-compatible)."""
 from __future__ import annotations
 
 import json
+import struct
 from pathlib import Path
 
 import pytest
@@ -13,9 +14,10 @@ from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 
 from mujoco_bridge.bag import open_messages
-from mujoco_bridge.run_summary import TICK_TOPICS, summarize
+from mujoco_bridge.run_summary import GROUND_TRUTH_TOPICS, TICK_TOPICS, summarize
 
 DURATION_S = "4"
+BRIDGE_TOPICS = (*TICK_TOPICS, *GROUND_TRUTH_TOPICS)  # made by the bridge from the simulation
 
 
 def _walk(tmp_path: Path, name: str, *extra: str) -> tuple[dict, Path]:
@@ -42,25 +44,30 @@ def test_the_bag_written_in_the_bridge_process_equals_the_recorder_process_one(t
     apart, apart_bag = _walk(tmp_path, "apart", "--recorder-process")
     for key in ("steps", "fell", "sim_time_s", "distance_m", "mean_speed_mps", "step_length_m"):
         assert direct[key] == pytest.approx(apart[key], rel=1e-9), key
-    ours, theirs = summarize(direct_bag, None)["topics"], summarize(apart_bag, None)["topics"]
-    for name in TICK_TOPICS:
-        assert ours[name]["count"] == theirs[name]["count"] == ours[name]["expected"], name
+    # Per tick, each per-tick topic's payload is the same bytes in both bags. (A state re-sent while
+    # tick 0 waits for the controller's first command, a wall-time matter, is an extra copy of the
+    # same stamp and bytes: compared by stamp.)
+    ours, theirs = _by_stamp(direct_bag), _by_stamp(apart_bag)
+    expected = summarize(direct_bag, None)["topics"]
+    for name in BRIDGE_TOPICS:
+        assert len(ours[name]) == expected[name]["expected"], name
+        assert ours[name] == theirs[name], name
+    # The commands: one for every tick in both (the controller answers a re-sent state again).
+    assert ours["/joint_commands"].keys() == theirs["/joint_commands"].keys()
+    assert len(ours["/joint_commands"]) == expected["/joint_commands"]["expected"]
     # Every message decodes with both readers, the same number per topic.
     by_rosbags: dict[str, int] = {}
     for topic, _type, _t, _msg in open_messages(direct_bag):
         by_rosbags[topic] = by_rosbags.get(topic, 0) + 1
     assert by_rosbags == _decoded_by_mcap(direct_bag)
     assert by_rosbags["/tf"] == sum(1 for t, *_ in open_messages(apart_bag) if t == "/tf")
-    # The per-tick payloads of the two paths are the same bytes, tick by tick.
-    for topic in ("/joint_states", "/imu", "/joint_commands", "/ground_truth/odom"):
-        a = [raw for t, raw in _raw(direct_bag) if t == topic]
-        b = [raw for t, raw in _raw(apart_bag) if t == topic]
-        assert a == b, topic
 
 
-def _raw(bag: Path) -> list[tuple[str, bytes]]:
-    out = []
+def _by_stamp(bag: Path) -> dict[str, dict[int, bytes]]:
+    """Each per-tick topic's payloads by their stamp (the header's, or /clock's own: both at offset 4)."""
+    out: dict[str, dict[int, bytes]] = {name: {} for name in (*BRIDGE_TOPICS, "/joint_commands")}
     with next(bag.glob("*.mcap")).open("rb") as fh:
-        for _schema, channel, msg in make_reader(fh).iter_messages(log_time_order=True):
-            out.append((channel.topic, bytes(msg.data)))
+        for _schema, channel, msg in make_reader(fh).iter_messages(topics=list(out)):
+            sec, nsec = struct.unpack_from("<iI", msg.data, 4)
+            out[channel.topic][sec * 1_000_000_000 + nsec] = bytes(msg.data)
     return out
