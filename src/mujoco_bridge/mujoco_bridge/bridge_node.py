@@ -328,9 +328,7 @@ class BridgeNode(Node):
 
     def attach_recorder(self, recorder: Recorder) -> None:
         """Hand ``recorder`` (made with ``direct_topics``) every tick's payloads (tfs_composed)."""
-        missing = {t.name for t in self.direct_topics(self.composed)} - recorder.direct_topics
-        if missing:
-            raise ValueError(f"the recorder does not record {sorted(missing)} directly")
+        recorder.require_direct(self.direct_topics(self.composed))
         self.recorder = recorder
 
     # --- pushes, services, diagnostics ----------------------------------------

@@ -191,6 +191,12 @@ class Recorder(Node):
     def direct_topics(self) -> set[str]:
         return set(self._direct)
 
+    def require_direct(self, topics: Sequence[Topic]) -> None:
+        """ValueError unless every one of ``topics`` is recorded from ``write_direct`` calls."""
+        missing = {t.name for t in topics} - self._direct.keys()
+        if missing:
+            raise ValueError(f"the recorder does not record {sorted(missing)} directly")
+
     def _matches(self, topic: str) -> bool:
         if topic in self._direct:
             return False

@@ -64,7 +64,7 @@ from tfs_pattern_gen.core.pattern_msg import frontal_from_array, pattern_from_ar
 PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
 PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s goes alone
 DIRECT_TOPICS = (JOINT_COMMANDS, REFERENCE)  # what a composed recorder takes from this node by call
-_SENSOR_TYPES = {"joints": JointState, "imu": Imu, "contacts": JointState}
+SENSOR_TOPICS = {"joints": JOINT_STATES, "imu": IMU, "contacts": FOOT_CONTACTS}  # a tick's parts
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
@@ -243,7 +243,7 @@ class ControllerNode(Node):
             if ok:
                 self._on_part(kind, stamp, values)
             return
-        msg = deserialize_message(raw, _SENSOR_TYPES[kind])
+        msg = deserialize_message(raw, SENSOR_TOPICS[kind].msg_type)
         if not self._valid(kind, msg):
             return
         self.layouts[kind].learn(raw)
@@ -311,9 +311,7 @@ class ControllerNode(Node):
     def attach_recorder(self, recorder: Recorder) -> None:
         """Composed with a recorder node (made with ``DIRECT_TOPICS``): the command and the
         reference handed to it by call."""
-        missing = {t.name for t in DIRECT_TOPICS} - recorder.direct_topics
-        if missing:
-            raise ValueError(f"the recorder does not record {sorted(missing)} directly")
+        recorder.require_direct(DIRECT_TOPICS)
         self.recorder = recorder
 
     def _with_rolling_state(self, event: GaitEvent, position: Any, velocity: Any, quat_xyzw: Any,
