@@ -42,6 +42,10 @@ class InprocRecorder:
             qos = qos_yaml([qos_to_dict(topic.qos)])
             self._handle[topic.name] = self.writer.add_topic(topic.name, topic.type_name, qos)
 
+    def handle(self, topic: Topic) -> int:
+        """The writer's handle of a topic added here."""
+        return self._handle[topic.name]
+
     def record(self, topic: Topic, msg: Any, stamp_ns: int) -> None:
         """Queue ``msg`` for log time ``stamp_ns``; a tick's messages are written together."""
         if stamp_ns != self._pending_stamp:
@@ -76,6 +80,10 @@ class InprocRecorder:
         """/tf of the trunk, when due (as ``record`` does on the ground-truth odometry)."""
         if self.tf is not None and self.tf.due(stamp_ns):
             self._pending += self.tf.base(stamp_ns, position_m, rotation_xyzw)
+
+    def write_pending(self) -> None:
+        """Write what ``record``/``record_raw`` queued (before writing to the bag by another way)."""
+        self._write_pending()
 
     def _write_pending(self) -> None:
         if self._pending:

@@ -17,6 +17,8 @@ import struct
 from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
+from numpy.typing import NDArray
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from mujoco_bridge.bag.writer import BagWriter, qos_yaml
@@ -80,6 +82,28 @@ class BagTf:
         self._base[stamp_ns] = (tuple(position_m), tuple(rotation_xyzw))
         self._forget_before(stamp_ns - self.period_ns, self._base)
         return self._tree(stamp_ns)
+
+    def trees(self, stamps_ns: NDArray[np.int64], names: Sequence[str], joint_position_rad: NDArray[np.float64],
+              trunk_position_m: NDArray[np.float64], trunk_rotation_xyzw: NDArray[np.float64]) \
+            -> dict[int, list[tuple[int, bytes]]]:
+        """The records ``joints`` then ``base`` would give at each of these ticks (increasing
+        stamps, one row each; joints (m, len(names))), by row: a whole block's trees at once."""
+        periods = stamps_ns // self.period_ns
+        first = np.flatnonzero(np.diff(periods, prepend=self._last_period)) if len(periods) else periods
+        rows = [int(r) for r in first if periods[r] > self._last_period]
+        if not rows:
+            return {}
+        order = [list(names).index(j.name) for j in self.tree.joints]
+        t, q = self.tree.transforms_block(joint_position_rad[rows][:, order], trunk_position_m[rows],
+                                          trunk_rotation_xyzw[rows])
+        encoded = self.encoder.encode_block(stamps_ns[rows], t, q)
+        self._last_period = int(periods[rows[-1]])
+        self.trees_written += len(rows)
+        out = {r: [(self._h_tf, data)] for r, data in zip(rows, encoded, strict=True)}
+        if not self._described:
+            self._described = True
+            out[rows[0]].insert(0, (self._h_description, self._description))
+        return out
 
     @staticmethod
     def _forget_before(stamp_ns: int, pending: dict[int, Any]) -> None:

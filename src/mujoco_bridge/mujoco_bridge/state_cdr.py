@@ -56,6 +56,8 @@ class PayloadTemplate:
         template[~keep] = 0
         self.template = template.tobytes()
         self.stamp_offset = layout.stamp
+        # (name, byte offset, float count, fill) of each field: what a block encoder writes (block_recorder).
+        self.field_layout = [(name, *layout.offsets[name], fill) for name, fill in fields.items()]
         # One buffer reused: float64 views into it at each field (numpy writes them in place).
         self._buf = bytearray(self.template)
         self.fields = [(np.frombuffer(self._buf, "<f8", layout.offsets[name][1], layout.offsets[name][0]), fill)
@@ -71,8 +73,10 @@ class PayloadTemplate:
         return bytes(buf)
 
 
+# The fills index the last axes only, so they serve one tick or a block of ticks alike
+# (a leading tick axis, block_recorder).
 def _odom_orientation(g: GroundTruth) -> NDArray[np.float64]:
-    return g.trunk_quat_wxyz[[1, 2, 3, 0]]  # w, x, y, z -> x, y, z, w
+    return g.trunk_quat_wxyz[..., [1, 2, 3, 0]]  # w, x, y, z -> x, y, z, w
 
 
 class StateCdr:
@@ -104,8 +108,8 @@ class StateCdr:
             PUSH.name: {"force": lambda g: (g.push_force_n, 0.0, 0.0)},
         }
         # The order of StateMessages.state() / ground_truth(): the bridge's publication order.
-        self._state = [self._template(examples[t.name], sense[t.name]) for t, _ in msgs.state()]
-        self._truth = [self._template(examples[t.name], truth[t.name]) for t, _ in msgs.ground_truth()]
+        self.state_templates = [self._template(examples[t.name], sense[t.name]) for t, _ in msgs.state()]
+        self.truth_templates = [self._template(examples[t.name], truth[t.name]) for t, _ in msgs.ground_truth()]
 
     @staticmethod
     def _template(example: tuple[Topic, Any], fields: dict[str, Fill]) -> tuple[Topic, PayloadTemplate]:
@@ -114,15 +118,15 @@ class StateCdr:
 
     def state(self, stamp_ns: int, reading: SensorReading) -> list[tuple[Topic, bytes]]:
         """The sensed state of a tick (``reading`` = ``sim.sense()`` then)."""
-        return [(topic, t.encode(stamp_ns, reading)) for topic, t in self._state]
+        return [(topic, t.encode(stamp_ns, reading)) for topic, t in self.state_templates]
 
     def ground_truth(self, stamp_ns: int, truth: GroundTruth) -> list[tuple[Topic, bytes]]:
         """The analysis-only messages of a tick (``truth`` = ``sim.ground_truth()`` then)."""
-        return [(topic, t.encode(stamp_ns, truth)) for topic, t in self._truth]
+        return [(topic, t.encode(stamp_ns, truth)) for topic, t in self.truth_templates]
 
 
 def _ankle(i: int, what: str) -> Fill:
-    return (lambda s: s.ankle_force_n[i]) if what == "force" else (lambda s: s.ankle_torque_nm[i])
+    return (lambda s: s.ankle_force_n[..., i, :]) if what == "force" else (lambda s: s.ankle_torque_nm[..., i, :])
 
 
 def _wrench(foot: str, what: str) -> Fill:

@@ -11,6 +11,7 @@ import math
 import os
 import platform
 import shutil
+import statistics
 import tempfile
 import time
 from collections.abc import Callable
@@ -47,10 +48,11 @@ class BenchPlan:
     ga_vs_cmaes_pop: int
     ga_vs_cmaes_gens: int
     ga_vs_cmaes_seeds: tuple[int, ...]
+    inproc_repeats: int  # the in-process figures: the median of this many (raw, recorded, unrecorded) runs
 
 
-QUICK = BenchPlan(20_000, 4.0, 3.0, 5, 40, 40, (1,))
-FULL = BenchPlan(200_000, 20.0, 10.0, 20, 150, 250, (1, 2, 3))
+QUICK = BenchPlan(20_000, 4.0, 3.0, 5, 40, 40, (1,), 1)
+FULL = BenchPlan(200_000, 20.0, 10.0, 20, 150, 250, (1, 2, 3), 3)
 
 
 def machine() -> dict[str, Any]:
@@ -79,30 +81,36 @@ def mujoco_steps_per_s(n_steps: int, robot_name: str = "nusbip") -> float:
 
 
 def inproc_walk(sim_s: float, steps_per_s: float, work: Path, robot_name: str = "nusbip",
-                pattern_name: str = "x_sym", v0: float = 0.8, suffix: str = "") -> dict[str, float]:
+                pattern_name: str = "x_sym", v0: float = 0.8, suffix: str = "", repeats: int = 1) -> dict[str, float]:
     """A flat walk in one process, as ``tfs walk`` runs it (recorded), and unrecorded
-    (nusbip's x_sym; with ``suffix`` "_3d", hoap1's hoap1_fit)."""
+    (nusbip's x_sym; with ``suffix`` "_3d", hoap1's hoap1_fit). With ``repeats`` > 1 the raw
+    MuJoCo rate (first: ``steps_per_s``) and both walks are measured again, one after the other,
+    ``repeats`` times, and each figure is the median: the host's speed moves within a minute."""
     from tfs_controller.episode import run_episode
     from tfs_pattern_gen.core.pattern_file import load_pattern
 
     robot, terrain, pf = load_robot(robot_name), parse_terrain("flat"), load_pattern(pattern_name)
     physics_steps = round(sim_s / 0.0005)  # the episode's 2 kHz physics
-    t0 = time.perf_counter()
-    res = run_episode(robot, terrain, pf.pattern, v0, sim_s, bag_dir=work / f"inproc_bag{suffix}",
-                      frontal=pf.frontal)
-    recorded = time.perf_counter() - t0
-    if res.fell:
-        raise RuntimeError(f"the bench walk of {robot_name} fell at {res.fall_time_s} s")
-    t0 = time.perf_counter()
-    run_episode(robot, terrain, pf.pattern, v0, sim_s, bag_dir=None, frontal=pf.frontal)
-    unrecorded = time.perf_counter() - t0
-    raw = physics_steps / steps_per_s
-    return {
-        f"inproc_rtf{suffix}": res.sim_time_s / recorded,
-        f"inproc_overhead_ratio{suffix}": recorded / raw,
-        f"inproc_rtf_unrecorded{suffix}": res.sim_time_s / unrecorded,
-        f"inproc_overhead_ratio_unrecorded{suffix}": unrecorded / raw,
-    }
+    runs: list[dict[str, float]] = []
+    for k in range(repeats):
+        rate = steps_per_s if k == 0 else mujoco_steps_per_s(physics_steps // 4, robot_name)
+        bag = work / f"inproc_bag{suffix}" if k == 0 else work / f"inproc_bag{suffix}_{k}"
+        t0 = time.perf_counter()
+        res = run_episode(robot, terrain, pf.pattern, v0, sim_s, bag_dir=bag, frontal=pf.frontal)
+        recorded = time.perf_counter() - t0
+        if res.fell:
+            raise RuntimeError(f"the bench walk of {robot_name} fell at {res.fall_time_s} s")
+        t0 = time.perf_counter()
+        run_episode(robot, terrain, pf.pattern, v0, sim_s, bag_dir=None, frontal=pf.frontal)
+        unrecorded = time.perf_counter() - t0
+        raw = physics_steps / rate
+        runs.append({
+            f"inproc_rtf{suffix}": res.sim_time_s / recorded,
+            f"inproc_overhead_ratio{suffix}": recorded / raw,
+            f"inproc_rtf_unrecorded{suffix}": res.sim_time_s / unrecorded,
+            f"inproc_overhead_ratio_unrecorded{suffix}": unrecorded / raw,
+        })
+    return {name: statistics.median(r[name] for r in runs) for name in runs[0]}
 
 
 def _bridge_rtf(lines: list[str]) -> tuple[float, int]:
@@ -231,11 +239,11 @@ def run_bench(quick: bool, progress: Callable[[str], None] = print) -> dict[str,
         progress("mujoco_steps_per_s ...")
         out["mujoco_steps_per_s"] = mujoco_steps_per_s(plan.mujoco_steps)
         progress("in-process walk ...")
-        out.update(inproc_walk(plan.inproc_sim_s, out["mujoco_steps_per_s"], work))
+        out.update(inproc_walk(plan.inproc_sim_s, out["mujoco_steps_per_s"], work, repeats=plan.inproc_repeats))
         progress("in-process 3D walk (hoap1) ...")
         out["mujoco_steps_per_s_3d"] = mujoco_steps_per_s(plan.mujoco_steps, "hoap1")
         out.update(inproc_walk(plan.inproc_sim_s, out["mujoco_steps_per_s_3d"], work, "hoap1", "hoap1_fit", 0.3,
-                               "_3d"))
+                               "_3d", plan.inproc_repeats))
         progress("lockstep graph ...")
         out.update(graph_walk(plan.graph_sim_s, work))
         progress("composed graph ...")

@@ -275,7 +275,10 @@ class Episode:
         frontal: FrontalPattern | None = None,
         lateral: LateralStart | None = None,
         heading_gain: float = 0.0,
+        record_block_ticks: int | None = None,
     ) -> None:
+        """``record_block_ticks``: ticks recorded at once (``BlockRecorder``; None: its default);
+        0 records each tick as it happens (the older path, kept to check the block one against)."""
         np.random.default_rng(seed)  # no stochastic element yet: a fixed seed documents that
         self.sim = sim = BipedSim(robot, terrain, SimConfig(control_rate_hz=1000.0, physics_timestep_s=0.0005),
                                   PushSchedule(pushes))
@@ -288,6 +291,7 @@ class Episode:
         self.supervisor = supervisor
         self.tick_hook = tick_hook
         self.recorder: Any = None
+        self.block: Any = None  # a BlockRecorder: the recorder's per-tick topics by blocks
         if bag_dir is not None:
             from mujoco_bridge.inproc_recorder import InprocRecorder  # rclpy only when recording
             from mujoco_bridge.state_cdr import JointStateCdr, StateCdr
@@ -295,10 +299,15 @@ class Episode:
 
             self._cmd_topics = (JOINT_COMMANDS, REFERENCE)
             self.recorder = InprocRecorder(Path(bag_dir), robot=robot)  # + /robot_description, /tf
-            # The bridge's messages, written straight from the simulation's arrays (state_cdr).
-            self.state_cdr = StateCdr(sim)
-            self.cmd_cdr = JointStateCdr(robot.joint_names, ("effort",))
-            self.ref_cdr = JointStateCdr(robot.joint_names, ("position", "velocity"))
+            if record_block_ticks != 0:
+                from mujoco_bridge.block_recorder import BLOCK_TICKS, BlockRecorder
+
+                self.block = BlockRecorder(self.recorder, sim, record_block_ticks or BLOCK_TICKS)
+            else:
+                # The bridge's messages, written straight from the simulation's arrays (state_cdr).
+                self.state_cdr = StateCdr(sim)
+                self.cmd_cdr = JointStateCdr(robot.joint_names, ("effort",))
+                self.ref_cdr = JointStateCdr(robot.joint_names, ("position", "velocity"))
         self.result = EpisodeResult(False, None, None, 0.0, 0, bag=None if bag_dir is None else str(bag_dir))
         self.x_start = float(sim.data.qpos[0])
         self.schedule = sorted(parameter_changes, key=lambda c: c.t_s)
@@ -329,7 +338,10 @@ class Episode:
         stamp = sim.clock_ns
         s = sim.sense()
         truth = None
-        if self.recorder is not None:
+        block = self.block
+        if block is not None:
+            block.capture_state(stamp)
+        elif self.recorder is not None:
             truth = sim.ground_truth()
             rec = self.recorder
             rec.record_raw(stamp, self.state_cdr.state(stamp, s))
@@ -375,7 +387,12 @@ class Episode:
                     ctrl.shift_stance_phase(supervisor.phase_shift_s)
                 if event.kind == "touchdown":
                     result.touchdown_slopes_rad.append(supervisor.state.slopes_rad[-1])
-        if self.recorder is not None:
+        if block is not None:
+            if ctrl.mode == "walk":
+                block.capture_command(tau, ctrl.q_ref, ctrl.qd_ref)
+            else:
+                block.capture_command(tau)
+        elif self.recorder is not None:
             payloads = [(self._cmd_topics[0], self.cmd_cdr.encode(stamp, tau))]
             if ctrl.mode == "walk":
                 payloads.append((self._cmd_topics[1], self.ref_cdr.encode(stamp, ctrl.q_ref, ctrl.qd_ref)))
@@ -408,7 +425,9 @@ class Episode:
         """Close the bag (if any) and return the result; safe to call twice."""
         if not self.closed:
             self.closed = True
-            if self.recorder is not None:
+            if self.block is not None:
+                self.block.close()
+            elif self.recorder is not None:
                 self.recorder.close()
             self._finish_counts()
             self.result.warnings = self.sim.warnings()

@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+import ast
 import struct
 from collections import defaultdict
 from collections.abc import Mapping, Sequence
+from functools import lru_cache
 from io import BytesIO, StringIO
 from pathlib import Path
 from types import MethodType, TracebackType
 from typing import Any, Literal, Self
 
 import numpy as np
+from numpy.typing import NDArray
 from rosbags.interfaces import Connection
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.rosbag2.metadata import parse_qos
@@ -19,9 +22,9 @@ from rosbags.typesys import Stores, get_typestore
 from rosbags.typesys.store import Typestore
 from ruamel.yaml import YAML
 
-# An MCAP Message record: opcode, record length, then channel id, sequence, log and publish time.
-_MESSAGE_HEAD = struct.Struct("<BQHIQQ")
-_MESSAGE_FIXED = 2 + 4 + 8 + 8
+from mujoco_bridge.bag.rows import MESSAGE_FIXED as _MESSAGE_FIXED
+from mujoco_bridge.bag.rows import MESSAGE_HEAD as _MESSAGE_HEAD
+from mujoco_bridge.bag.rows import RecordRows
 
 #: Metadata format version rosbag2 writes on Jazzy (offered_qos_profiles as a list).
 ROSBAG2_VERSION: Literal[9] = 9
@@ -31,11 +34,23 @@ def qos_yaml(profiles: Sequence[Mapping[str, Any]]) -> str:
     """Dump offered QoS profiles (rosbag2 v9 dicts: ``history: keep_last`` ...) as a YAML string."""
     if not profiles:
         return ""
+    return _qos_yaml(repr([list(dict(p).items()) for p in profiles]))  # plain values: repr round-trips
+
+
+@lru_cache(maxsize=64)
+def _qos_yaml(key: str) -> str:
+    """Once per distinct profile list (a bag's topics share a few): a YAML dump costs milliseconds."""
+    profiles = [dict(p) for p in ast.literal_eval(key)]
     stream = StringIO()
     yaml = YAML(typ="safe")
     yaml.default_flow_style = False
-    yaml.dump([dict(p) for p in profiles], stream)
+    yaml.dump(profiles, stream)
     return stream.getvalue().strip()
+
+
+@lru_cache(maxsize=64)
+def _parse_qos(text: str) -> tuple[Any, ...]:
+    return tuple(parse_qos(text))
 
 
 def _close_chunk(storage: Any) -> None:
@@ -56,9 +71,15 @@ def _close_chunk(storage: Any) -> None:
     bio.write(compressed)
     chunk_end = bio.tell()
     offsets: list[tuple[int, int]] = []
+    row_index = getattr(storage, "row_index", {})  # BagWriter.write_rows' entries, as arrays
     for cid, msgs in chunk.msgs.items():
         offsets.append((cid, bio.tell()))
-        index = np.array(msgs, dtype="<u8").tobytes()  # (log time, offset) pairs
+        pairs = np.array(msgs, dtype="<u8").reshape(-1, 2)  # (log time, offset) pairs
+        if row_index.get(cid):
+            pairs = np.concatenate([pairs, *row_index[cid]])
+            if msgs:  # both kinds: back to the order written, which is the offsets' order
+                pairs = pairs[np.argsort(pairs[:, 1], kind="stable")]
+        index = pairs.tobytes()
         bio.write(struct.pack("<BQHI", 0x07, 2 + 4 + len(index), cid, len(index)))
         bio.write(index)
     info = BytesIO()
@@ -70,6 +91,7 @@ def _close_chunk(storage: Any) -> None:
     info.write(tail + struct.pack("<Q", len(data)))
     storage.chunks.append(info)
     storage.chunk = PendingChunk(2**63 - 1, 0, BytesIO(), defaultdict(list))
+    storage.row_index = defaultdict(list)
 
 
 class BagWriter:
@@ -92,6 +114,7 @@ class BagWriter:
         self._writer.open()
         storage = self._writer.storage
         storage.close_chunk = MethodType(_close_chunk, storage)  # type: ignore[union-attr]
+        storage.row_index = defaultdict(list)  # type: ignore[union-attr]
         self._connections: list[Connection] = []
         self._cids: list[int] = []  # each handle's MCAP channel id
         self._last_flush_ns: int | None = None
@@ -121,7 +144,7 @@ class BagWriter:
         ``offered_qos_profiles`` is a YAML list of QoS dicts (as rosbag2 stores it).
         ``msgdef``/``rihs01`` bypass the typestore (used by recovery for unknown types).
         """
-        qos = parse_qos(offered_qos_profiles) if offered_qos_profiles else []
+        qos = list(_parse_qos(offered_qos_profiles)) if offered_qos_profiles else []
         if msgdef is None and msgtype not in self._typestore.fielddefs:
             raise ValueError(f"{topic}: message type {msgtype!r} is unknown to the ROS2_JAZZY typestore")
         conn = self._writer.add_connection(
@@ -175,6 +198,79 @@ class BagWriter:
         if bio.tell() > 2**20:  # rosbags' own chunk size
             storage.close_chunk()  # type: ignore[attr-defined]
         self._maybe_flush(ts)
+
+    def cid(self, handle: int) -> int:
+        """The MCAP channel id of a handle (for ``RecordRows``)."""
+        return self._cids[handle]
+
+    def write_rows(self, rows: RecordRows, stamps_ns: NDArray[np.int64],
+                   inserts: Mapping[int, Sequence[tuple[int, bytes]]] | None = None, insert_before: int = 0) -> None:
+        """The first ``len(stamps_ns)`` rows of ``rows`` (times already set, stamps increasing),
+        as ``write_batch`` would write each row; ``inserts`` {row: messages} puts other
+        messages of that row's log time before its record ``insert_before``."""
+        storage = self._writer.storage
+        if storage is None:
+            raise ValueError("the bag is closed")
+        n = len(stamps_ns)
+        if n == 0:
+            return
+        inserts = inserts or {}
+        chunk = storage.chunk  # type: ignore[attr-defined]
+        bio, msgs, row_index = chunk.bio, chunk.msgs, storage.row_index  # type: ignore[attr-defined]
+        stats, counts = storage.channel_stats, self._writer.counts  # type: ignore[attr-defined]
+        width, starts, cids = rows.width, rows.starts, rows.cids
+        split = starts[insert_before] if insert_before < len(starts) else width
+        # A channel's index follows the chunk's first message on it (dict order): as write_batch.
+        first = [self._cids[h] for h, _ in inserts.get(0, ())]
+        for cid in (*cids[:insert_before], *first, *cids[insert_before:]):
+            msgs[cid]
+        # Each record's offset: its row's start, shifted by what the inserts add before it.
+        added = np.zeros(n + 1, np.int64)
+        base = bio.tell()
+        for r in sorted(inserts):
+            added[r + 1] = sum(_MESSAGE_HEAD.size + len(data) for _, data in inserts[r])
+        before_row = np.cumsum(added)[:n]
+        row_start = base + np.arange(n, dtype=np.int64) * width + before_row
+        # Every record's (log time, offset) index entry of the block, one (n, 2) slice per channel.
+        pairs = np.empty((len(cids), n, 2), "<u8")
+        pairs[:, :, 0] = stamps_ns[:n]
+        pairs[:, :, 1] = row_start[None, :] + np.array(starts)[:, None]
+        if inserts:
+            pairs[insert_before:, :, 1] += added[1:].astype("<u8")  # the row's own insert comes first
+        for k, cid in enumerate(cids):
+            row_index[cid].append(pairs[k])
+        stamps = stamps_ns.tolist()
+        done = 0
+        for r in sorted(inserts):
+            if r > done:
+                bio.write(rows.array[done:r].data)
+            ts, row = stamps[r], rows.array[r]
+            bio.write(row[:split].data)
+            for handle, data in inserts[r]:
+                cid = self._cids[handle]
+                msgs[cid].append((ts, bio.tell()))
+                bio.write(_MESSAGE_HEAD.pack(0x05, _MESSAGE_FIXED + len(data), cid, 0, ts, ts))
+                bio.write(data)
+                stats[cid] += 1
+                counts[cid] += 1
+            bio.write(row[split:].data)
+            done = r + 1
+        if n > done:
+            bio.write(rows.array[done:n].data)
+        for cid in cids:
+            stats[cid] += n
+            counts[cid] += n
+        first_ts, last = stamps[0], stamps[-1]
+        w = self._writer
+        w.min_timestamp = min(first_ts, w.min_timestamp)
+        w.max_timestamp = max(last, w.max_timestamp)
+        storage.message_start_time = min(first_ts, storage.message_start_time)  # type: ignore[attr-defined]
+        storage.message_end_time = max(last, storage.message_end_time)  # type: ignore[attr-defined]
+        chunk.message_start_time = min(first_ts, chunk.message_start_time)
+        chunk.message_end_time = max(last, chunk.message_end_time)
+        if bio.tell() > 2**20:
+            storage.close_chunk()  # type: ignore[attr-defined]
+        self._maybe_flush(last)
 
     def write_msg(self, handle: int, timestamp_ns: int, msg: object) -> None:
         """Serialize a rosbags typestore message object and write it."""

@@ -42,23 +42,25 @@ def fall_reason(sim: BipedSim, stand_z_m: float, truth: GroundTruth | None = Non
     return None
 
 
-_DIVERGENCE_INDEX = [int(w) for w in DIVERGENCE_WARNINGS]
+class DivergenceWatch:
+    """MuJoCo's warning counters of one MjData, read before and after a control tick's steps."""
 
+    def __init__(self, data: mujoco.MjData) -> None:
+        # A view of the counters, kept: MjData's memory never moves, and a fresh struct
+        # read costs more than the rest of the check (it runs twice a tick).
+        self._numbers = data.warning.number
 
-def warning_counts(data: mujoco.MjData) -> tuple[int, ...]:
-    # one array read, not three struct reads (a tick's cost: this runs twice every tick)
-    return tuple(data.warning.number[_DIVERGENCE_INDEX].tolist())
+    def counts(self) -> list[int]:
+        return self._numbers.tolist()  # type: ignore[no-any-return]
 
-
-def check_divergence(data: mujoco.MjData, before: tuple[int, ...], time_s: float) -> None:
-    """Raise SimulationDivergedError when a divergence warning was raised since ``before``
-    (``warning_counts``). MuJoCo checks positions, velocities and accelerations for NaN and huge
-    values itself, and resets the state when it warns: a non-finite state never outlives a step."""
-    after = warning_counts(data)
-    if after == before:  # every tick of a healthy run
-        return
-    raised = [w.name for w, a, b in zip(DIVERGENCE_WARNINGS, after, before, strict=True) if a > b]
-    if raised:
-        raise SimulationDivergedError(f"simulation diverged at {time_s:.3f} s (MuJoCo {', '.join(raised)}: "
-                                 "NaN, infinite or huge values; MuJoCo reset the state)")
-
+    def check(self, before: list[int], time_s: float) -> None:
+        """Raise SimulationDivergedError when a divergence warning was raised since ``before``
+        (``counts``). MuJoCo checks positions, velocities and accelerations for NaN and huge
+        values itself, and resets the state when it warns: a non-finite state never outlives a step."""
+        after = self._numbers.tolist()
+        if after == before:  # every tick of a healthy run
+            return
+        raised = [w.name for w in DIVERGENCE_WARNINGS if after[int(w)] > before[int(w)]]
+        if raised:
+            raise SimulationDivergedError(f"simulation diverged at {time_s:.3f} s (MuJoCo {', '.join(raised)}: "
+                                          "NaN, infinite or huge values; MuJoCo reset the state)")

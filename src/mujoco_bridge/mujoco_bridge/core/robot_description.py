@@ -217,6 +217,21 @@ class TfTree:
             self._q[i, 3] = math.cos(half)
         return LinkTransforms(self.parents, self.children, self._t.copy(), self._q.copy())
 
+    def transforms_block(self, joint_position_rad: NDArray[np.float64], trunk_position_m: NDArray[np.float64],
+                         trunk_rotation_xyzw: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``transforms`` for m instants at once: joint positions (m, joints) in ``self.joints``
+        order, the trunk's (m, 3) and (m, 4); translations (m, frames, 3), rotations (m, frames, 4)."""
+        m = len(joint_position_rad)
+        t = np.broadcast_to(self._t, (m, *self._t.shape)).copy()
+        t[:, 0] = trunk_position_m
+        q = np.zeros((m, *self._q.shape))
+        q[:, 0] = trunk_rotation_xyzw
+        half = 0.5 * joint_position_rad
+        for i, axis in enumerate(self._axis, start=1):
+            q[:, i, axis] = np.sin(half[:, i - 1])
+            q[:, i, 3] = np.cos(half[:, i - 1])
+        return t, q
+
 
 def _cdr_string(buf: bytearray, text: str) -> None:
     while len(buf) % 4:
@@ -258,6 +273,23 @@ class TfEncoder:
             self._STAMP.pack_into(buf, s_at, sec, nanosec)
             self._POSE.pack_into(buf, p_at, *poses[i])
         return bytes(buf)
+
+
+    def encode_block(self, stamps_ns: NDArray[np.int64], translation_m: NDArray[np.float64],
+                     rotation_xyzw: NDArray[np.float64]) -> list[bytes]:
+        """``encode`` of m trees (``TfTree.transforms_block``'s arrays) at once."""
+        m = len(stamps_ns)
+        out = np.tile(np.frombuffer(self._template, np.uint8), (m, 1))
+        stamp = np.empty((m, 2), "<u4")
+        stamp[:, 0] = stamps_ns // 1_000_000_000
+        stamp[:, 1] = stamps_ns % 1_000_000_000
+        stamp_bytes = stamp.view(np.uint8)
+        poses = np.ascontiguousarray(np.concatenate([translation_m, rotation_xyzw], axis=2), "<f8")
+        pose_bytes = poses.view(np.uint8).reshape(m, -1, 56)
+        for i, (s_at, p_at) in enumerate(zip(self._stamp_at, self._pose_at, strict=True)):
+            out[:, s_at : s_at + 8] = stamp_bytes
+            out[:, p_at : p_at + 56] = pose_bytes[:, i]
+        return [row.tobytes() for row in out]
 
 
 def cdr_string_message(text: str) -> bytes:

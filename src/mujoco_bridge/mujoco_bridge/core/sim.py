@@ -16,7 +16,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from mujoco_bridge.core.episode_end import check_divergence, warning_counts
+from mujoco_bridge.core.episode_end import DivergenceWatch
 from mujoco_bridge.core.mjcf import build_model, home_qpos
 from mujoco_bridge.core.pushes import PushSchedule
 from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, RobotSpec
@@ -71,6 +71,22 @@ class SensorReading:
     ankle_torque_nm: NDArray[np.float64] = field(default_factory=lambda: np.zeros((2, 3)))
 
 
+def reading_size(n_joints: int) -> int:
+    """Floats in a flat SensorReading (see ``reading_views``)."""
+    return 3 * n_joints + 4 + 3 + 3 + len(CONTACT_POINTS) + 6 + 6
+
+
+def reading_views(flat: NDArray[np.float64], n_joints: int) -> SensorReading:
+    """A SensorReading whose fields are views into ``flat`` (last axis ``reading_size``): one
+    tick's buffer, or a block of ticks (leading axes kept, e.g. (N, size) gives (N, joints) ...)."""
+    lead = flat.shape[:-1]
+    sizes = (n_joints, n_joints, n_joints, 4, 3, 3, len(CONTACT_POINTS), 6, 6)
+    ends = np.cumsum(sizes).tolist()
+    parts = [flat[..., e - n : e] for e, n in zip(ends, sizes, strict=True)]
+    return SensorReading(*parts[:7], ankle_force_n=parts[7].reshape(*lead, 2, 3),
+                         ankle_torque_nm=parts[8].reshape(*lead, 2, 3))
+
+
 @dataclass
 class GroundTruth:
     """Analysis-only state: never fed to a controller."""
@@ -87,6 +103,19 @@ class GroundTruth:
     trunk_quat_wxyz: NDArray[np.float64] = field(default_factory=lambda: np.array([1.0, 0.0, 0.0, 0.0]))
     trunk_angular_velocity_rad_s: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))  # world
     trunk_roll_rad: float = 0.0  # 3D only (0 on a planar robot)
+
+
+@dataclass(frozen=True)
+class TruthIndex:
+    """Where ``BipedSim.ground_truth`` reads in MjData (for a recorder that does it by blocks)."""
+
+    trunk: int  # body
+    foot_bodies: tuple[int, ...]  # FEET order
+    ankle_joints: tuple[int, ...]  # FEET order
+    com_adr: int  # sensordata of the whole-body CoM
+    is_3d: bool
+    root_pitch_qpos: int = -1  # planar only
+    root_dofs: tuple[int, ...] = ()  # planar only: x, z, pitch
 
 
 def euler_from_quat_wxyz(q: NDArray[np.float64]) -> tuple[float, float, float]:
@@ -121,15 +150,13 @@ class BipedSim:
         self._clock_offset_ns = 0  # keeps the clock monotonic across resets
         self._tick = 0
         self._index_model()
-        self._reading = SensorReading(
-            joint_position_rad=np.zeros(n_joints),
-            joint_velocity_rad_s=np.zeros(n_joints),
-            joint_effort_nm=np.zeros(n_joints),
-            imu_orientation_xyzw=np.zeros(4),
-            imu_angular_velocity_rad_s=np.zeros(3),
-            imu_linear_acceleration_m_s2=np.zeros(3),
-            contact_normal_force_n=np.zeros(len(CONTACT_POINTS)),
-        )
+        # One flat buffer under every field (views): a recorder copies a tick's reading in one go.
+        self.reading_flat = np.zeros(reading_size(n_joints))
+        self._reading = reading_views(self.reading_flat, n_joints)
+        self._watch = DivergenceWatch(self.data)
+        # MjData's arrays, kept: each attribute read makes a new numpy view (MjData's memory stays put).
+        self._sense_sources = (self.data.qpos, self.data.qvel, self.data.sensordata)
+        self._sensed_tail = self.reading_flat[3 * n_joints :]
         self.reset()
 
     def _index_model(self) -> None:
@@ -164,6 +191,10 @@ class BipedSim:
         # (2, 3) sensordata indices of each foot's force and torque triples
         self._ft_force_idx = np.array([[sensor_adr(f"{f}_ankle_force") + k for k in range(3)] for f in FEET])
         self._ft_torque_idx = np.array([[sensor_adr(f"{f}_ankle_torque") + k for k in range(3)] for f in FEET])
+        q = self._quat_adr
+        self._sense_idx = np.concatenate((
+            [q + 1, q + 2, q + 3, q], self._gyro_adr + np.arange(3), self._accel_adr + np.arange(3),
+            self._touch_adr, self._ft_force_idx.ravel(), self._ft_torque_idx.ravel())).astype(np.intp)
         self._geom_foot = np.full(m.ngeom, -1)  # index into FEET of each contact-point geom
         for p in CONTACT_POINTS:
             self._geom_foot[sid(mujoco.mjtObj.mjOBJ_GEOM, p)] = FEET.index(p.split("_", 1)[0])
@@ -219,7 +250,8 @@ class BipedSim:
         np.maximum(applied, -self._torque_limit, out=applied)  # clamp_torques, in place
         d = self.data
         d.ctrl[self._actuator] = applied
-        before = warning_counts(d)
+        watch = self._watch
+        before = watch.counts()
         model, trunk, pushes = self.model, self._trunk, self.pushes
         for _ in range(self.config.substeps):
             if pushes:
@@ -228,24 +260,27 @@ class BipedSim:
             mujoco.mj_step(model, d)
         self._tick += 1
         # MuJoCo resets the state (and its clock) on a divergence: the time is the tick count's.
-        check_divergence(d, before, self._tick * self.config.control_period_ns * 1e-9)
+        watch.check(before, self._tick * self.config.control_period_ns * 1e-9)
 
     # --- read-out -------------------------------------------------------------
 
     def sense(self) -> SensorReading:
         """Real sensing only: IMU, joint encoders, applied efforts, contact switches."""
-        d, r = self.data, self._reading
-        r.joint_position_rad[:] = d.qpos[self._qpos_adr]
-        r.joint_velocity_rad_s[:] = d.qvel[self._dof_adr]
+        r, (qpos, qvel, sensordata) = self._reading, self._sense_sources
+        # Gathers straight into the reading's buffer (reading_views' order): the IMU (quaternion
+        # as x, y, z, w), the contact switches and the ankle F/T in one.
+        qpos.take(self._qpos_adr, out=r.joint_position_rad)
+        qvel.take(self._dof_adr, out=r.joint_velocity_rad_s)
         r.joint_effort_nm[:] = self._applied
-        w, x, y, z = d.sensordata[self._quat_adr : self._quat_adr + 4]
-        r.imu_orientation_xyzw[:] = (x, y, z, w)
-        r.imu_angular_velocity_rad_s[:] = d.sensordata[self._gyro_adr : self._gyro_adr + 3]
-        r.imu_linear_acceleration_m_s2[:] = d.sensordata[self._accel_adr : self._accel_adr + 3]
-        r.contact_normal_force_n[:] = d.sensordata[self._touch_adr]
-        r.ankle_force_n[:] = d.sensordata[self._ft_force_idx]
-        r.ankle_torque_nm[:] = d.sensordata[self._ft_torque_idx]
+        sensordata.take(self._sense_idx, out=self._sensed_tail)
         return r
+
+    @property
+    def truth_index(self) -> TruthIndex:
+        return TruthIndex(self._trunk, tuple(self._foot_bodies.tolist()), tuple(self._ankle_joints.tolist()),
+                          self._com_adr, self.robot.is_3d,
+                          -1 if self.robot.is_3d else self._root_pitch,
+                          () if self.robot.is_3d else tuple(self._root_dof))
 
     def ground_truth(self) -> GroundTruth:
         d = self.data

@@ -1,0 +1,142 @@
+"""An in-process run's per-tick topics recorded a block of ticks at a time.
+
+Per tick, ``InprocRecorder.record_raw`` costs a recorded in-process tick more than the
+simulation and the controller together: a GroundTruth, a payload per topic (a stamp and a
+numpy assignment per field) and an MCAP record each, all in Python. Here a tick only copies
+its raw arrays (the reading, the MjData arrays ground truth is made from, the command and the
+reference) into rows; once per block, every topic's payload fields are written for all the
+block's ticks with one numpy assignment each, into MCAP records laid out as rows
+(``bag.rows``). The bytes are those of the per-tick path: the same templates
+(``state_cdr``), the same topic order within a tick, /tf at the same ticks
+(``tfs_controller`` ``test_block_recording.py`` compares the two bags message by message).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from mujoco_bridge.bag.rows import RecordRows, cdr_stamps, float_columns
+from mujoco_bridge.core.sim import BipedSim, reading_size, reading_views
+from mujoco_bridge.core.truth_block import TruthBlock
+from mujoco_bridge.inproc_recorder import InprocRecorder
+from mujoco_bridge.state_cdr import Fill, JointStateCdr, PayloadTemplate, StateCdr
+from mujoco_bridge.state_msgs import JOINT_COMMANDS, PUSH, REFERENCE
+
+BLOCK_TICKS = 100  # 0.1 s at 1 kHz: a crash loses at most the bag's flush period plus this
+
+# The per-tick push fill makes a tuple of one float; a block needs (n, 3).
+_BLOCK_FILLS: dict[str, dict[str, Fill]] = {PUSH.name: {"force": lambda g: np.multiply.outer(g.push_force_n,
+                                                                                             (1.0, 0.0, 0.0))}}
+
+
+class BlockRecorder:
+    """Records the bridge's state and ground truth, the command and the reference of each tick
+    of ``sim`` into ``recorder``'s bag: ``capture_state`` before the controller runs, then
+    ``capture_command``; ``close`` writes what is left and closes the bag."""
+
+    def __init__(self, recorder: InprocRecorder, sim: BipedSim, block_ticks: int = BLOCK_TICKS) -> None:
+        if block_ticks < 1:
+            raise ValueError(f"block_ticks must be >= 1, got {block_ticks}")
+        self.recorder, self.sim = recorder, sim
+        names = sim.joint_names
+        self._n_joints = n = len(names)
+        self._names = list(names)
+        cap = self.capacity = block_ticks
+        self.stamps = np.zeros(cap, np.int64)
+        self.reading = np.zeros((cap, reading_size(n)))
+        self.truth = TruthBlock(sim, cap)
+        self.tau = np.zeros((cap, n))
+        self.q_ref = np.zeros((cap, n))
+        self.qd_ref = np.zeros((cap, n))
+        self._rows_with_ref: bool | None = None  # the block's layout, set by its first tick
+        self.n = 0
+        state = StateCdr(sim)
+        cmd = JointStateCdr(names, ("effort",)).template
+        ref = JointStateCdr(names, ("position", "velocity")).template
+        entries: list[tuple[Any, PayloadTemplate, str]] = [
+            *((t, p, "state") for t, p in state.state_templates),
+            *((t, p, "truth") for t, p in state.truth_templates),
+            (JOINT_COMMANDS, cmd, "cmd"),
+        ]
+        self._tf_before = len(state.state_templates) + len(state.truth_templates)  # /tf after ground truth
+        self._layouts = {False: entries, True: [*entries, (REFERENCE, ref, "ref")]}
+        writer = recorder.writer
+        self._rows = {
+            with_ref: RecordRows([writer.cid(recorder.handle(t)) for t, _, _ in layout],
+                                 [p.template for _, p, _ in layout], cap)
+            for with_ref, layout in self._layouts.items()
+        }
+
+    def capture_state(self, stamp_ns: int) -> None:
+        """This tick's stamp, ``sim.sense()``'s reading (read just before) and the MjData ground truth needs."""
+        i = self.n
+        self.stamps[i] = stamp_ns
+        self.reading[i] = self.sim.reading_flat
+        self.truth.capture(i)
+
+    def capture_command(self, tau: NDArray[np.float64], q_ref: NDArray[np.float64] | None = None,
+                        qd_ref: NDArray[np.float64] | None = None) -> None:
+        """The tick's command, and its reference when the controller has one; ends the tick."""
+        i = self.n
+        self.tau[i] = tau
+        with_ref = q_ref is not None
+        if with_ref:
+            self.q_ref[i] = q_ref
+            self.qd_ref[i] = qd_ref
+        if self._rows_with_ref is not None and with_ref != self._rows_with_ref:
+            self._write(i)  # a block holds one layout: the ticks before go now
+            self._move(i, 0)
+            i = 0
+        self._rows_with_ref = with_ref
+        self.n = i + 1
+        if self.n == self.capacity:
+            self.flush()
+
+    def flush(self) -> None:
+        """Write the captured ticks."""
+        if self.n:
+            self._write(self.n)
+        self.n = 0
+        self._rows_with_ref = None
+
+    def close(self) -> None:
+        self.flush()
+        self.recorder.close()
+
+    def _move(self, src: int, dst: int) -> None:
+        for a in (self.stamps, self.reading, self.tau, self.q_ref, self.qd_ref):
+            a[dst] = a[src]
+        self.truth.move(src, dst)
+
+    def _write(self, n: int) -> None:
+        with_ref = bool(self._rows_with_ref)
+        rows, stamps = self._rows[with_ref], self.stamps[:n]
+        reading = reading_views(self.reading[:n], self._n_joints)
+        truth = self.truth.truth(n)
+        sources = {"state": reading, "truth": truth, "cmd": (self.tau[:n],),
+                   "ref": (self.q_ref[:n], self.qd_ref[:n])}
+        rows.set_times(stamps)
+        cdr_stamp = cdr_stamps(stamps)
+        for k, (topic, template, key) in enumerate(self._layouts[with_ref]):
+            payload = rows.payload(k)[:n]
+            at = template.stamp_offset
+            payload[:, at : at + 8] = cdr_stamp
+            source = sources[key]
+            block_fills = _BLOCK_FILLS.get(topic.name, {})
+            for name, offset, count, fill in template.field_layout:
+                fill = block_fills.get(name, fill)
+                payload[:, offset : offset + 8 * count] = float_columns(fill(source), n, count)
+        self.recorder.write_pending()
+        self.recorder.writer.write_rows(rows, stamps, self._tf(stamps, reading.joint_position_rad, truth),
+                                        insert_before=self._tf_before)
+
+    def _tf(self, stamps: NDArray[np.int64], joints: NDArray[np.float64], truth: Any) \
+            -> dict[int, list[tuple[int, bytes]]]:
+        """/tf (and /robot_description once) at the ticks the per-tick path writes them."""
+        tf = self.recorder.tf
+        if tf is None:
+            return {}
+        return tf.trees(stamps, self._names, joints, truth.trunk_position_m, truth.trunk_quat_wxyz[:, [1, 2, 3, 0]])
