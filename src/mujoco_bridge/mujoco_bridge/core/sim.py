@@ -83,8 +83,8 @@ def reading_views(flat: NDArray[np.float64], n_joints: int) -> SensorReading:
     sizes = (n_joints, n_joints, n_joints, 4, 3, 3, len(CONTACT_POINTS), 6, 6)
     ends = np.cumsum(sizes).tolist()
     parts = [flat[..., e - n : e] for e, n in zip(ends, sizes, strict=True)]
-    return SensorReading(*parts[:7], ankle_force_n=parts[7].reshape(*lead, 2, 3),
-                         ankle_torque_nm=parts[8].reshape(*lead, 2, 3))
+    return SensorReading(parts[0], parts[1], parts[2], parts[3], parts[4], parts[5], parts[6],
+                         ankle_force_n=parts[7].reshape(*lead, 2, 3), ankle_torque_nm=parts[8].reshape(*lead, 2, 3))
 
 
 @dataclass
