@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 import mujoco
 
 if TYPE_CHECKING:  # sim.py imports this module
-    from mujoco_bridge.core.sim import BipedSim, GroundTruth
+    from mujoco_bridge.core.sim import BipedSim, FallView, GroundTruth
 
 FALL_HIP_HEIGHT_FRACTION = 0.6  # hip below this fraction of its standing height above the ground
 FALL_PITCH_RAD = 0.8
@@ -29,7 +29,7 @@ class SimulationDivergedError(RuntimeError):
 
 def fall_reason(sim: BipedSim, stand_z_m: float, truth: GroundTruth | None = None) -> str | None:
     """Why the robot has fallen (ground truth, ``truth`` when already read this tick), or None."""
-    gt = sim.ground_truth() if truth is None else truth
+    gt: GroundTruth | FallView = sim.fall_view() if truth is None else truth
     x, _, z = gt.trunk_position_m
     if z - sim.terrain.height_at(float(x)) < FALL_HIP_HEIGHT_FRACTION * stand_z_m:
         return "trunk too low"

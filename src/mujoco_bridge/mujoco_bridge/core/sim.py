@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import mujoco
 import numpy as np
@@ -105,6 +106,15 @@ class GroundTruth:
     trunk_roll_rad: float = 0.0  # 3D only (0 on a planar robot)
 
 
+class FallView(NamedTuple):
+    """The ground truth the fall test reads (``episode_end.fall_reason``)."""
+
+    trunk_position_m: list[float]
+    non_foot_contact: bool
+    trunk_pitch_rad: float
+    trunk_roll_rad: float
+
+
 @dataclass(frozen=True)
 class TruthIndex:
     """Where ``BipedSim.ground_truth`` reads in MjData (for a recorder that does it by blocks)."""
@@ -154,6 +164,11 @@ class BipedSim:
         self.reading_flat = np.zeros(reading_size(n_joints))
         self._reading = reading_views(self.reading_flat, n_joints)
         self._watch = DivergenceWatch(self.data)
+        # Kept for step(), which runs every tick: properties and views made once.
+        self._substeps = self.config.substeps
+        self._period_s = self.config.control_period_ns * 1e-9
+        self._neg_torque_limit = -self._torque_limit
+        self._ctrl = self.data.ctrl
         # MjData's arrays, kept: each attribute read makes a new numpy view (MjData's memory stays put).
         self._sense_sources = (self.data.qpos, self.data.qvel, self.data.sensordata)
         self._sensed_tail = self.reading_flat[3 * n_joints :]
@@ -247,20 +262,22 @@ class BipedSim:
         """Hold the (clamped) torques for one control period."""
         applied = self._applied
         np.minimum(np.asarray(torques_nm, dtype=np.float64), self._torque_limit, out=applied)
-        np.maximum(applied, -self._torque_limit, out=applied)  # clamp_torques, in place
+        np.maximum(applied, self._neg_torque_limit, out=applied)  # clamp_torques, in place
         d = self.data
-        d.ctrl[self._actuator] = applied
+        self._ctrl[self._actuator] = applied
         watch = self._watch
         before = watch.counts()
-        model, trunk, pushes = self.model, self._trunk, self.pushes
-        for _ in range(self.config.substeps):
-            if pushes:
+        model, trunk = self.model, self._trunk
+        pushes = self.pushes if self.pushes else None  # pushes can be added while it runs (the bridge)
+        for _ in range(self._substeps):
+            if pushes is not None:
                 t_clock = (self._clock_offset_ns + d.time * 1e9) * 1e-9
                 d.xfrc_applied[trunk, 0] = pushes.force_at(t_clock)
             mujoco.mj_step(model, d)
         self._tick += 1
-        # MuJoCo resets the state (and its clock) on a divergence: the time is the tick count's.
-        watch.check(before, self._tick * self.config.control_period_ns * 1e-9)
+        if watch.counts() != before:
+            # MuJoCo resets the state (and its clock) on a divergence: the time is the tick count's.
+            watch.check(before, self._tick * self._period_s)
 
     # --- read-out -------------------------------------------------------------
 
@@ -282,17 +299,29 @@ class BipedSim:
                           -1 if self.robot.is_3d else self._root_pitch,
                           () if self.robot.is_3d else tuple(self._root_dof))
 
-    def ground_truth(self) -> GroundTruth:
+    def non_foot_contact(self) -> bool:
+        """A robot geom touching the ground that is not one of the eight contact points: a fall."""
         d = self.data
         n = d.ncon
-        non_foot = False
         if n:
-            # A robot geom touching the ground that is not one of the eight contact points: a fall.
             is_ground, geom_foot = self._is_ground_list, self._geom_foot_list
             for g0, g1 in d.contact.geom[:n].tolist():
                 if geom_foot[g1 if is_ground[g0] else g0] < 0:
-                    non_foot = True
-                    break
+                    return True
+        return False
+
+    def fall_view(self) -> FallView:
+        """What the fall test reads of ground truth, without the rest (it runs every few ticks)."""
+        d = self.data
+        if self.robot.is_3d:
+            roll, pitch, _ = euler_from_quat_wxyz(d.qpos[3:7])
+        else:
+            pitch, roll = float(d.qpos[self._root_pitch]), 0.0
+        return FallView(d.xpos[self._trunk].tolist(), self.non_foot_contact(), float(pitch), float(roll))
+
+    def ground_truth(self) -> GroundTruth:
+        d = self.data
+        non_foot = self.non_foot_contact()
         # cfrc_ext: the contact wrench on each body, MuJoCo's sum of the same contact forces as
         # mj_contactForce gives one by one, about the subtree CoM of the tree (the trunk).
         # Filled by mj_rnePostConstraint, which the accelerometer's presence makes every step run.
