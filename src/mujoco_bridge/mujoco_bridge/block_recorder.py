@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from mujoco_bridge.bag.rows import RecordRows, cdr_stamps, float_columns
+from mujoco_bridge.bag.rows import RecordRows, cdr_stamps
 from mujoco_bridge.core.sim import BipedSim, reading_size, reading_views
 from mujoco_bridge.core.truth_block import TruthBlock
 from mujoco_bridge.inproc_recorder import InprocRecorder
@@ -68,6 +68,17 @@ class BlockRecorder:
             with_ref: RecordRows([writer.cid(recorder.handle(t)) for t, _, _ in layout],
                                  [p.template for _, p, _ in layout], cap)
             for with_ref, layout in self._layouts.items()
+        }
+        # Per layout and record: its source, its stamp's columns, and each field's float64
+        # columns with the fill that makes them (views into the rows, made once).
+        self._fills = {
+            with_ref: [
+                (key, rows.payload_stamp(k, template.stamp_offset),
+                 [(rows.payload_floats(k, offset, count), count, _BLOCK_FILLS.get(topic.name, {}).get(name, fill))
+                  for name, offset, count, fill in template.field_layout])
+                for k, (topic, template, key) in enumerate(self._layouts[with_ref])
+            ]
+            for with_ref, rows in self._rows.items()
         }
 
     def capture_state(self, stamp_ns: int) -> None:
@@ -120,15 +131,11 @@ class BlockRecorder:
                    "ref": (self.q_ref[:n], self.qd_ref[:n])}
         rows.set_times(stamps)
         cdr_stamp = cdr_stamps(stamps)
-        for k, (topic, template, key) in enumerate(self._layouts[with_ref]):
-            payload = rows.payload(k)[:n]
-            at = template.stamp_offset
-            payload[:, at : at + 8] = cdr_stamp
+        for key, stamp_columns, fields in self._fills[with_ref]:
+            stamp_columns[:n] = cdr_stamp
             source = sources[key]
-            block_fills = _BLOCK_FILLS.get(topic.name, {})
-            for name, offset, count, fill in template.field_layout:
-                fill = block_fills.get(name, fill)
-                payload[:, offset : offset + 8 * count] = float_columns(fill(source), n, count)
+            for columns, count, fill in fields:
+                columns[:n] = np.reshape(fill(source), (n, count))
         self.recorder.write_pending()
         self.recorder.writer.write_rows(rows, stamps, self._tf(stamps, reading.joint_position_rad, truth),
                                         insert_before=self._tf_before)

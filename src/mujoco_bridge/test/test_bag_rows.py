@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from mujoco_bridge.bag import BagWriter
 from mujoco_bridge.bag.reader import open_reader
-from mujoco_bridge.bag.rows import RecordRows, cdr_stamps, float_columns
+from mujoco_bridge.bag.rows import RecordRows, cdr_stamps
 
 TOPICS = ("/a", "/b", "/c", "/d")
 
@@ -64,9 +64,12 @@ def test_rows_write_the_bytes_of_one_batch_per_tick(tmp_path_factory, case) -> N
 
 def test_stamp_and_float_columns_are_cdr() -> None:
     stamps = np.array([0, 1_500_000_001, 7 * 10**9 + 9], np.int64)
-    raw = cdr_stamps(stamps)
-    assert raw.shape == (3, 8)
-    assert raw[1].tobytes() == (1).to_bytes(4, "little") + (500_000_001).to_bytes(4, "little")
-    values = np.arange(6.0).reshape(3, 2)
-    assert float_columns(values, 3, 2)[2].tobytes() == np.array([4.0, 5.0], "<f8").tobytes()
-    assert float_columns(np.array([True, False, True]), 3, 1)[:, :8].view("<f8").ravel().tolist() == [1.0, 0.0, 1.0]
+    assert cdr_stamps(stamps)[1].tobytes() == (1).to_bytes(4, "little") + (500_000_001).to_bytes(4, "little")
+    rows = RecordRows([1, 2], [bytes(4 + 8 + 16), bytes(3)], 3)  # payloads not 8-aligned in the row
+    rows.payload_floats(0, 12, 2)[:] = np.arange(6.0).reshape(3, 2)
+    rows.payload_stamp(0, 4)[:] = cdr_stamps(stamps)
+    payload = rows.payload(0)[2].tobytes()
+    assert payload[12:] == np.array([4.0, 5.0], "<f8").tobytes()
+    assert payload[4:12] == (7).to_bytes(4, "little") + (9).to_bytes(4, "little")
+    rows.set_times(stamps[:2])
+    assert rows.array[1, rows.starts[1] + 15 : rows.starts[1] + 31].tobytes() == (1_500_000_001).to_bytes(8, "little") * 2

@@ -43,31 +43,33 @@ class RecordRows:
         row = np.frombuffer(b"".join(parts), np.uint8)
         self.array: U8 = np.tile(row, (capacity, 1))
         self.capacity = capacity
+        # Each record's log and publish time as two uint64 columns (views, unaligned is fine).
+        self._times = [self.array[:, s + _LOG_TIME : s + _LOG_TIME + 16].view("<u8") for s in starts]
 
     def payload(self, k: int) -> U8:
         """Record ``k``'s payload columns, (capacity, size): writable."""
         at = self.payload_starts[k]
         return self.array[:, at : at + self.payload_sizes[k]]
 
+    def payload_floats(self, k: int, offset: int, count: int) -> NDArray[np.float64]:
+        """``count`` float64 at byte ``offset`` of record ``k``'s payload, (capacity, count): writable."""
+        return self.payload(k)[:, offset : offset + 8 * count].view("<f8")
+
+    def payload_stamp(self, k: int, offset: int) -> NDArray[np.uint32]:
+        """A builtin_interfaces/Time (sec, nanosec) at byte ``offset`` of record ``k``'s payload, (capacity, 2)."""
+        return self.payload(k)[:, offset : offset + 8].view("<u4")
+
     def set_times(self, stamps_ns: NDArray[np.int64]) -> None:
         """Log and publish time of every record of the first ``len(stamps_ns)`` rows."""
         n = len(stamps_ns)
-        times = np.ascontiguousarray(stamps_ns, "<u8").view(np.uint8).reshape(n, 8)
-        both = np.concatenate((times, times), 1)
-        for start in self.starts:
-            self.array[:n, start + _LOG_TIME : start + _LOG_TIME + 16] = both
+        column = stamps_ns[:, None]
+        for times in self._times:
+            times[:n] = column
 
 
-def cdr_stamps(stamps_ns: NDArray[np.int64]) -> U8:
-    """builtin_interfaces/Time (int32 sec, uint32 nanosec) of each stamp, as (n, 8) bytes."""
+def cdr_stamps(stamps_ns: NDArray[np.int64]) -> NDArray[np.uint32]:
+    """builtin_interfaces/Time (int32 sec, uint32 nanosec) of each stamp, (n, 2)."""
     out = np.empty((len(stamps_ns), 2), "<u4")
     out[:, 0] = stamps_ns // 1_000_000_000
     out[:, 1] = stamps_ns % 1_000_000_000
-    return out.view(np.uint8)
-
-
-def float_columns(values: NDArray[np.float64] | NDArray[np.bool_], n: int, count: int) -> U8:
-    """``values`` (n ticks of ``count`` floats, any shape of that size) as (n, 8 count) bytes."""
-    out = np.empty((n, count), "<f8")
-    out[...] = np.reshape(values, (n, count))
-    return out.view(np.uint8)
+    return out

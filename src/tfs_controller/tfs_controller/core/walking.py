@@ -229,7 +229,7 @@ class WalkingController:
         """One control tick: joint torques (N m) in JOINT_NAMES order."""
         q = np.asarray(joint_pos, dtype=np.float64)
         qd = np.asarray(joint_vel, dtype=np.float64)
-        x, y, z, w = (float(v) for v in np.asarray(imu_quat_xyzw))
+        x, y, z, w = np.asarray(imu_quat_xyzw, dtype=np.float64).tolist()  # plain floats, one call
         pitch = self.pitch_rad = pitch_from_quaternion(x, y, z, w)  # kept: the gait-event detector reads it
         pitch_rate = float(np.asarray(imu_gyro)[1])
         if self.mode == "stand":

@@ -222,7 +222,7 @@ class WalkingController3D(WalkingController):
         """One control tick: joint torques (N m) in JOINT_NAMES_3D order."""
         q = np.asarray(joint_pos, dtype=np.float64)
         qd = np.asarray(joint_vel, dtype=np.float64)
-        x, y, z, w = (float(v) for v in np.asarray(imu_quat_xyzw))
+        x, y, z, w = np.asarray(imu_quat_xyzw, dtype=np.float64).tolist()  # plain floats, one call
         roll, pitch = roll_from_quaternion(x, y, z, w), pitch_from_quaternion(x, y, z, w)
         self.roll_rad, self.pitch_rad = roll, pitch
         gyro = np.asarray(imu_gyro, dtype=np.float64)
