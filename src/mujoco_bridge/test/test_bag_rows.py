@@ -72,4 +72,5 @@ def test_stamp_and_float_columns_are_cdr() -> None:
     assert payload[12:] == np.array([4.0, 5.0], "<f8").tobytes()
     assert payload[4:12] == (7).to_bytes(4, "little") + (9).to_bytes(4, "little")
     rows.set_times(stamps[:2])
-    assert rows.array[1, rows.starts[1] + 15 : rows.starts[1] + 31].tobytes() == (1_500_000_001).to_bytes(8, "little") * 2
+    times = rows.array[1, rows.starts[1] + 15 : rows.starts[1] + 31].tobytes()  # log, then publish time
+    assert times == (1_500_000_001).to_bytes(8, "little") * 2

@@ -86,8 +86,9 @@ def inproc_walk(sim_s: float, steps_per_s: float, work: Path, robot_name: str = 
     (nusbip's x_sym; with ``suffix`` "_3d", hoap1's hoap1_fit). With ``repeats`` > 1 the raw
     MuJoCo rate (first: ``steps_per_s``) and both walks are measured again, one after the other,
     ``repeats`` times, and each figure is the median: the host's speed moves within a minute."""
-    import mujoco_bridge.block_recorder  # noqa: F401 (imported before the clock starts: rclpy's import is
-    # a second of its own, once per process, and not the walk's)
+    # The recording modules imported before the clock starts: rclpy's import is half a second of
+    # its own, once per process, and not the walk's.
+    import mujoco_bridge.block_recorder  # noqa: F401
     from tfs_controller.episode import run_episode
     from tfs_pattern_gen.core.pattern_file import load_pattern
 
