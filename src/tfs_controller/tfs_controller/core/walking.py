@@ -129,6 +129,7 @@ class WalkingController:
         # The budget for another slope (the sole's slope changes with slope adaptation, 5.3).
         self._ankle_budget_for = ankle_budget_for
         self.limits = None if torque_limits_nm is None else np.asarray(torque_limits_nm, dtype=np.float64)
+        self._limits_list: list[float] = [] if self.limits is None else self.limits.tolist()
         self.support = SupportTracker(stance, support)
         self.standing = standing or StandingController(StandingGains.for_robot(36.0, 0.6))
         self.mode = mode
@@ -150,6 +151,8 @@ class WalkingController:
         self.gains = g = gains
         self._kp_sw = np.array([g.swing_hip_kp_nm_rad, g.swing_knee_kp_nm_rad, g.swing_ankle_kp_nm_rad])
         self._kd_sw = np.array([g.swing_hip_kd_nm_s_rad, g.swing_knee_kd_nm_s_rad, g.swing_ankle_kd_nm_s_rad])
+        self._kp_sw_list: list[float] = self._kp_sw.tolist()
+        self._kd_sw_list: list[float] = self._kd_sw.tolist()
 
     def set_pattern(self, pattern: TfsPattern, slope_rad: float | None = None) -> None:
         """Use a changed pattern from the next tick (phase unchanged, as TfsClock)."""
@@ -272,35 +275,39 @@ class WalkingController:
     ) -> NDArray[np.float64]:
         """Eqs 4.3-4.4 for a given stance leg (pure: no phase or support state)."""
         g = self.gains
-        tau = np.zeros(6)
-        st, sw = leg_slice(stance), leg_slice(1 - stance)
+        st, sw = leg_slice(stance).start, leg_slice(1 - stance).start
+        # In plain floats, the same operations in the same order as on arrays would be (numpy's
+        # per-call cost, not the arithmetic, is the time on 3-vectors).
+        qa, qda, qra, qdra = q.tolist(), qd.tolist(), q_ref.tolist(), qd_ref.tolist()
+        tau = [0.0] * 6
         # eq 4.4: swing leg joint PD to the pattern.
-        tau_sw = self._kp_sw * (q_ref[sw] - q[sw]) + self._kd_sw * (qd_ref[sw] - qd[sw])
+        kp, kd = self._kp_sw_list, self._kd_sw_list
+        tau_sw = [kp[k] * (qra[sw + k] - qa[sw + k]) + kd[k] * (qdra[sw + k] - qda[sw + k]) for k in range(3)]
         if self.limits is not None:
-            lim = self.limits[sw]
-            # the reaction below must be the torque really applied (np.clip's cost, in place)
-            np.minimum(tau_sw, lim, out=tau_sw)
-            np.maximum(tau_sw, -lim, out=tau_sw)
-        tau[sw] = tau_sw
-        qs, qds, qrs, qdrs = q[st].tolist(), qd[st].tolist(), q_ref[st].tolist(), qd_ref[st].tolist()
+            # the reaction below must be the torque really applied
+            lim = self._limits_list[sw : sw + 3]
+            tau_sw = [max(min(t, m), -m) for t, m in zip(tau_sw, lim, strict=True)]
+        tau[sw : sw + 3] = tau_sw
         # eq 4.3 line 1: trunk pitch (world) through the stance hip, minus the swing hip's reaction.
-        tau[st.start + HIP] = (
+        tau[st + HIP] = (
             g.stance_pitch_kp_nm_rad * (pitch - self.pitch_setpoint_rad)
             + g.stance_pitch_kd_nm_s_rad * pitch_rate
-            - float(tau_sw[HIP])
+            - tau_sw[HIP]
         )
         # eq 4.3 line 2: the stance knee's reaction on the thigh drives the hip angle.
-        tau[st.start + KNEE] = -(
-            g.stance_knee_kp_nm_rad * (qrs[HIP] - qs[HIP]) + g.stance_knee_kd_nm_s_rad * (qdrs[HIP] - qds[HIP])
+        tau[st + KNEE] = -(
+            g.stance_knee_kp_nm_rad * (qra[st + HIP] - qa[st + HIP])
+            + g.stance_knee_kd_nm_s_rad * (qdra[st + HIP] - qda[st + HIP])
         )
         # eq 4.3 line 3: the stance ankle's reaction on the shank drives the knee angle.
-        tau[st.start + ANKLE] = -(
-            g.stance_ankle_kp_nm_rad * (qrs[KNEE] - qs[KNEE])
-            + g.stance_ankle_kd_nm_s_rad * (qdrs[KNEE] - qds[KNEE])
+        ankle = -(
+            g.stance_ankle_kp_nm_rad * (qra[st + KNEE] - qa[st + KNEE])
+            + g.stance_ankle_kd_nm_s_rad * (qdra[st + KNEE] - qda[st + KNEE])
         )
         if self.ankle_budget_nm is not None:
             # A larger torque only rocks the foot about its heel or toe (the foot then rolls
             # and the stance leg loses its pivot): keep the ZMP inside the sole.
             lo, hi = self.ankle_budget_nm
-            tau[st.start + ANKLE] = min(max(tau[st.start + ANKLE], lo), hi)
-        return tau
+            ankle = min(max(ankle, lo), hi)
+        tau[st + ANKLE] = ankle
+        return np.array(tau)
