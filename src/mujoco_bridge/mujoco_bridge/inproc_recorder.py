@@ -49,7 +49,7 @@ class InprocRecorder:
     def record(self, topic: Topic, msg: Any, stamp_ns: int) -> None:
         """Queue ``msg`` for log time ``stamp_ns``; a tick's messages are written together."""
         if stamp_ns != self._pending_stamp:
-            self._write_pending()
+            self.write_pending()
             self._pending_stamp = stamp_ns
         template = self._templates.get(topic.name)
         data = None if template is None else template.encode(msg)
@@ -66,7 +66,7 @@ class InprocRecorder:
     def record_raw(self, stamp_ns: int, payloads: list[tuple[Topic, bytes]]) -> None:
         """Queue payloads already in CDR (mujoco_bridge.state_cdr) for log time ``stamp_ns``."""
         if stamp_ns != self._pending_stamp:
-            self._write_pending()
+            self.write_pending()
             self._pending_stamp = stamp_ns
         handle = self._handle
         self._pending += [(handle[topic.name], data) for topic, data in payloads]
@@ -82,10 +82,7 @@ class InprocRecorder:
             self._pending += self.tf.base(stamp_ns, position_m, rotation_xyzw)
 
     def write_pending(self) -> None:
-        """Write what ``record``/``record_raw`` queued (before writing to the bag by another way)."""
-        self._write_pending()
-
-    def _write_pending(self) -> None:
+        """Write what ``record``/``record_raw`` queued (also before writing to the bag by another way)."""
         if self._pending:
             self.writer.write_batch(self._pending_stamp, self._pending)
             self._pending = []
@@ -117,7 +114,7 @@ class InprocRecorder:
         raise ValueError(f"{topic.name}: cannot find the CDR size of a {topic.type_name}")
 
     def close(self) -> None:
-        self._write_pending()
+        self.write_pending()
         self.writer.close()
 
     def __enter__(self) -> Self:

@@ -89,7 +89,7 @@ class BagTf:
         """The records ``joints`` then ``base`` would give at each of these ticks (increasing
         stamps, one row each; joints (m, len(names))), by row: a whole block's trees at once."""
         periods = stamps_ns // self.period_ns
-        first = np.flatnonzero(np.diff(periods, prepend=self._last_period)) if len(periods) else periods
+        first = np.flatnonzero(np.diff(periods, prepend=self._last_period))
         rows = [int(r) for r in first if periods[r] > self._last_period]
         if not rows:
             return {}

@@ -42,7 +42,6 @@ class RecordRows:
         self.payload_sizes = tuple(len(p) for p in payloads)
         row = np.frombuffer(b"".join(parts), np.uint8)
         self.array: U8 = np.tile(row, (capacity, 1))
-        self.capacity = capacity
         # Each record's log and publish time as two uint64 columns (views, unaligned is fine).
         self._times = [self.array[:, s + _LOG_TIME : s + _LOG_TIME + 16].view("<u8") for s in starts]
 

@@ -233,7 +233,7 @@ class BagWriter:
         row_start = base + np.arange(n, dtype=np.int64) * width + before_row
         # Every record's (log time, offset) index entry of the block, one (n, 2) slice per channel.
         pairs = np.empty((len(cids), n, 2), "<u8")
-        pairs[:, :, 0] = stamps_ns[:n]
+        pairs[:, :, 0] = stamps_ns
         pairs[:, :, 1] = row_start[None, :] + np.array(starts)[:, None]
         if inserts:
             pairs[insert_before:, :, 1] += added[1:].astype("<u8")  # the row's own insert comes first

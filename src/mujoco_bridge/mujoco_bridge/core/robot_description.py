@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from mujoco_bridge.bag.rows import cdr_stamps
 from mujoco_bridge.core.mjcf import LINK_RADIUS_M, TRUNK_HALF_SIZE_M, _link_radius, standing_hip_height
 from mujoco_bridge.core.robot import FEET, RobotSpec
 
@@ -280,10 +281,7 @@ class TfEncoder:
         """``encode`` of m trees (``TfTree.transforms_block``'s arrays) at once."""
         m = len(stamps_ns)
         out = np.tile(np.frombuffer(self._template, np.uint8), (m, 1))
-        stamp = np.empty((m, 2), "<u4")
-        stamp[:, 0] = stamps_ns // 1_000_000_000
-        stamp[:, 1] = stamps_ns % 1_000_000_000
-        stamp_bytes = stamp.view(np.uint8)
+        stamp_bytes = cdr_stamps(stamps_ns).view(np.uint8)
         poses = np.ascontiguousarray(np.concatenate([translation_m, rotation_xyzw], axis=2), "<f8")
         pose_bytes = poses.view(np.uint8).reshape(m, -1, 56)
         for i, (s_at, p_at) in enumerate(zip(self._stamp_at, self._pose_at, strict=True)):

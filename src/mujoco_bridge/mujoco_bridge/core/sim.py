@@ -72,16 +72,21 @@ class SensorReading:
     ankle_torque_nm: NDArray[np.float64] = field(default_factory=lambda: np.zeros((2, 3)))
 
 
+def _reading_sizes(n_joints: int) -> tuple[int, ...]:
+    """Floats of each SensorReading field, in the flat buffer's order (``reading_views``)."""
+    return (n_joints, n_joints, n_joints, 4, 3, 3, len(CONTACT_POINTS), 6, 6)
+
+
 def reading_size(n_joints: int) -> int:
     """Floats in a flat SensorReading (see ``reading_views``)."""
-    return 3 * n_joints + 4 + 3 + 3 + len(CONTACT_POINTS) + 6 + 6
+    return sum(_reading_sizes(n_joints))
 
 
 def reading_views(flat: NDArray[np.float64], n_joints: int) -> SensorReading:
     """A SensorReading whose fields are views into ``flat`` (last axis ``reading_size``): one
     tick's buffer, or a block of ticks (leading axes kept, e.g. (N, size) gives (N, joints) ...)."""
     lead = flat.shape[:-1]
-    sizes = (n_joints, n_joints, n_joints, 4, 3, 3, len(CONTACT_POINTS), 6, 6)
+    sizes = _reading_sizes(n_joints)
     ends = np.cumsum(sizes).tolist()
     parts = [flat[..., e - n : e] for e, n in zip(ends, sizes, strict=True)]
     return SensorReading(parts[0], parts[1], parts[2], parts[3], parts[4], parts[5], parts[6],

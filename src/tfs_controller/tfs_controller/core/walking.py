@@ -149,10 +149,8 @@ class WalkingController:
     def set_gains(self, gains: WalkingGains) -> None:
         """New gains from the next tick (a parameter change while walking)."""
         self.gains = g = gains
-        self._kp_sw = np.array([g.swing_hip_kp_nm_rad, g.swing_knee_kp_nm_rad, g.swing_ankle_kp_nm_rad])
-        self._kd_sw = np.array([g.swing_hip_kd_nm_s_rad, g.swing_knee_kd_nm_s_rad, g.swing_ankle_kd_nm_s_rad])
-        self._kp_sw_list: list[float] = self._kp_sw.tolist()
-        self._kd_sw_list: list[float] = self._kd_sw.tolist()
+        self._kp_sw = [g.swing_hip_kp_nm_rad, g.swing_knee_kp_nm_rad, g.swing_ankle_kp_nm_rad]
+        self._kd_sw = [g.swing_hip_kd_nm_s_rad, g.swing_knee_kd_nm_s_rad, g.swing_ankle_kd_nm_s_rad]
 
     def set_pattern(self, pattern: TfsPattern, slope_rad: float | None = None) -> None:
         """Use a changed pattern from the next tick (phase unchanged, as TfsClock)."""
@@ -281,7 +279,7 @@ class WalkingController:
         qa, qda, qra, qdra = q.tolist(), qd.tolist(), q_ref.tolist(), qd_ref.tolist()
         tau = [0.0] * 6
         # eq 4.4: swing leg joint PD to the pattern.
-        kp, kd = self._kp_sw_list, self._kd_sw_list
+        kp, kd = self._kp_sw, self._kd_sw
         tau_sw = [kp[k] * (qra[sw + k] - qa[sw + k]) + kd[k] * (qdra[sw + k] - qda[sw + k]) for k in range(3)]
         if self.limits is not None:
             # the reaction below must be the torque really applied
