@@ -60,7 +60,8 @@ def test_the_agent_node_walks_the_graph_step_for_step_as_in_process(tmp_path: Pa
                                                                      inproc["fall_time_s"])
     assert graph["steps"] >= 15
     assert len(actions) == graph["steps"]  # one decision a touch-down
-    assert len(set(values)) > 1 and len(values) == len(actions) + 1  # each reached the pattern
+    lost = [line for line in graph["stdout"].splitlines() if "lost before the recorder" in line]
+    assert len(set(values)) > 1 and len(values) == len(actions) + 1, lost  # each reached the pattern
     assert diag["decision_timeouts"] == "0" and int(diag["decisions_awaited"]) == graph["steps"]
 
 

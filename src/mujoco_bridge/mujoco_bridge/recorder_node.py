@@ -29,6 +29,7 @@ from typing import Any
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.context import Context
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -139,6 +140,9 @@ class Recorder(Node):
         self.hot: list[Any] = []  # every recorded subscription: served first by the spin loop
         self._sim_now_ns = 0
         self.negative_clocks = 0  # /clock messages before the epoch (not followed; see _subscribe)
+        # Samples DDS reports it will never deliver (a latched writer's depth-1 history replaced
+        # before it reached us, a best-effort gap), per topic: a bag short of them says so.
+        self.lost: dict[str, int] = {}
         self._ignored: set[str] = set()
         self._pending: deque[tuple[int, int, bytes]] = deque(maxlen=PRE_CLOCK_LIMIT)
         self._last_wall_flush = time.monotonic()
@@ -250,7 +254,12 @@ class Recorder(Node):
                 for h_tf, data in tf_feed(raw):
                     self._on_msg(h_tf, data)
 
-        self._subs[topic] = self.create_subscription(cls, topic, on_msg, subscription_qos(offered), raw=True)
+        def on_lost(info: Any, name: str = topic) -> None:
+            self.lost[name] = self.lost.get(name, 0) + int(info.total_count_change)
+
+        self._subs[topic] = self.create_subscription(
+            cls, topic, on_msg, subscription_qos(offered), raw=True,
+            event_callbacks=SubscriptionEventCallbacks(message_lost=on_lost, use_default_callbacks=False))
         self.hot.append(self._subs[topic])
         self.get_logger().info(f"recording {topic} [{msgtype}]")
 
@@ -326,15 +335,23 @@ class Recorder(Node):
 def close(node: Recorder) -> None:
     """Close the bag and say where it is (and what was not followed)."""
     print(f"bag closed: {node.close()}", flush=True)
+    if node.lost:
+        print(f"messages DDS lost before the recorder: {dict(sorted(node.lost.items()))}", flush=True)
     if node.negative_clocks:
         print(f"/clock messages at a negative time (recorded, not followed): {node.negative_clocks}", flush=True)
+
+
+def use_recorder_dds_profile() -> None:
+    """The recorder's Fast DDS profile for this process (before rclpy.init() reads it), unless the
+    user set one: also for a process that hosts a recorder beside other nodes (tfs_composed)."""
+    os.environ.setdefault(FASTDDS_PROFILES_ENV, str(FASTDDS_PROFILE))
 
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``recorder``: record until SIGINT/SIGTERM, then close the bag; exit 0.
 
     A bad parameter or an existing bag_dir is one line and exit 2, no traceback."""
-    os.environ.setdefault(FASTDDS_PROFILES_ENV, str(FASTDDS_PROFILE))  # before rclpy.init() reads it
+    use_recorder_dds_profile()
     return run_node("recorder", Recorder, lambda n: n.hot, argv=argv, on_exit=close, startup_errors=(Exception,))
 
 
