@@ -36,6 +36,7 @@ from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.sim import BipedSim, SimConfig
 from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.hot_path import take_one
+from mujoco_bridge.listened import Listened
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_cdr import StateCdr
@@ -107,6 +108,7 @@ class BridgeNode(Node):
             t.name: self.create_publisher(t.msg_type, t.name, t.qos)
             for t in (*STATE_TOPICS, *GROUND_TRUTH_TOPICS)
         }
+        self.listened = Listened(self.pub)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         # Composed: the commands come by function call; /joint_commands is then only recorded.
         self.command_layout = LearnedLayout(JOINT_COMMANDS.type_name, ("effort",))
@@ -307,15 +309,19 @@ class BridgeNode(Node):
         """The tick's state, /joint_states last (the controller's trigger), then ground truth:
         pre-serialized from the simulation's arrays (state_cdr), no message objects."""
         self._published_at = time.monotonic()
-        sim, pub = self.sim, self.pub
+        sim, live = self.sim, self.listened.live()  # only topics somebody subscribes to (listened.py)
         stamp = sim.clock_ns
         payloads = self.cdr.state(stamp, sim.sense())
         for topic, data in payloads:
-            pub[topic.name].publish(data)
+            pub = live.get(topic.name)
+            if pub is not None:
+                pub.publish(data)
         if sim.tick % self.gt_decimation == 0:
             truth = self.cdr.ground_truth(stamp, sim.ground_truth())
             for topic, data in truth:
-                pub[topic.name].publish(data)
+                pub = live.get(topic.name)
+                if pub is not None:
+                    pub.publish(data)
             payloads = payloads + truth
         if self.recorder is not None:
             self.recorder.write_direct(stamp, payloads)

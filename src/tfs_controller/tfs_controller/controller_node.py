@@ -33,6 +33,7 @@ from std_msgs.msg import Float64, Float64MultiArray
 from mujoco_bridge.cdr_reader import LearnedLayout
 from mujoco_bridge.core.robot import CONTACT_POINTS, load_robot
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N
+from mujoco_bridge.listened import Listened
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.recorder_node import Recorder
 from mujoco_bridge.ros_params import declare_params
@@ -104,6 +105,11 @@ class ControllerNode(Node):
         self.recorder: Recorder | None = None  # attach_recorder
         self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
         self.pub_ref = self.create_publisher(JointState, REFERENCE.name, REFERENCE.qos)
+        # Sent only while subscribed (listened.py): the reference always, the command when composed
+        # (the bridge takes it by call; separate, the bridge's subscription is the lockstep).
+        lazy = {REFERENCE.name: self.pub_ref} | ({JOINT_COMMANDS.name: self.pub_cmd} if composed else {})
+        self.listened = Listened(lazy)
+        self.composed = composed
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         # Raw: a payload shaped like the last fully checked one is read in place (cdr_reader).
         self.layouts = {
@@ -287,13 +293,16 @@ class ControllerNode(Node):
         self._last_stamp = stamp
         tau = self.controller.torques(position, velocity, quat_xyzw, gyro, switches, self.dt)
         command = self.cmd_cdr.encode(stamp, tau)
-        self.pub_cmd.publish(command)
+        live = self.listened.live()
+        if not self.composed or JOINT_COMMANDS.name in live:
+            self.pub_cmd.publish(command)
         self.ticks += 1
         reference = None
         if self.walking:  # after the command: off the lockstep path
             c = self.controller
             reference = self.ref_cdr.encode(stamp, c.q_ref, c.qd_ref)
-            self.pub_ref.publish(reference)
+            if REFERENCE.name in live:
+                self.pub_ref.publish(reference)
             event = self.detector.update(stamp * 1e-9, c.stance, np.asarray(position)[:6], c.pitch_rad,
                                          c.landing_sole_rad)
             if event is not None:
