@@ -17,8 +17,11 @@ launch:
   - arg: {name: decision_wait_s, default: "0.0"}
   # 3D: the controller's heading hold (swing hip yaw per rad of heading error; 0: eq 6.7)
   - arg: {name: heading_gain, default: "0.0"}
-  # topics the bridge waits for a publisher of before tick 0 (a learner's, once it is connected)
-  - arg: {name: wait_for_topics, default: ""}
+  # topics the bridge waits for a publisher of before tick 0, and then for the recorder to
+  # subscribe to: the pattern generator's (it starts later than the bridge; a recorder that found
+  # /tfs_pattern after the first steps had only the newest of its latched patterns) and a
+  # learner's, once it is connected
+  - arg: {name: wait_for_topics, default: "/tfs_pattern"}
   - arg: {name: initial_qpos}
   - arg: {name: initial_qvel}
 

@@ -96,7 +96,8 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
         launch_args["decision_wait_s"] = str(DECISION_WAIT_S)  # and tick 0 waits for it to be connected
         from tfs_learning.balance_agent_node import ACTION_TOPIC  # advertised once it reaches /tfs_pattern_gen
 
-        launch_args["wait_for_topics"] = ACTION_TOPIC
+        # beside the launch file's default, the pattern generator's topic
+        launch_args["wait_for_topics"] = f"/tfs_pattern,{ACTION_TOPIC}"
     result, _ = launch_scenario(sc, bag, timeout_s, extra_args=launch_args, supervisor=supervisor, composed=composed,
                                 extra_nodes=extra_nodes, recorder_process=recorder_process)
     ran_s = bridge_ran_s(result.lines.get("mujoco_bridge", []))
