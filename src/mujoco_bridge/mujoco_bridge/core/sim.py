@@ -274,11 +274,13 @@ class BipedSim:
         before = watch.counts()
         model, trunk = self.model, self._trunk
         pushes = self.pushes if self.pushes else None  # pushes can be added while it runs (the bridge)
-        for _ in range(self._substeps):
-            if pushes is not None:
+        if pushes is None:
+            mujoco.mj_step(model, d, self._substeps)  # the same steps, one call
+        else:
+            for _ in range(self._substeps):
                 t_clock = (self._clock_offset_ns + d.time * 1e9) * 1e-9
                 d.xfrc_applied[trunk, 0] = pushes.force_at(t_clock)
-            mujoco.mj_step(model, d)
+                mujoco.mj_step(model, d)
         self._tick += 1
         if watch.counts() != before:
             # MuJoCo resets the state (and its clock) on a divergence: the time is the tick count's.

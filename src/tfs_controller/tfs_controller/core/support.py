@@ -65,9 +65,18 @@ class SupportTracker:
         """
         s = np.asarray(switches, dtype=float).tolist()  # plain floats: 8 of them, every tick
         self._since_switch_s += dt
-        touching = any(s[i] > 0.5 for i in FOOT_SWITCHES[self.swing])
-        if touching and not toe_only_ok and not any(s[i] > 0.5 for i in HEEL_SWITCHES[self.swing]):
+        swing = 1 - self.stance
+        touching = False
+        for i in FOOT_SWITCHES[swing]:  # any(...), without a generator every tick
+            if s[i] > 0.5:
+                touching = True
+                break
+        if touching and not toe_only_ok:
             touching = False
+            for i in HEEL_SWITCHES[swing]:
+                if s[i] > 0.5:
+                    touching = True
+                    break
         if touching:
             self._closed_run += 1
             self._open_run = 0

@@ -278,19 +278,31 @@ class WalkingController:
         # per-call cost, not the arithmetic, is the time on 3-vectors).
         qa, qda, qra, qdra = q.tolist(), qd.tolist(), q_ref.tolist(), qd_ref.tolist()
         tau = [0.0] * 6
-        # eq 4.4: swing leg joint PD to the pattern.
+        # eq 4.4: swing leg joint PD to the pattern (unrolled: three joints, every tick).
         kp, kd = self._kp_sw, self._kd_sw
-        tau_sw = [kp[k] * (qra[sw + k] - qa[sw + k]) + kd[k] * (qdra[sw + k] - qda[sw + k]) for k in range(3)]
+        h, k, a = sw, sw + 1, sw + 2
+        t_h = kp[0] * (qra[h] - qa[h]) + kd[0] * (qdra[h] - qda[h])
+        t_k = kp[1] * (qra[k] - qa[k]) + kd[1] * (qdra[k] - qda[k])
+        t_a = kp[2] * (qra[a] - qa[a]) + kd[2] * (qdra[a] - qda[a])
         if self.limits is not None:
-            # the reaction below must be the torque really applied
-            lim = self._limits_list[sw : sw + 3]
-            tau_sw = [max(min(t, m), -m) for t, m in zip(tau_sw, lim, strict=True)]
-        tau[sw : sw + 3] = tau_sw
+            # The reaction below must be the torque really applied: max(min(t, m), -m), spelt
+            # out (the same comparisons, so the same value, NaN included).
+            lim = self._limits_list
+            m = lim[h]
+            t_h = m if m < t_h else t_h
+            t_h = -m if -m > t_h else t_h
+            m = lim[k]
+            t_k = m if m < t_k else t_k
+            t_k = -m if -m > t_k else t_k
+            m = lim[a]
+            t_a = m if m < t_a else t_a
+            t_a = -m if -m > t_a else t_a
+        tau[h], tau[k], tau[a] = t_h, t_k, t_a
         # eq 4.3 line 1: trunk pitch (world) through the stance hip, minus the swing hip's reaction.
         tau[st + HIP] = (
             g.stance_pitch_kp_nm_rad * (pitch - self.pitch_setpoint_rad)
             + g.stance_pitch_kd_nm_s_rad * pitch_rate
-            - tau_sw[HIP]
+            - t_h  # the swing hip's torque
         )
         # eq 4.3 line 2: the stance knee's reaction on the thigh drives the hip angle.
         tau[st + KNEE] = -(
@@ -306,6 +318,7 @@ class WalkingController:
             # A larger torque only rocks the foot about its heel or toe (the foot then rolls
             # and the stance leg loses its pivot): keep the ZMP inside the sole.
             lo, hi = self.ankle_budget_nm
-            ankle = min(max(ankle, lo), hi)
+            ankle = lo if lo > ankle else ankle  # min(max(ankle, lo), hi), spelt out
+            ankle = hi if hi < ankle else ankle
         tau[st + ANKLE] = ankle
         return np.array(tau)
