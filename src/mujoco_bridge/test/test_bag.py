@@ -230,3 +230,27 @@ def test_the_packed_chunk_close_writes_the_bytes_rosbags_writes(tmp_path: Path,
     ours = (tmp_path / "ours" / "run" / "run.mcap").read_bytes()
     assert ours == (tmp_path / "rosbags" / "run" / "run.mcap").read_bytes()
     assert len(_rosbags_messages(tmp_path / "ours" / "run")) == 600
+
+
+def _rosbags_add_connection(writer, topic, msgtype, msgdef, rihs01, qos_text):  # type: ignore[no-untyped-def]
+    from mujoco_bridge.bag.writer import _parse_qos
+
+    return writer.add_connection(topic, msgtype, msgdef=msgdef, rihs01=rihs01, serialization_format="cdr",
+                                 offered_qos_profiles=list(_parse_qos(qos_text)))
+
+
+@pytest.mark.parametrize("name", ["run", "a run with spaces", "x" * 90, "long name " * 12])
+def test_topics_and_close_write_the_files_rosbags_writes(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                         name: str) -> None:
+    """BagWriter's own add_connection (the QoS text dumped once per profile list) and close (the
+    metadata dumped once) against rosbags' own: the same MCAP file and metadata.yaml, byte for
+    byte; long names with spaces take rosbags' close (a value that could fold)."""
+    from mujoco_bridge.bag import writer as writer_module
+
+    _record(tmp_path / "ours" / name, 50)
+    monkeypatch.setattr(writer_module, "_add_connection", _rosbags_add_connection)
+    monkeypatch.setattr(writer_module, "_close_writer", lambda writer: writer.close())
+    _record(tmp_path / "rosbags" / name, 50)
+    for file in (f"{name}.mcap", "metadata.yaml"):
+        assert (tmp_path / "ours" / name / file).read_bytes() == (tmp_path / "rosbags" / name / file).read_bytes()
+    assert len(_rosbags_messages(tmp_path / "ours" / name)) == 100

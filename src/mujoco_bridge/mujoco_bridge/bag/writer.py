@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import struct
+import textwrap
 from collections import defaultdict
 from collections.abc import Mapping, Sequence
 from functools import lru_cache
@@ -14,9 +15,9 @@ from typing import Any, Literal, Self
 
 import numpy as np
 from numpy.typing import NDArray
-from rosbags.interfaces import Connection
-from rosbags.rosbag2 import StoragePlugin, Writer
-from rosbags.rosbag2.metadata import parse_qos
+from rosbags.interfaces import Connection, ConnectionExtRosbag2, MessageDefinition, MessageDefinitionFormat
+from rosbags.rosbag2 import CompressionMode, StoragePlugin, Writer, WriterError
+from rosbags.rosbag2.metadata import dump_qos_v9, parse_qos
 from rosbags.rosbag2.storage_mcap import PendingChunk
 from rosbags.typesys import Stores, get_typestore
 from rosbags.typesys.store import Typestore
@@ -50,7 +51,119 @@ def _qos_yaml(key: str) -> str:
 
 @lru_cache(maxsize=64)
 def _parse_qos(text: str) -> tuple[Any, ...]:
-    return tuple(parse_qos(text))
+    return tuple(parse_qos(text)) if text else ()
+
+
+@lru_cache(maxsize=64)
+def _channel_qos(text: str) -> str:
+    """What rosbags' ``add_connection`` stores as a channel's ``offered_qos_profiles`` for the
+    profiles ``text`` parses to (its v9 dump through ruamel, the same call), once per text."""
+    stream = StringIO()
+    yaml = YAML(typ="safe")
+    yaml.default_flow_style = False
+    yaml.dump(dump_qos_v9(list(_parse_qos(text))), stream)
+    return stream.getvalue().strip()
+
+
+def _add_connection(writer: Writer, topic: str, msgtype: str, msgdef: str, rihs01: str, qos_text: str) -> Connection:
+    """rosbags 0.11.9's ``Writer.add_connection`` (cdr), the same records, with the channel's QoS
+    text made once per distinct profile list: it dumped the QoS through ruamel for every topic of
+    every bag."""
+    assert writer.storage is not None
+    fmt = MessageDefinitionFormat.IDL if msgdef.startswith("=" * 80 + "\nIDL: ") else MessageDefinitionFormat.MSG
+    connection = Connection(
+        id=len(writer.connections) + 1, topic=topic, msgtype=msgtype, msgdef=MessageDefinition(fmt, msgdef),
+        digest=rihs01, msgcount=0,
+        ext=ConnectionExtRosbag2(serialization_format="cdr", offered_qos_profiles=list(_parse_qos(qos_text))),
+        owner=writer,
+    )
+    for conn in writer.connections:
+        if conn.topic == connection.topic and conn.msgtype == connection.msgtype and conn.ext == connection.ext:
+            raise WriterError(f"Connection can only be added once: {connection!r}.")
+    if msgtype not in writer.added_types:
+        writer.storage.add_msgtype(connection)
+        writer.added_types.add(msgtype)
+    writer.storage.add_connection(connection, _channel_qos(qos_text))
+    writer.connections.append(connection)
+    writer.counts[connection.id] = 0
+    return connection
+
+
+def _bag_information(writer: Writer) -> dict[str, Any]:
+    """rosbags 0.11.9's ``Writer.close`` metadata (no compression: this writer never sets any)."""
+    assert writer.storage is not None
+    dst = writer.storage.path  # type: ignore[attr-defined]
+    duration = max(0, writer.max_timestamp - writer.min_timestamp)
+    start = writer.min_timestamp
+    count = sum(writer.counts.values())
+    return {
+        "version": writer.version,
+        "storage_identifier": writer.storage_plugin.name.lower(),
+        "relative_file_paths": [dst.name],
+        "duration": {"nanoseconds": duration},
+        "starting_time": {"nanoseconds_since_epoch": start},
+        "message_count": count,
+        "topics_with_message_count": [
+            {
+                "topic_metadata": {
+                    "name": x.topic,
+                    "type": x.msgtype,
+                    "serialization_format": x.ext.serialization_format,
+                    "offered_qos_profiles": dump_qos_v9(x.ext.offered_qos_profiles),
+                    "type_description_hash": x.digest,
+                },
+                "message_count": writer.counts[x.id],
+            }
+            for x in writer.connections
+            if isinstance(x.ext, ConnectionExtRosbag2)
+        ],
+        "compression_format": "",
+        "compression_mode": "",
+        "files": [
+            {
+                "path": dst.name,
+                "starting_time": {"nanoseconds_since_epoch": start},
+                "duration": {"nanoseconds": duration},
+                "message_count": count,
+            },
+        ],
+        "custom_data": writer.custom_data or None,
+        "ros_distro": "rosbags",
+    }
+
+
+FOLD_SAFE_WIDTH = 76  # ruamel's best width (80) minus the outer document's indent, and a margin
+
+
+def _one_dump_is_exact(inner: str) -> bool:
+    """Whether ``inner`` indented by two is what ruamel writes for it one level down: a line
+    could fold differently there only if it is long and has a space inside its value."""
+    return all(len(line) <= FOLD_SAFE_WIDTH or " " not in line.lstrip(" -").partition(": ")[2]
+               for line in inner.splitlines())
+
+
+def _close_writer(writer: Writer) -> None:
+    """rosbags 0.11.9's ``Writer.close``, the same files, with the metadata dumped through ruamel
+    once instead of twice (metadata.yaml is the MCAP file's copy one level down; 15 ms a bag).
+    Falls back to rosbags' own close when a long value with a space could fold differently."""
+    if writer.compression_mode != CompressionMode.NONE or writer.version != ROSBAG2_VERSION:
+        writer.close()
+        return
+    yaml = YAML(typ="safe")
+    yaml.default_flow_style = False
+    stream = StringIO()
+    yaml.dump(_bag_information(writer), stream)
+    inner = stream.getvalue()
+    if not _one_dump_is_exact(inner):
+        writer.close()
+        return
+    metadata_text = "rosbag2_bagfile_information:\n" + textwrap.indent(inner, "  ")
+    storage, writer.storage = writer.storage, None
+    assert storage is not None
+    storage.close(writer.version, inner.strip())
+    tmp = writer.metapath.with_suffix(".yaml.tmp")
+    tmp.write_text(metadata_text, "utf8")
+    tmp.replace(writer.metapath)
 
 
 def _close_chunk(storage: Any) -> None:
@@ -144,18 +257,15 @@ class BagWriter:
         ``offered_qos_profiles`` is a YAML list of QoS dicts (as rosbag2 stores it).
         ``msgdef``/``rihs01`` bypass the typestore (used by recovery for unknown types).
         """
-        qos = list(_parse_qos(offered_qos_profiles)) if offered_qos_profiles else []
-        if msgdef is None and msgtype not in self._typestore.fielddefs:
-            raise ValueError(f"{topic}: message type {msgtype!r} is unknown to the ROS2_JAZZY typestore")
-        conn = self._writer.add_connection(
-            topic,
-            msgtype,
-            typestore=self._typestore,
-            msgdef=msgdef,
-            rihs01=rihs01,
-            serialization_format="cdr",
-            offered_qos_profiles=qos,
-        )
+        qos_text = offered_qos_profiles or ""
+        if msgdef is None or rihs01 is None:
+            if msgtype not in self._typestore.fielddefs:
+                raise ValueError(f"{topic}: message type {msgtype!r} is unknown to the ROS2_JAZZY typestore")
+            msgdef = self._typestore.generate_msgdef(msgtype, ros_version=2)[0]
+            rihs01 = self._typestore.hash_rihs01(msgtype)
+        if self._writer.storage is None:
+            raise ValueError("the bag is closed")
+        conn = _add_connection(self._writer, topic, msgtype, msgdef, rihs01, qos_text)
         self._connections.append(conn)
         self._cids.append(conn.id)
         return len(self._connections) - 1
@@ -310,7 +420,7 @@ class BagWriter:
         if self._closed:
             return
         self._closed = True
-        self._writer.close()
+        _close_writer(self._writer)
 
     def abort(self) -> None:
         """Close the file without summary or metadata (as a crash would leave it)."""

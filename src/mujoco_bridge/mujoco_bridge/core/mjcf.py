@@ -28,8 +28,10 @@ geom is not one of CONTACT_POINTS therefore means a fall.
 
 from __future__ import annotations
 
+import copy
 import math
 import xml.etree.ElementTree as ET
+from functools import lru_cache
 
 import mujoco
 import numpy as np
@@ -458,8 +460,15 @@ def build_mjcf(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -
 
 
 def build_model(robot: RobotSpec, terrain: Terrain, timestep_s: float = 0.0005) -> mujoco.MjModel:
-    """Compile :func:`build_mjcf` into an MjModel."""
-    return mujoco.MjModel.from_xml_string(build_mjcf(robot, terrain, timestep_s))
+    """Compile :func:`build_mjcf` into an MjModel: a copy of the one compiled for the same MJCF
+    before in this process (compiling took about 25 ms an episode; a copy is one memory copy, and
+    the caller may change its copy)."""
+    return copy.copy(_compiled(build_mjcf(robot, terrain, timestep_s)))
+
+
+@lru_cache(maxsize=16)
+def _compiled(xml: str) -> mujoco.MjModel:
+    return mujoco.MjModel.from_xml_string(xml)
 
 
 __all__ = ["build_mjcf", "build_model", "home_qpos", "joint_qpos_order", "root_size", "standing_hip_height"]
