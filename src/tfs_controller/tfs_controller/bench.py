@@ -49,10 +49,28 @@ class BenchPlan:
     ga_vs_cmaes_gens: int
     ga_vs_cmaes_seeds: tuple[int, ...]
     inproc_repeats: int  # the in-process figures: the median of this many (raw, recorded, unrecorded) runs
+    graph_repeats: int  # the graph figures: the median of this many runs (issue #15: graph_rtf's of 3)
 
 
-QUICK = BenchPlan(20_000, 4.0, 3.0, 5, 40, 40, (1,), 1)
-FULL = BenchPlan(200_000, 20.0, 10.0, 20, 150, 250, (1, 2, 3), 3)
+QUICK = BenchPlan(20_000, 4.0, 3.0, 5, 40, 40, (1,), 1, 1)
+FULL = BenchPlan(200_000, 20.0, 10.0, 20, 150, 250, (1, 2, 3), 3, 3)
+
+
+def _median_of_runs(run: Callable[[int], dict[str, float]], repeats: int) -> dict[str, float]:
+    """``run(k)`` for k in 0..repeats-1: each figure's median, but late commands the most of any
+    run and a recorded fraction the least (a goal of 0 late commands, every message, holds in
+    every run or not at all)."""
+    runs = [run(k) for k in range(repeats)]
+    out: dict[str, float] = {}
+    for name in runs[0]:
+        values = [r[name] for r in runs]
+        if "late_commands" in name:
+            out[name] = max(values)
+        elif name.endswith("recorded_fraction"):
+            out[name] = min(values)
+        else:
+            out[name] = statistics.median(values)
+    return out
 
 
 def machine() -> dict[str, Any]:
@@ -126,7 +144,7 @@ def _bridge_rtf(lines: list[str]) -> tuple[float, int]:
 
 
 def graph_walk(sim_s: float, work: Path, scenario: str = "walk", suffix: str = "",
-               unrecorded: bool = True) -> dict[str, float]:
+               unrecorded: bool = True, run: int = 0) -> dict[str, float]:
     """The lockstep walking graph (bridge, pattern generator, controller, supervisor, recorder),
     with and without the recorder; the bridge measures its real-time factor from tick 0 to the
     end. ``suffix`` "_3d": the walk_hoap1 scenario, recorded only."""
@@ -138,7 +156,7 @@ def graph_walk(sim_s: float, work: Path, scenario: str = "walk", suffix: str = "
     sc = type(sc)(**{**sc.__dict__, "duration_s": sim_s})
     out: dict[str, float] = {}
     for record in (True, False) if unrecorded else (True,):
-        result, bag = launch_scenario(sc, work / f"graph_bag{suffix}_{record}", timeout_s=600, record=record)
+        result, bag = launch_scenario(sc, work / f"graph_bag{suffix}_{record}_{run}", timeout_s=600, record=record)
         if result.exit_code != 0:
             raise RuntimeError(f"graph run failed (exit {result.exit_code})")
         rtf, late = _bridge_rtf(result.lines["mujoco_bridge"])
@@ -154,7 +172,7 @@ def graph_walk(sim_s: float, work: Path, scenario: str = "walk", suffix: str = "
     return out
 
 
-def composed_walk(sim_s: float, work: Path) -> dict[str, float]:
+def composed_walk(sim_s: float, work: Path, run: int = 0) -> dict[str, float]:
     """The walking graph with bridge and controller composed in one process (``--compose``),
     recorded: its real-time factor and the share of per-tick messages the recorder kept."""
     from mujoco_bridge.cli.launch_cmd import launch_scenario
@@ -163,7 +181,7 @@ def composed_walk(sim_s: float, work: Path) -> dict[str, float]:
 
     sc = load_scenario("walk")
     sc = type(sc)(**{**sc.__dict__, "duration_s": sim_s})
-    result, bag = launch_scenario(sc, work / "graph_bag_composed", timeout_s=600, composed=True)
+    result, bag = launch_scenario(sc, work / f"graph_bag_composed_{run}", timeout_s=600, composed=True)
     if result.exit_code != 0:
         raise RuntimeError(f"composed graph run failed (exit {result.exit_code})")
     rtf, late = _bridge_rtf(result.lines["mujoco_bridge"])
@@ -247,12 +265,14 @@ def run_bench(quick: bool, progress: Callable[[str], None] = print) -> dict[str,
         out["mujoco_steps_per_s_3d"] = mujoco_steps_per_s(plan.mujoco_steps, "hoap1")
         out.update(inproc_walk(plan.inproc_sim_s, out["mujoco_steps_per_s_3d"], work, "hoap1", "hoap1_fit", 0.3,
                                "_3d", plan.inproc_repeats))
+        n = plan.graph_repeats
         progress("lockstep graph ...")
-        out.update(graph_walk(plan.graph_sim_s, work))
+        out.update(_median_of_runs(lambda k: graph_walk(plan.graph_sim_s, work, run=k), n))
         progress("composed graph ...")
-        out.update(composed_walk(plan.graph_sim_s, work))
+        out.update(_median_of_runs(lambda k: composed_walk(plan.graph_sim_s, work, run=k), n))
         progress("lockstep 3D graph (hoap1) ...")
-        out.update(graph_walk(plan.graph_sim_s, work, "walk_hoap1", "_3d", unrecorded=False))
+        out.update(_median_of_runs(lambda k: graph_walk(plan.graph_sim_s, work, "walk_hoap1", "_3d",
+                                                        unrecorded=False, run=k), n))
         progress("GA ...")
         out.update(ga_figures(plan))
         progress("analysis ...")
