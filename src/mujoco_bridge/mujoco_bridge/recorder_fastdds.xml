@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- The recorder's DDS participant (mujoco_bridge/recorder_node.py sets FASTRTPS_DEFAULT_PROFILES_FILE
-     to this file in its own process, and tfs_composed in a process that hosts the recorder, unless
-     it is set already).
+     to this file in its own process only, unless it is set already; not in a process that hosts
+     the recorder beside other nodes: a participant with it was not found by nodes that started
+     after it, so a user's subscriber would not see the bridge's topics).
 
      Its shared-memory transport is Fast DDS's default but for healthy_check_timeout_ms: the port
      the recorder receives on is created with it, and every other node's Fast DDS watchdog marks

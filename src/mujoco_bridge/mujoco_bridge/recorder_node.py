@@ -341,17 +341,11 @@ def close(node: Recorder) -> None:
         print(f"/clock messages at a negative time (recorded, not followed): {node.negative_clocks}", flush=True)
 
 
-def use_recorder_dds_profile() -> None:
-    """The recorder's Fast DDS profile for this process (before rclpy.init() reads it), unless the
-    user set one: also for a process that hosts a recorder beside other nodes (tfs_composed)."""
-    os.environ.setdefault(FASTDDS_PROFILES_ENV, str(FASTDDS_PROFILE))
-
-
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``recorder``: record until SIGINT/SIGTERM, then close the bag; exit 0.
 
     A bad parameter or an existing bag_dir is one line and exit 2, no traceback."""
-    use_recorder_dds_profile()
+    os.environ.setdefault(FASTDDS_PROFILES_ENV, str(FASTDDS_PROFILE))  # before rclpy.init() reads it
     return run_node("recorder", Recorder, lambda n: n.hot, argv=argv, on_exit=close, startup_errors=(Exception,))
 
 

@@ -32,7 +32,7 @@ from rclpy.subscription import Subscription
 from mujoco_bridge.bridge_node import BridgeNode, report_and_drain
 from mujoco_bridge.hot_path import HotPathSpinner
 from mujoco_bridge.node_runner import init_with_stop_flag, leave
-from mujoco_bridge.recorder_node import Recorder, use_recorder_dds_profile
+from mujoco_bridge.recorder_node import Recorder
 from mujoco_bridge.recorder_node import close as close_recorder
 from mujoco_bridge.ros_params import guard_parameter_services, guard_sim_clock
 from tfs_controller.controller_node import DIRECT_TOPICS as CONTROLLER_DIRECT_TOPICS
@@ -70,8 +70,6 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as err:
         print(f"tfs_composed: error: {err}", file=sys.stderr)
         return 2
-    if "recorder" in groups:  # its shared-memory port outlives a stall of this process, as the
-        use_recorder_dds_profile()  # recorder's own process does (recorder_fastdds.xml)
     stopping = init_with_stop_flag([sys.argv[0]])
     recorder: Recorder | None = None
     controller: ControllerNode | None = None
