@@ -176,6 +176,9 @@ class BipedSim:
         self._ctrl = self.data.ctrl
         # MjData's arrays, kept: each attribute read makes a new numpy view (MjData's memory stays put).
         self._sense_sources = (self.data.qpos, self.data.qvel, self.data.sensordata)
+        d = self.data
+        self._truth_sources = (d.cfrc_ext, d.subtree_com, d.xanchor, d.xpos, d.xmat, d.qpos, d.qvel, d.sensordata,
+                               d.xfrc_applied)
         self._sensed_tail = self.reading_flat[3 * n_joints :]
         self.reset()
 
@@ -327,40 +330,41 @@ class BipedSim:
         return FallView(d.xpos[self._trunk].tolist(), self.non_foot_contact(), float(pitch), float(roll))
 
     def ground_truth(self) -> GroundTruth:
-        d = self.data
+        # MjData's arrays as views kept at construction: each attribute read makes a new one.
+        cfrc_ext, subtree_com, xanchor, xpos, xmat, qpos, qvel, sensordata, xfrc_applied = self._truth_sources
         non_foot = self.non_foot_contact()
         # cfrc_ext: the contact wrench on each body, MuJoCo's sum of the same contact forces as
         # mj_contactForce gives one by one, about the subtree CoM of the tree (the trunk).
         # Filled by mj_rnePostConstraint, which the accelerometer's presence makes every step run.
         # Plain floats: numpy's per-call cost dominates arrays this small (a tick's budget).
-        wrenches = d.cfrc_ext[self._foot_bodies].tolist()  # FEET order: torque, then force
-        cx, cy, cz = d.subtree_com[self._trunk].tolist()
+        wrenches = cfrc_ext[self._foot_bodies].tolist()  # FEET order: torque, then force
+        cx, cy, cz = subtree_com[self._trunk].tolist()
         forces, torques = {}, {}
         for foot, (tx, ty, tz, fx, fy, fz), (ax, ay, az) in zip(FEET, wrenches,
-                                                                d.xanchor[self._ankle_joints].tolist(), strict=True):
+                                                                xanchor[self._ankle_joints].tolist(), strict=True):
             lx, ly, lz = cx - ax, cy - ay, cz - az
             forces[foot] = np.array((fx, fy, fz))
             # moved from the CoM to the ankle: + lever x force
             torques[foot] = np.array((tx + ly * fz - lz * fy, ty + lz * fx - lx * fz, tz + lx * fy - ly * fx))
         if self.robot.is_3d:
-            quat = d.qpos[3:7].copy()
+            quat = qpos[3:7].copy()
             roll, pitch, _ = euler_from_quat_wxyz(quat)
-            omega = d.xmat[self._trunk].reshape(3, 3) @ d.qvel[3:6]  # body-frame rates to world
-            linear = d.qvel[0:3].copy()
+            omega = xmat[self._trunk].reshape(3, 3) @ qvel[3:6]  # body-frame rates to world
+            linear = qvel[0:3].copy()
         else:
-            pitch, roll = float(d.qpos[self._root_pitch]), 0.0
+            pitch, roll = float(qpos[self._root_pitch]), 0.0
             half = 0.5 * pitch
             quat = np.array([math.cos(half), 0.0, math.sin(half), 0.0])
             dof = self._root_dof
-            omega = np.array([0.0, d.qvel[dof[2]], 0.0])
-            linear = np.array([d.qvel[dof[0]], 0.0, d.qvel[dof[1]]])
+            omega = np.array([0.0, qvel[dof[2]], 0.0])
+            linear = np.array([qvel[dof[0]], 0.0, qvel[dof[1]]])
         return GroundTruth(
-            trunk_position_m=d.xpos[self._trunk].copy(),
+            trunk_position_m=xpos[self._trunk].copy(),
             trunk_pitch_rad=float(pitch),
             trunk_linear_velocity_m_s=linear,
             trunk_pitch_rate_rad_s=float(omega[1]),
-            com_position_m=d.sensordata[self._com_adr : self._com_adr + 3].copy(),
-            push_force_n=float(d.xfrc_applied[self._trunk, 0]),
+            com_position_m=sensordata[self._com_adr : self._com_adr + 3].copy(),
+            push_force_n=float(xfrc_applied[self._trunk, 0]),
             foot_force_n=forces,
             foot_torque_nm=torques,
             non_foot_contact=non_foot,
