@@ -312,16 +312,10 @@ class BridgeNode(Node):
         sim, live = self.sim, self.listened.live()  # only topics somebody subscribes to (listened.py)
         stamp = sim.clock_ns
         payloads = self.cdr.state(stamp, sim.sense())
-        for topic, data in payloads:
-            pub = live.get(topic.name)
-            if pub is not None:
-                pub.publish(data)
+        _send(live, payloads)
         if sim.tick % self.gt_decimation == 0:
             truth = self.cdr.ground_truth(stamp, sim.ground_truth())
-            for topic, data in truth:
-                pub = live.get(topic.name)
-                if pub is not None:
-                    pub.publish(data)
+            _send(live, truth)
             payloads = payloads + truth
         if self.recorder is not None:
             self.recorder.write_direct(stamp, payloads)
@@ -414,6 +408,14 @@ class BridgeNode(Node):
         msg = DiagnosticArray(status=[status])
         msg.header.stamp = to_time(self.sim.clock_ns)
         self.pub_diag.publish(msg)
+
+
+def _send(live: dict[str, Any], payloads: list[tuple[Topic, bytes]]) -> None:
+    """Publish each payload whose topic has a live (subscribed) publisher."""
+    for topic, data in payloads:
+        pub = live.get(topic.name)
+        if pub is not None:
+            pub.publish(data)
 
 
 def report_and_drain(node: BridgeNode, spin: Callable[[float], None]) -> None:

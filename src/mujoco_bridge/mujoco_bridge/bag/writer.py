@@ -38,15 +38,19 @@ def qos_yaml(profiles: Sequence[Mapping[str, Any]]) -> str:
     return _qos_yaml(repr([list(dict(p).items()) for p in profiles]))  # plain values: repr round-trips
 
 
-@lru_cache(maxsize=64)
-def _qos_yaml(key: str) -> str:
-    """Once per distinct profile list (a bag's topics share a few): a YAML dump costs milliseconds."""
-    profiles = [dict(p) for p in ast.literal_eval(key)]
+def _safe_dump(data: Any) -> str:
+    """``data`` as rosbags writes its YAML (ruamel, safe, block style)."""
     stream = StringIO()
     yaml = YAML(typ="safe")
     yaml.default_flow_style = False
-    yaml.dump(profiles, stream)
-    return stream.getvalue().strip()
+    yaml.dump(data, stream)
+    return stream.getvalue()
+
+
+@lru_cache(maxsize=64)
+def _qos_yaml(key: str) -> str:
+    """Once per distinct profile list (a bag's topics share a few): a YAML dump costs milliseconds."""
+    return _safe_dump([dict(p) for p in ast.literal_eval(key)]).strip()
 
 
 @lru_cache(maxsize=64)
@@ -58,11 +62,7 @@ def _parse_qos(text: str) -> tuple[Any, ...]:
 def _channel_qos(text: str) -> str:
     """What rosbags' ``add_connection`` stores as a channel's ``offered_qos_profiles`` for the
     profiles ``text`` parses to (its v9 dump through ruamel, the same call), once per text."""
-    stream = StringIO()
-    yaml = YAML(typ="safe")
-    yaml.default_flow_style = False
-    yaml.dump(dump_qos_v9(list(_parse_qos(text))), stream)
-    return stream.getvalue().strip()
+    return _safe_dump(dump_qos_v9(list(_parse_qos(text)))).strip()
 
 
 def _add_connection(writer: Writer, topic: str, msgtype: str, msgdef: str, rihs01: str, qos_text: str) -> Connection:
@@ -149,11 +149,7 @@ def _close_writer(writer: Writer) -> None:
     if writer.compression_mode != CompressionMode.NONE or writer.version != ROSBAG2_VERSION:
         writer.close()
         return
-    yaml = YAML(typ="safe")
-    yaml.default_flow_style = False
-    stream = StringIO()
-    yaml.dump(_bag_information(writer), stream)
-    inner = stream.getvalue()
+    inner = _safe_dump(_bag_information(writer))
     if not _one_dump_is_exact(inner):
         writer.close()
         return
