@@ -102,6 +102,7 @@ class BridgeNode(Node):
         self._clock_start_ns = 0
 
         self.recorder: Recorder | None = None  # attach_recorder
+        self.block: Any = None  # the recorder's BlockRecorder (attach_recorder by_blocks)
         self.messages = StateMessages(self.sim)
         self.cdr = StateCdr(self.sim)
         self.pub = {
@@ -311,14 +312,30 @@ class BridgeNode(Node):
         self._published_at = time.monotonic()
         sim, live = self.sim, self.listened.live()  # only topics somebody subscribes to (listened.py)
         stamp = sim.clock_ns
-        payloads = self.cdr.state(stamp, sim.sense())
+        reading = sim.sense()
+        block, recorder = self.block, self.recorder
+        if block is not None and self.gt_decimation == 1:
+            # Recorded by blocks from the arrays: payloads only for the topics with a subscriber.
+            recorder.set_time(stamp)  # type: ignore[union-attr]
+            block.capture_state(stamp)
+            if live:
+                cdr = self.cdr
+                _send(live, [(t, p.encode(stamp, reading)) for t, p in cdr.state_templates if t.name in live])
+                heard = [(t, p) for t, p in cdr.truth_templates if t.name in live]
+                if heard:
+                    now_truth = sim.ground_truth()
+                    _send(live, [(t, p.encode(stamp, now_truth)) for t, p in heard])
+            return
+        if block is not None:
+            block.finish()  # ground truth decimated: per tick from here on (a block holds it every tick)
+        payloads = self.cdr.state(stamp, reading)
         _send(live, payloads)
         if sim.tick % self.gt_decimation == 0:
             truth = self.cdr.ground_truth(stamp, sim.ground_truth())
             _send(live, truth)
             payloads = payloads + truth
-        if self.recorder is not None:
-            self.recorder.write_direct(stamp, payloads)
+        if recorder is not None:
+            recorder.write_direct(stamp, payloads)
 
     @staticmethod
     def direct_topics(composed: bool) -> tuple[Topic, ...]:
@@ -326,10 +343,16 @@ class BridgeNode(Node):
         unless the controller is composed too, the commands taken."""
         return (*STATE_TOPICS, *GROUND_TRUTH_TOPICS, *(() if composed else (JOINT_COMMANDS,)))
 
-    def attach_recorder(self, recorder: Recorder) -> None:
-        """Hand ``recorder`` (made with ``direct_topics``) every tick's payloads (tfs_composed)."""
+    def attach_recorder(self, recorder: Recorder, by_blocks: bool = False) -> None:
+        """Hand ``recorder`` (made with ``direct_topics``) every tick's payloads (tfs_composed), or,
+        ``by_blocks`` (the controller composed too), its arrays: ``self.block``, a BlockRecorder
+        the controller captures its command into."""
         recorder.require_direct(self.direct_topics(self.composed))
         self.recorder = recorder
+        if by_blocks:
+            if not self.composed:
+                raise ValueError("recording by blocks needs the controller composed (its command by call)")
+            self.block = recorder.record_by_blocks(self.sim)
 
     # --- pushes, services, diagnostics ----------------------------------------
 

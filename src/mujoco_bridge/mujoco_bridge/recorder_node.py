@@ -24,6 +24,7 @@ from collections import deque
 from collections.abc import Sequence
 from datetime import UTC, datetime
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
@@ -148,6 +149,7 @@ class Recorder(Node):
         self._last_wall_flush = time.monotonic()
         # Topics a node of this process hands over by call (record_directly): never subscribed to.
         self._direct: dict[str, tuple[int, Any]] = {}  # topic -> (handle, its /tf feed or None)
+        self._block: Any = None  # a BlockRecorder (record_by_blocks)
         self.record_directly(direct_topics)  # before the first poll subscribes to them
         # Steady clock: discovery must run even while sim time is paused or absent.
         self.create_timer(DISCOVERY_PERIOD_S, self._poll, clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -191,6 +193,42 @@ class Recorder(Node):
                 items += tf_feed(data)
         self.writer.write_batch(stamp_ns, items)
 
+    def record_by_blocks(self, sim: Any) -> Any:
+        """A ``BlockRecorder`` for ``sim``'s per-tick topics, the command and the reference (all
+        recorded directly): a composed bridge and controller capture each tick's arrays into it
+        instead of handing over payloads, and it writes a block of ticks at a time, as an
+        in-process run does. Anything else this recorder writes (a message from a subscription,
+        the wall-time flush, the close) writes the captured ticks first, so the bag's order is
+        the per-tick path's. The bridge sets the log time of what arrives meanwhile
+        (``set_time``)."""
+        from mujoco_bridge.block_recorder import BlockRecorder  # imports inproc_recorder, which imports this
+
+        # What a BlockRecorder uses of a recorder (Node.handle is rclpy's own: not overridden).
+        target = SimpleNamespace(writer=self.writer, tf=self.tf, handle=self.direct_handle,
+                                 write_pending=self.write_pending, close=self.close)
+        self._block = BlockRecorder(target, sim)
+        return self._block
+
+    def direct_handle(self, topic: Topic) -> int:
+        """The bag handle of a topic recorded directly."""
+        return self._direct[topic.name][0]  # type: ignore[no-any-return]
+
+    def write_pending(self) -> None:
+        """Messages held for want of a clock, at the current sim time (before a block's ticks)."""
+        assert self.writer is not None
+        while self._pending:
+            h, _wall, data = self._pending.popleft()
+            self.writer.write_raw(h, self._sim_now_ns, data)
+
+    def set_time(self, stamp_ns: int) -> None:
+        """The sim time of the tick a block is about to capture: the log time of what arrives until
+        the next (as ``write_direct``'s stamp is), and of the messages held for want of a clock."""
+        self._sim_now_ns = stamp_ns
+        if self._pending:
+            if self._block is not None:
+                self._block.flush()
+            self.write_pending()
+
     @property
     def direct_topics(self) -> set[str]:
         return set(self._direct)
@@ -219,6 +257,8 @@ class Recorder(Node):
             if pubs:  # without a publisher there is no offered QoS to match yet
                 self._subscribe(topic, types, [p.qos_profile for p in pubs])
         if time.monotonic() - self._last_wall_flush >= WALL_FLUSH_S and self.writer is not None:
+            if self._block is not None:
+                self._block.flush()
             self.writer.flush()
             self._last_wall_flush = time.monotonic()
 
@@ -317,6 +357,8 @@ class Recorder(Node):
         if self.sim_time and now == 0:  # no /clock yet, see module docstring
             self._pending.append((handle, time.time_ns(), raw))
             return
+        if self._block is not None:
+            self._block.flush()  # the ticks before this message go first, as they would per tick
         while self._pending:
             h, _wall, data = self._pending.popleft()
             self.writer.write_raw(h, now, data)
@@ -325,6 +367,8 @@ class Recorder(Node):
     def close(self) -> Path:
         """Write out held messages, close the bag (metadata.yaml) and return its path."""
         assert self.writer is not None
+        if self._block is not None:
+            self._block.finish()
         while self._pending:  # no /clock ever came: wall receipt times are all we have
             h, wall, data = self._pending.popleft()
             self.writer.write_raw(h, wall, data)

@@ -86,9 +86,10 @@ def main(argv: list[str] | None = None) -> int:
         rclpy.try_shutdown()
         return 2
     if recorder is not None:
-        bridge.attach_recorder(recorder)
+        # Bridge, controller and recorder together: the tick's topics recorded by blocks.
+        bridge.attach_recorder(recorder, by_blocks=controller is not None)
         if controller is not None:
-            controller.attach_recorder(recorder)
+            controller.attach_recorder(recorder, bridge.block)
     executor = SingleThreadedExecutor()
     # The recorder's services and timers (discovery, wall-time flush) every 0.1 s, on an executor
     # of their own; its subscriptions are drained every housekeeping period.

@@ -103,6 +103,7 @@ class ControllerNode(Node):
         self.sensors = SensorValidator(joint_names, CONTACT_POINTS)
         self.rejected_patterns = 0
         self.recorder: Recorder | None = None  # attach_recorder
+        self.block: Any = None  # the composed recorder's BlockRecorder, when it records by blocks
         self.pub_cmd = self.create_publisher(JointState, JOINT_COMMANDS.name, JOINT_COMMANDS.qos)
         self.pub_ref = self.create_publisher(JointState, REFERENCE.name, REFERENCE.qos)
         # Sent only while subscribed (listened.py): the reference always, the command when composed
@@ -292,17 +293,21 @@ class ControllerNode(Node):
             self._apply_pending_shift()  # its pattern change was refused: the shift alone
         self._last_stamp = stamp
         tau = self.controller.torques(position, velocity, quat_xyzw, gyro, switches, self.dt)
-        command = self.cmd_cdr.encode(stamp, tau)
         live = self.listened.live()
-        if not self.composed or JOINT_COMMANDS.name in live:
+        block = self.block if self.block is not None and self.block.tick_open else None
+        per_tick = self.recorder is not None and block is None  # else the block takes the arrays
+        sent = not self.composed or JOINT_COMMANDS.name in live
+        command = self.cmd_cdr.encode(stamp, tau) if sent or per_tick else b""
+        if sent:
             self.pub_cmd.publish(command)
         self.ticks += 1
         reference = None
         if self.walking:  # after the command: off the lockstep path
             c = self.controller
-            reference = self.ref_cdr.encode(stamp, c.q_ref, c.qd_ref)
-            if REFERENCE.name in live:
-                self.pub_ref.publish(reference)
+            if per_tick or REFERENCE.name in live:
+                reference = self.ref_cdr.encode(stamp, c.q_ref, c.qd_ref)
+                if REFERENCE.name in live:
+                    self.pub_ref.publish(reference)
             event = self.detector.update(stamp * 1e-9, c.stance, np.asarray(position)[:6], c.pitch_rad,
                                          c.landing_sole_rad)
             if event is not None:
@@ -312,16 +317,23 @@ class ControllerNode(Node):
                         self._decision_since = time.monotonic()
                         self.decisions_awaited += 1
                 self.pub_events.publish(gait_event_msg.to_msg(event, self.robot.is_3d))
-        if self.recorder is not None:
+        if block is not None:
+            if self.walking:
+                block.capture_command(tau, self.controller.q_ref, self.controller.qd_ref)
+            else:
+                block.capture_command(tau)
+        elif self.recorder is not None:
             self.recorder.write_direct(stamp, ((JOINT_COMMANDS, command),) if reference is None else
                                        ((JOINT_COMMANDS, command), (REFERENCE, reference)))
         return tau
 
-    def attach_recorder(self, recorder: Recorder) -> None:
+    def attach_recorder(self, recorder: Recorder, block: Any = None) -> None:
         """Composed with a recorder node (made with ``DIRECT_TOPICS``): the command and the
-        reference handed to it by call."""
+        reference handed to it by call, or captured into ``block`` (the bridge's
+        ``BlockRecorder``) on the ticks whose state went there."""
         recorder.require_direct(DIRECT_TOPICS)
         self.recorder = recorder
+        self.block = block
 
     def _with_rolling_state(self, event: GaitEvent, position: Any, velocity: Any, quat_xyzw: Any,
                             gyro: Any) -> GaitEvent:
