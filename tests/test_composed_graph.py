@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 from graph_harness import tfs
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
@@ -28,11 +29,12 @@ def _bag_messages(bag: Path) -> list[tuple[str, int, bytes]]:
         return [(conn.topic, t, bytes(raw)) for conn, t, raw in reader.messages()]
 
 
-def test_the_recorded_composed_graph_writes_the_in_process_bytes(tmp_path: Path) -> None:
+@pytest.mark.parametrize("walk", [("--v0", "0.8"), ("walk_hoap1",)], ids=["nusbip", "hoap1"])
+def test_the_recorded_composed_graph_writes_the_in_process_bytes(tmp_path: Path, walk: tuple[str, ...]) -> None:
     """Composed, bridge, controller and recorder record the tick's topics by blocks from the arrays
     (BlockRecorder): the per-tick messages are the in-process walk's byte for byte, the rest of the
     graph's messages among them in log-time order, and the mcap ROS 2 reader decodes them all."""
-    args = ("--no-supervisor", "--duration", "3", "--v0", "0.8")
+    args = (*walk, "--no-supervisor", "--duration", "2")
     inproc = tfs("walk", *args, "--bag", str(tmp_path / "inproc"), timeout_s=120)
     assert inproc.returncode == 0, inproc.stdout[-3000:] + inproc.stderr[-2000:]
     graph = tfs("walk", *args, "--mode", "graph", "--compose", "--bag", str(tmp_path / "composed"), timeout_s=180)
@@ -42,7 +44,7 @@ def test_the_recorded_composed_graph_writes_the_in_process_bytes(tmp_path: Path)
     for topic in PER_TICK:
         ours = [m for m in walked if m[0] == topic]
         theirs = [m for m in composed if m[0] == topic]
-        assert len(ours) >= 300, topic
+        assert len(ours) >= 200, topic
         # The graph answers its last state too (one tick more than the in-process episode).
         assert len(ours) <= len(theirs) <= len(ours) + 1, topic
         assert theirs[: len(ours)] == ours, f"{topic} differs from the in-process walk's"

@@ -204,8 +204,9 @@ class Recorder(Node):
         from mujoco_bridge.block_recorder import BlockRecorder  # imports inproc_recorder, which imports this
 
         # What a BlockRecorder uses of a recorder (Node.handle is rclpy's own: not overridden).
+        # The messages held for want of a clock go at the next tick's time (set_time), not at a block's.
         target = SimpleNamespace(writer=self.writer, tf=self.tf, handle=self.direct_handle,
-                                 write_pending=self.write_pending, close=self.close)
+                                 write_pending=lambda: None, close=self.close)
         self._block = BlockRecorder(target, sim)
         return self._block
 
