@@ -30,3 +30,24 @@ def test_sweep_push_refuses_a_non_positive_duration(tmp_path: Path) -> None:
     run = tfs("sweep", "push", "--from", "10", "--to", "20", "--step", "10", "--push-duration-s", "0",
               "--json", str(tmp_path / "p.json"))
     assert run.returncode == 2 and "Traceback" not in run.stderr and "--push-duration-s" in run.stderr
+
+
+def test_the_push_posture_walks_a_backward_push_the_basic_pattern_falls_under(tmp_path: Path) -> None:
+    """-40 N for 0.4 s early in a stance (5.06 s): x_sym falls 1.4 s later; walked as its equivalent
+    up-slope (--push-posture, the force sensed by the observer) it walks 5 s on."""
+    falls = {}
+    for flag in ((), ("--push-posture",)):
+        out = tmp_path / f"push{len(flag)}.json"
+        run = tfs("sweep", "push", "--from", "-40", "--to", "-40", "--step", "10", "--push-duration-s", "0.4",
+                  "--change-at", "5.06", "--duration", "5", *flag, "--json", str(out), timeout_s=300)
+        assert run.returncode == 0, run.stderr[-2000:]
+        doc = json.loads(out.read_text())
+        assert doc["push_posture"] is bool(flag)
+        falls[bool(flag)] = doc["results"][0]["fell"]
+    assert falls == {False: True, True: False}
+
+
+def test_the_push_posture_refuses_a_pattern_without_slope_regressions(tmp_path: Path) -> None:
+    run = tfs("sweep", "push", "--from", "-10", "--to", "-10", "--step", "10", "--pattern", "flat_op1",
+              "--push-posture", "--json", str(tmp_path / "p.json"))
+    assert run.returncode == 2 and "Traceback" not in run.stderr and "slope regression" in run.stderr, run.stderr

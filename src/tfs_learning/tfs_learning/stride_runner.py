@@ -19,12 +19,14 @@ from mujoco_bridge.core.pushes import Push
 from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SensorReading
 from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.core.slope_adaptation import load_slope_model
 from tfs_controller.core.step_length import LegGeometry, ankle_from_hip
 from tfs_controller.core.supervisor import GaitEventDetector, apply_params
 from tfs_controller.core.support import FOOT_SWITCHES
 from tfs_controller.core.walking import WalkingController
 from tfs_controller.episode import EpisodeResult, run_episode
 from tfs_learning.core.push_force import PushForceObserver
+from tfs_learning.core.push_posture import PushPosture, PushPostureConfig
 from tfs_learning.core.stride_agent import StepRecord, StrideAgent
 from tfs_pattern_gen.core.tfs import TfsPattern
 
@@ -61,9 +63,12 @@ DECIMATION = 10
 class StrideAgentHook:
     """Per-tick hook of ``run_episode`` driving a ``StrideAgent`` (module docstring)."""
 
-    def __init__(self, agent: StrideAgent | None, robot: RobotSpec, dt_s: float = 0.001) -> None:
+    def __init__(self, agent: StrideAgent | None, robot: RobotSpec, dt_s: float = 0.001,
+                 posture: PushPosture | None = None) -> None:
+        """``posture``: also walk each sensed push as its equivalent slope (``push_posture``)."""
         self.agent = agent
         self.dt = dt_s
+        self.posture = posture
         self.observer = PushForceObserver(robot)
         self.geo = LegGeometry(robot.thigh.length_m, robot.shank.length_m)
         self.detector = GaitEventDetector(self.geo, robot.trunk.com_offset_m)
@@ -88,6 +93,10 @@ class StrideAgentHook:
         loaded = [bool(closed[list(FOOT_SWITCHES[leg])].any()) for leg in (0, 1)]
         f = self.observer.update(q, s.joint_velocity_rad_s, ctrl.pitch_rad, float(s.imu_angular_velocity_rad_s[1]),
                                  s.ankle_force_n, loaded, st, self.dt)
+        if self.posture is not None:
+            offsets = self.posture.update(f, sim.episode_time_s)
+            if offsets is not None:
+                ctrl.set_pattern(ctrl.pattern.with_changes(c_h=offsets[0], c_k=offsets[1]))
         e = self.detector.com_x(q, st, ctrl.pitch_rad) - self.detector.com_x(ctrl.q_ref, st, 0.0)
         self.record.add(e, float(np.abs(s.joint_effort_nm).sum()), self.observer.body.foot_pitch(q, ctrl.pitch_rad, st))
         if self._tick % DECIMATION == 0:
@@ -121,10 +130,20 @@ class StrideAgentHook:
             self.agent.learn(self.record, None, fell=True)
 
 
+def push_posture_for(robot: RobotSpec, pattern_name: str, config: PushPostureConfig | None = None) -> PushPosture:
+    """The push posture of a basic pattern (its slope regressions); ValueError when it has none."""
+    model = load_slope_model(pattern=pattern_name)
+    if model is None or model.up is None:
+        raise ValueError(f"pattern {pattern_name!r} has no up-slope regression in config/slope_regression.yaml "
+                         "(tfs sweep slope fits one): no push posture")
+    return PushPosture(model, robot.total_mass_kg(), config)
+
+
 def run_with_agent(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent | None, v0: float,
-                   duration_s: float, pushes: list[Push], **episode: Any) -> tuple[EpisodeResult, AgentLog]:
+                   duration_s: float, pushes: list[Push], posture: PushPosture | None = None,
+                   **episode: Any) -> tuple[EpisodeResult, AgentLog]:
     """One in-process episode on flat ground with the agent (None: the baseline, still logged)."""
-    hook = StrideAgentHook(agent, robot)
+    hook = StrideAgentHook(agent, robot, posture=posture)
     res = run_episode(robot, parse_terrain("flat"), pattern, v0, duration_s, pushes, tick_hook=hook, **episode)
     hook.finish(res.fell)
     return res, hook.log

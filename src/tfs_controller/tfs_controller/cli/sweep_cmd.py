@@ -67,9 +67,15 @@ def _one(job: dict[str, Any]) -> dict[str, Any]:
     pf = load_pattern(job["pattern"])
     changes = [ParameterChange(job.get("change_at", 0.0), PATTERN_NODE, k, v)
                for k, v in job.get("changes", {}).items()]
+    tick_hook = None
+    if job.get("push_posture"):
+        # tfs_learning's push-force observer and push posture (issue 13); imported only when asked for.
+        from tfs_learning.stride_runner import StrideAgentHook, push_posture_for
+
+        tick_hook = StrideAgentHook(None, robot, posture=push_posture_for(robot, job["pattern"]))
     res = run_episode(robot, parse_terrain(job["terrain"]), pf.pattern, job["v0"], job["duration"],
                       [parse_push(s) for s in job["push"]], job["seed"], None, slope_rad=pf.slope_rad,
-                      parameter_changes=changes)
+                      parameter_changes=changes, tick_hook=tick_hook)
     period = None if res.fell else limit_cycle_period(res.touchdown_speeds_mps)
     steps = res.touchdown_step_lengths_m[-4:]
     forward = bool(steps) and min(steps) > MIN_STEP_M
@@ -211,14 +217,22 @@ def largest_survived(rows: list[dict[str, Any]]) -> float | None:
 
 def _sweep_push(args: argparse.Namespace) -> int:
     """push: one push of each force (N, the sign its direction) for ``--push-duration-s`` from
-    ``--change-at``; each episode walks on ``--duration`` s after the push ends. Baseline only (no
-    stride agent yet: thesis 5.1.3's agent is issue 13)."""
+    ``--change-at``; each episode walks on ``--duration`` s after the push ends. Without the stride
+    agent (issue 13); ``--push-posture`` adds the push posture of ``tfs_learning.core.push_posture``."""
     if not args.push_duration_s > 0:
         raise ConfigError("--push-duration-s", "value", f"must be > 0, got {args.push_duration_s}")
     t0, t1 = args.change_at, args.change_at + args.push_duration_s
     forces = _values(args)
+    if args.push_posture:
+        from tfs_learning.stride_runner import push_posture_for
+
+        try:
+            push_posture_for(load_robot(args.robot), args.pattern)
+        except ValueError as err:
+            raise ConfigError("--push-posture", "pattern", str(err)) from None
     jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=args.v0, duration=t1 + args.duration,
-                 push=[*args.push, f"{t0}:{t1}:{f}"], seed=args.seed, value=f) for f in forces]
+                 push=[*args.push, f"{t0}:{t1}:{f}"], seed=args.seed, value=f, push_posture=args.push_posture)
+            for f in forces]
     rows = _run(args, jobs, "sweep push", lambda done: f"largest walked through {largest_survived(done)} N"
                if largest_survived(done) is not None else "none walked through yet")
     for r in rows:
@@ -230,7 +244,8 @@ def _sweep_push(args: argparse.Namespace) -> int:
     impulse = None if best is None else round(best * args.push_duration_s, 6)
     print(f"largest push walked through: {best} N ({impulse} N s)")
     out = {"sweep": "push", "robot": args.robot, "pattern": args.pattern, "v0_mps": args.v0, "agent": "none",
-           "push_start_s": t0, "push_duration_s": args.push_duration_s, "walk_after_s": args.duration,
+           "push_posture": args.push_posture, "push_start_s": t0, "push_duration_s": args.push_duration_s,
+           "walk_after_s": args.duration,
            "largest_force_n": best, "largest_impulse_n_s": impulse,
            "results": [{k: v for k, v in r.items() if not k.startswith("trace")} for r in rows]}
     args.json.parent.mkdir(parents=True, exist_ok=True)
@@ -369,6 +384,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--change-at", type=nonnegative_float, default=4.0,
                    help="omega/scale/speed: time of the change; push: the push's start (s)")
     p.add_argument("--push-duration-s", type=positive_float, default=0.25, help="push: how long each push lasts (s)")
+    p.add_argument("--push-posture", action="store_true",
+                   help="push: walk each sensed push as its equivalent slope (the pattern's slope regressions, "
+                        "tfs_learning.core.push_posture; force from the push-force observer)")
     p.add_argument("--scales", default="0.7,0.8,1.0,1.2,1.3", help="speed: R values crossed with the omegas")
     p.add_argument("--c-h", type=_triple, default=(-0.3, 0.15, 0.05),
                    help=f"slope: c_h grid FIRST:LAST:STEP (rad); {EQUALS_FORM}")

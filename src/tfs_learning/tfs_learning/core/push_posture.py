@@ -1,0 +1,84 @@
+"""A sensed push walked as the slope it is equivalent to (beyond the thesis; thesis 5.3's regressions).
+
+For an inverted pendulum a constant horizontal force f on the centre of mass adds to gravity: the
+robot is pushed as if it stood on ground inclined by ``atan(-f / (M g))`` to the resultant (a
+backward push is an up-slope). Thesis 5.3 adapts the leg pattern to a slope through the c_h, c_k
+regressions of eqs 5.16-5.17 (``tfs_controller.core.slope_adaptation``); here the same
+regressions take the push's equivalent slope, so a backward push gets the up-slope posture while
+it lasts and the basic pattern comes back ``hold_s`` after it ends.
+
+The force is the push-force observer's estimate (``push_force``: sensed only), smoothed by a
+first-order filter of ``filter_s`` (the observer jumps at touch-downs) and ignored below
+``threshold_n``. Measured (README, Learning): with the shipped x_sym regressions, backward pushes
+started at 13 instants over one step are walked through at about twice as many instants.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from tfs_controller.core.slope_adaptation import SlopeModel
+
+G = 9.81
+
+
+@dataclass(frozen=True)
+class PushPostureConfig:
+    gain: float = 1.25  # the equivalent slope of gain x f: the observer reads pushes ~20 % low (README)
+    filter_s: float = 0.08  # time constant of the force's first-order filter
+    threshold_n: float = 8.0  # a filtered force below this is no push
+    hold_s: float = 0.3  # the push posture is kept this long after the push is no longer sensed
+    backward_only: bool = True  # forward pushes the basic pattern walks through by itself (README)
+
+    def __post_init__(self) -> None:
+        for name in ("gain", "filter_s", "threshold_n", "hold_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"push posture {name} must be finite and >= 0, got {value!r}")
+
+
+def equivalent_slope_rad(force_n: float, mass_kg: float, gain: float = 1.0) -> float:
+    """The slope (rad, uphill +) a horizontal force ``gain * force_n`` (forward +) on the CoM of a
+    robot of ``mass_kg`` is equivalent to: gravity and the force together, tilted."""
+    return math.atan(-gain * force_n / (mass_kg * G))
+
+
+class PushPosture:
+    """``update`` every control tick with the sensed force; it returns the pattern's (c_h, c_k) when
+    the posture changes ((None, None): back to the basic pattern's), else None."""
+
+    def __init__(self, model: SlopeModel, mass_kg: float, config: PushPostureConfig | None = None,
+                 dt_s: float = 0.001) -> None:
+        self.model, self.mass_kg = model, mass_kg
+        self.config = config or PushPostureConfig()
+        c = self.config
+        self._alpha = 1.0 if c.filter_s <= 0.0 else min(1.0, dt_s / c.filter_s)
+        self.filtered_n = 0.0
+        self._last_sensed_s = -math.inf
+        self._offsets: tuple[float, float] | None = None
+        self.changes = 0
+
+    def update(self, force_n: float, t_s: float) -> tuple[float | None, float | None] | None:
+        c = self.config
+        self.filtered_n += self._alpha * (force_n - self.filtered_n)
+        f = self.filtered_n
+        pushed = abs(f) > c.threshold_n and (f < 0.0 or not c.backward_only)
+        if pushed:
+            self._last_sensed_s = t_s
+            offsets = self.model.offsets(equivalent_slope_rad(f, self.mass_kg, c.gain))
+        elif t_s - self._last_sensed_s < c.hold_s:
+            return None
+        else:
+            offsets = None
+        key = None if offsets is None else (round(offsets[0], 3), round(offsets[1], 3))
+        if key == self._offsets:
+            return None
+        self._offsets = key
+        self.changes += 1
+        return (None, None) if key is None else key
+
+    @property
+    def active(self) -> bool:
+        """The push posture is in force."""
+        return self._offsets is not None
