@@ -214,8 +214,8 @@ class Recorder(Node):
         """The bag handle of a topic recorded directly."""
         return self._direct[topic.name][0]  # type: ignore[no-any-return]
 
-    def write_pending(self) -> None:
-        """Messages held for want of a clock, at the current sim time (before a block's ticks)."""
+    def _write_held(self) -> None:
+        """Messages held for want of a clock, at the current sim time."""
         assert self.writer is not None
         while self._pending:
             h, _wall, data = self._pending.popleft()
@@ -228,7 +228,7 @@ class Recorder(Node):
         if self._pending:
             if self._block is not None:
                 self._block.flush()
-            self.write_pending()
+            self._write_held()
 
     @property
     def direct_topics(self) -> set[str]:
