@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
 from graph_harness import tfs
 
 from tfs_controller.cli.sweep_cmd import largest_survived
@@ -51,3 +52,25 @@ def test_the_push_posture_refuses_a_pattern_without_slope_regressions(tmp_path: 
     run = tfs("sweep", "push", "--from", "-10", "--to", "-10", "--step", "10", "--pattern", "flat_op1",
               "--push-posture", "--json", str(tmp_path / "p.json"))
     assert run.returncode == 2 and "Traceback" not in run.stderr and "slope regression" in run.stderr, run.stderr
+
+
+def test_at_phase_starts_the_push_that_far_into_the_first_step_from_change_at(tmp_path: Path) -> None:
+    starts = {}
+    for phase in ("0", "0.5"):
+        out = tmp_path / f"phase{phase}.json"
+        run = tfs("sweep", "push", "--from", "10", "--to", "10", "--step", "10", "--change-at", "2.0",
+                  "--at-phase", phase, "--duration", "1", "--json", str(out), timeout_s=300)
+        assert run.returncode == 0, run.stderr[-2000:]
+        doc = json.loads(out.read_text())
+        assert doc["at_phase"] == float(phase)
+        starts[phase] = doc["push_start_s"]
+        assert f"push start {starts[phase]:.4f} s" in run.stdout
+    # x_sym from 0.8 m/s: touch-downs every 0.71 s, the first after 2.0 s at about 2.11 s
+    assert 2.0 <= starts["0"] < 2.0 + 0.75
+    assert starts["0.5"] - starts["0"] == pytest.approx(0.5 * 0.712, abs=0.01)
+
+
+def test_at_phase_out_of_a_step_is_refused(tmp_path: Path) -> None:
+    run = tfs("sweep", "push", "--from", "10", "--to", "10", "--step", "10", "--at-phase", "1",
+              "--json", str(tmp_path / "p.json"))
+    assert run.returncode == 2 and "Traceback" not in run.stderr and "--at-phase" in run.stderr, run.stderr

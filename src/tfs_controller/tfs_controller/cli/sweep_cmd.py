@@ -215,13 +215,33 @@ def largest_survived(rows: list[dict[str, Any]]) -> float | None:
     return best
 
 
+def push_start_at_phase(args: argparse.Namespace) -> float:
+    """The push start at ``--at-phase`` P of the first step from ``--change-at``: its touch-down
+    plus P step periods, both read from the unpushed walk (each push then meets the same posture)."""
+    if not 0.0 <= args.at_phase < 1.0:
+        raise ConfigError("--at-phase", "value", f"must be in [0, 1) of a step, got {args.at_phase}")
+    pf = load_pattern(args.pattern)
+    res = run_episode(load_robot(args.robot), parse_terrain(args.terrain), pf.pattern, args.v0,
+                      args.change_at + 3.0, [parse_push(s) for s in args.push], args.seed, None,
+                      slope_rad=pf.slope_rad)
+    later = [t for t in res.touchdown_times_s if t >= args.change_at]
+    if len(later) < 2:
+        raise ConfigError("--at-phase", "value", f"the unpushed walk has no whole step after {args.change_at} s "
+                          f"({'it fell' if res.fell else 'too few touch-downs'})")
+    start = later[0] + args.at_phase * (later[1] - later[0])
+    print(f"push start {start:.4f} s: phase {args.at_phase:g} of the step from the touch-down at {later[0]:.3f} s "
+          f"(period {later[1] - later[0]:.3f} s)")
+    return round(start, 6)
+
+
 def _sweep_push(args: argparse.Namespace) -> int:
     """push: one push of each force (N, the sign its direction) for ``--push-duration-s`` from
     ``--change-at``; each episode walks on ``--duration`` s after the push ends. Without the stride
     agent (issue 13); ``--push-posture`` adds the push posture of ``tfs_learning.core.push_posture``."""
     if not args.push_duration_s > 0:
         raise ConfigError("--push-duration-s", "value", f"must be > 0, got {args.push_duration_s}")
-    t0, t1 = args.change_at, args.change_at + args.push_duration_s
+    t0 = args.change_at if args.at_phase is None else push_start_at_phase(args)
+    t1 = t0 + args.push_duration_s
     forces = _values(args)
     if args.push_posture:
         from tfs_learning.stride_runner import push_posture_for
@@ -244,7 +264,8 @@ def _sweep_push(args: argparse.Namespace) -> int:
     impulse = None if best is None else round(best * args.push_duration_s, 6)
     print(f"largest push walked through: {best} N ({impulse} N s)")
     out = {"sweep": "push", "robot": args.robot, "pattern": args.pattern, "v0_mps": args.v0, "agent": "none",
-           "push_posture": args.push_posture, "push_start_s": t0, "push_duration_s": args.push_duration_s,
+           "push_posture": args.push_posture, "at_phase": args.at_phase, "push_start_s": t0,
+           "push_duration_s": args.push_duration_s,
            "walk_after_s": args.duration,
            "largest_force_n": best, "largest_impulse_n_s": impulse,
            "results": [{k: v for k, v in r.items() if not k.startswith("trace")} for r in rows]}
@@ -384,6 +405,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--change-at", type=nonnegative_float, default=4.0,
                    help="omega/scale/speed: time of the change; push: the push's start (s)")
     p.add_argument("--push-duration-s", type=positive_float, default=0.25, help="push: how long each push lasts (s)")
+    p.add_argument("--at-phase", type=finite_float, default=None,
+                   help="push: start each push at this phase (0 <= P < 1) of the first step from --change-at "
+                        "(its touch-down plus P periods, from the unpushed walk)")
     p.add_argument("--push-posture", action="store_true",
                    help="push: walk each sensed push as its equivalent slope (the pattern's slope regressions, "
                         "tfs_learning.core.push_posture; force from the push-force observer)")
