@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 from hypothesis import given
@@ -66,3 +67,22 @@ def test_a_negative_or_nan_setting_is_refused(field: str) -> None:
     for bad in (-1.0, math.nan):
         with pytest.raises(ValueError, match=field):
             PushPostureConfig(**{field: bad})  # type: ignore[arg-type]
+
+
+def test_the_shipped_settings_file_holds_the_documented_defaults() -> None:
+    assert PushPostureConfig.from_yaml() == PushPostureConfig()
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("gain: 1.0\nspeed: 2\n", "unknown push posture settings \\['speed'\\]"),
+    ("hold_s: -0.1\n", "hold_s must be a finite number >= 0"),
+    ("threshold_n: ten\n", "threshold_n must be a finite number >= 0"),
+    ("backward_only: 1\n", "backward_only must be true or false"),
+    ("- 1\n", "expected a mapping"),
+])
+def test_a_bad_settings_file_is_refused_naming_it(tmp_path: Path, text: str, message: str) -> None:
+    path = tmp_path / "posture.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(ValueError, match=message) as err:
+        PushPostureConfig.from_yaml(path)
+    assert str(path) in str(err.value)

@@ -131,7 +131,8 @@ class StrideAgentHook:
 
 
 def push_posture_for(robot: RobotSpec, pattern_name: str, config: PushPostureConfig | None = None) -> PushPosture:
-    """The push posture of a basic pattern (its slope regressions); ValueError when it has none."""
+    """The push posture of a basic pattern (its slope regressions; ``config`` None: the shipped
+    config/push_posture.yaml); ValueError when it has none."""
     model = load_slope_model(pattern=pattern_name)
     if model is None or model.up is None:
         raise ValueError(f"pattern {pattern_name!r} has no up-slope regression in config/slope_regression.yaml "

@@ -17,10 +17,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
 
 from tfs_controller.core.slope_adaptation import SlopeModel
 
 G = 9.81
+CONFIG_FILE = Path(__file__).resolve().parent.parent / "config" / "push_posture.yaml"
 
 
 @dataclass(frozen=True)
@@ -34,8 +38,26 @@ class PushPostureConfig:
     def __post_init__(self) -> None:
         for name in ("gain", "filter_s", "threshold_n", "hold_s"):
             value = getattr(self, name)
-            if not (math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"push posture {name} must be finite and >= 0, got {value!r}")
+            if isinstance(value, bool) or not isinstance(value, int | float) or not (
+                    math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"push posture {name} must be a finite number >= 0, got {value!r}")
+        if not isinstance(self.backward_only, bool):
+            raise ValueError(f"push posture backward_only must be true or false, got {self.backward_only!r}")
+
+    @classmethod
+    def from_yaml(cls, path: Path | str = CONFIG_FILE) -> PushPostureConfig:
+        """The settings of a YAML file (the shipped config/push_posture.yaml by default); ValueError
+        naming the file for an unknown or bad setting."""
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
+        if not isinstance(data, dict):
+            raise ValueError(f"{path}: expected a mapping of push posture settings")
+        unknown = set(data) - set(cls.__dataclass_fields__)
+        if unknown:
+            raise ValueError(f"{path}: unknown push posture settings {sorted(unknown)}")
+        try:
+            return cls(**data)
+        except ValueError as err:
+            raise ValueError(f"{path}: {err}") from None
 
 
 def equivalent_slope_rad(force_n: float, mass_kg: float, gain: float = 1.0) -> float:
@@ -51,7 +73,7 @@ class PushPosture:
     def __init__(self, model: SlopeModel, mass_kg: float, config: PushPostureConfig | None = None,
                  dt_s: float = 0.001) -> None:
         self.model, self.mass_kg = model, mass_kg
-        self.config = config or PushPostureConfig()
+        self.config = config or PushPostureConfig.from_yaml()
         c = self.config
         self._alpha = 1.0 if c.filter_s <= 0.0 else min(1.0, dt_s / c.filter_s)
         self.filtered_n = 0.0
