@@ -79,7 +79,6 @@ class PushPosture:
         self.filtered_n = 0.0
         self._last_sensed_s = -math.inf
         self._offsets: tuple[float, float] | None = None
-        self.changes = 0
 
     def update(self, force_n: float, t_s: float) -> tuple[float | None, float | None] | None:
         c = self.config
@@ -97,7 +96,6 @@ class PushPosture:
         if key == self._offsets:
             return None
         self._offsets = key
-        self.changes += 1
         return (None, None) if key is None else key
 
     @property
