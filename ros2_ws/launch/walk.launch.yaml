@@ -15,6 +15,9 @@ launch:
   # 3D: wall time the controller holds a tick after a touch-down for the step's pattern (a balance
   # agent's decision; tfs walk --agent balance sets it); 0: no wait
   - arg: {name: decision_wait_s, default: "0.0"}
+  # planar: the controller's stride sensing (the push-force estimate and the step's constraints on
+  # each touch-down's /gait_events, for /tfs_stride_agent; tfs walk --agent stride sets it)
+  - arg: {name: stride_sensing, default: "false"}
   # 3D: the controller's heading hold (swing hip yaw per rad of heading error; 0: eq 6.7)
   - arg: {name: heading_gain, default: "0.0"}
   # topics the bridge waits for a publisher of before tick 0, and then for the recorder to
@@ -54,6 +57,7 @@ launch:
         - {name: robot, value: "$(var robot)"}
         - {name: mode, value: walk}
         - {name: decision_wait_s, value: "$(var decision_wait_s)"}
+        - {name: stride_sensing, value: "$(var stride_sensing)"}
         - {name: heading_gain, value: "$(var heading_gain)"}
 
   - node:

@@ -20,6 +20,7 @@ setup(
     entry_points={
         "console_scripts": [
             "tfs_balance_agent = tfs_learning.balance_agent_node:main",
+            "tfs_stride_agent = tfs_learning.stride_agent_node:main",
         ],
     },
 )

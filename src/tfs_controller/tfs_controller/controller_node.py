@@ -6,6 +6,11 @@ It sees only /joint_states, /imu and /foot_contacts, plus the pattern that
 /tfs_pattern_gen publishes on /tfs_pattern (parameters, latched); a pattern
 change applies from the next tick with the gait phase kept.
 
+With ``stride_sensing`` (planar) it also takes /left_ankle_ft and /right_ankle_ft as parts of the
+tick and runs ``core.stride_sensing.StrideSensing`` after each command: each touch-down's
+/gait_events carries the stride agent's sensed state (5.1.1), and a touch-down holds the next
+tick for the agent's pattern as a 3D one does for the balance agent's (``decision_wait_s``).
+
 /tfs_supervisor's stance phase shift arrives on /tfs_controller/phase_shift_s
 (std_msgs/Float64, s): the phase is re-synchronised to the stance leg's planned
 touch-down plus the shift (``WalkingController.shift_stance_phase``, as in-process
@@ -23,6 +28,7 @@ from typing import Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import WrenchStamped
 from numpy.typing import NDArray
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -31,7 +37,7 @@ from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64, Float64MultiArray
 
 from mujoco_bridge.cdr_reader import LearnedLayout
-from mujoco_bridge.core.robot import CONTACT_POINTS, load_robot
+from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, load_robot
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N
 from mujoco_bridge.listened import Listened
 from mujoco_bridge.node_runner import run_node
@@ -39,6 +45,7 @@ from mujoco_bridge.recorder_node import Recorder
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_cdr import JointStateCdr
 from mujoco_bridge.state_msgs import (
+    ANKLE_FT,
     FOOT_CONTACTS,
     IMU,
     JOINT_COMMANDS,
@@ -53,7 +60,9 @@ from tfs_controller.core.gains import WalkingGains, gains_for_robot
 from tfs_controller.core.imu import roll_from_quaternion
 from tfs_controller.core.sensor_check import SensorValidator
 from tfs_controller.core.step_length import LegGeometry
+from tfs_controller.core.stride_sensing import StrideSensing
 from tfs_controller.core.supervisor import GaitEvent, GaitEventDetector
+from tfs_controller.core.support import FOOT_SWITCHES
 from tfs_controller.core.tick_sync import TickSync
 from tfs_controller.core.walking import WalkingController
 from tfs_controller.core.walking3d import WalkingController3D
@@ -65,7 +74,8 @@ from tfs_pattern_gen.core.pattern_msg import frontal_from_array, pattern_from_ar
 PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
 PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s goes alone
 DIRECT_TOPICS = (JOINT_COMMANDS, REFERENCE)  # what a composed recorder takes from this node by call
-SENSOR_TOPICS = {"joints": JOINT_STATES, "imu": IMU, "contacts": FOOT_CONTACTS}  # a tick's parts
+SENSOR_TOPICS = {"joints": JOINT_STATES, "imu": IMU, "contacts": FOOT_CONTACTS,  # a tick's parts
+                 **{f"{f}_ft": ANKLE_FT[f] for f in FEET}}  # the last two with stride_sensing only
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
@@ -80,6 +90,9 @@ class ControllerNode(Node):
         specs = tuple(dataclasses.replace(s, default=derived[s.name]) for s in GAIN_PARAMS)
         self.gains = WalkingGains.from_mapping(declare_params(self, specs, self._on_gains))
         self.walking = p["mode"] == "walk"
+        if p["stride_sensing"] and self.robot.is_3d:
+            raise ValueError(f"stride_sensing: robot {self.robot.name} is 3D; the stride agent's sensing is planar")
+        self.stride = StrideSensing(self.robot) if p["stride_sensing"] else None
         self.decision_wait_s = float(p["decision_wait_s"])
         # After a 3D touch-down with decision_wait_s: the wall time the wait began, the tick held.
         self._decision_since: float | None = None
@@ -98,7 +111,8 @@ class ControllerNode(Node):
         self.dt = 0.001
         self._last_stamp = -1
         self.ticks = 0
-        self.sync = TickSync(("joints", "imu", "contacts"))
+        parts = ("joints", "imu", "contacts") + (() if self.stride is None else tuple(f"{f}_ft" for f in FEET))
+        self.sync = TickSync(parts)
         joint_names = list(self.robot.joint_names)
         self.sensors = SensorValidator(joint_names, CONTACT_POINTS)
         self.rejected_patterns = 0
@@ -117,9 +131,16 @@ class ControllerNode(Node):
             "joints": LearnedLayout(JOINT_STATES.type_name, ("position", "velocity")),
             "imu": LearnedLayout(IMU.type_name, ("orientation", "angular_velocity")),
             "contacts": LearnedLayout(FOOT_CONTACTS.type_name, ("position",)),
+            **{f"{f}_ft": LearnedLayout(ANKLE_FT[f].type_name, ("force",)) for f in FEET},
         }
+        # Stride sensing reads the joint torques too (the bridge's /joint_states effort, as in process).
+        if self.stride is not None:
+            self.layouts["joints"] = LearnedLayout(JOINT_STATES.type_name, ("position", "velocity", "effort"))
         # /joint_states last: the bridge publishes it after the tick's other sensor topics.
-        self.hot_subscriptions = [] if composed else [
+        ankle = [] if composed or self.stride is None else [
+            self.create_subscription(WrenchStamped, ANKLE_FT[f].name, self._raw_reader(f"{f}_ft"),
+                                     ANKLE_FT[f].qos, raw=True) for f in FEET]
+        self.hot_subscriptions = [] if composed else [*ankle,
             self.create_subscription(Imu, IMU.name, lambda m: self._on_raw("imu", m), IMU.qos, raw=True),
             self.create_subscription(JointState, FOOT_CONTACTS.name, lambda m: self._on_raw("contacts", m),
                                      FOOT_CONTACTS.qos, raw=True),
@@ -230,11 +251,18 @@ class ControllerNode(Node):
     def _valid(self, kind: str, msg: Any) -> bool:
         """A malformed sensor message is dropped and counted (core.sensor_check): the tick waits."""
         if kind == "joints":
-            return self.sensors.joints(msg.name, msg.position, msg.velocity)
+            efforts = () if self.stride is None else (msg.effort,)  # stride sensing reads the torques
+            return self.sensors.joints(msg.name, msg.position, msg.velocity, *efforts)
+        if kind.endswith("_ft"):
+            f = msg.wrench.force
+            return self.sensors.finite(kind, ((f.x, f.y, f.z),))
         if kind == "imu":
             q, w = msg.orientation, msg.angular_velocity
             return self.sensors.imu((q.x, q.y, q.z, q.w), (w.x, w.y, w.z))
         return self.sensors.contacts(msg.name, msg.position)
+
+    def _raw_reader(self, kind: str) -> Any:
+        return lambda raw: self._on_raw(kind, raw)
 
     def _on_raw(self, kind: str, raw: Any) -> None:
         """One sensor payload (bytes): read in place if shaped like the last accepted one, else in full."""
@@ -256,6 +284,11 @@ class ControllerNode(Node):
         self.layouts[kind].learn(raw)
         if kind == "joints":
             values = (np.asarray(msg.position), np.asarray(msg.velocity))
+            if self.stride is not None:
+                values += (np.asarray(msg.effort),)
+        elif kind.endswith("_ft"):
+            f = msg.wrench.force
+            values = (np.array([f.x, f.y, f.z]),)
         elif kind == "imu":
             q, w = msg.orientation, msg.angular_velocity
             values = ((q.x, q.y, q.z, q.w), (w.x, w.y, w.z))
@@ -267,9 +300,12 @@ class ControllerNode(Node):
         parts = self.sync.put(kind, stamp, values)
         if parts is None or (self.walking and not self.have_pattern):
             return
-        position, velocity = parts["joints"]
+        position, velocity = parts["joints"][:2]
         quat_xyzw, gyro = parts["imu"]
-        tick = (stamp, position, velocity, quat_xyzw, gyro, parts["contacts"][0] > 0.5)  # closed > CONTACT_THRESHOLD_N
+        tick: tuple[Any, ...] = (stamp, position, velocity, quat_xyzw, gyro,
+                                 parts["contacts"][0] > 0.5)  # closed > CONTACT_THRESHOLD_N
+        if self.stride is not None:
+            tick += (parts["joints"][2], np.stack([parts[f"{f}_ft"][0] for f in FEET]))
         if self._awaiting_decision():
             self._held_tick = tick  # served when the pattern comes (or at the bridge's re-send, timed out)
             return
@@ -282,11 +318,14 @@ class ControllerNode(Node):
             return None  # the composed loop spins the executor and asks again
         return self._control(stamp, reading.joint_position_rad, reading.joint_velocity_rad_s,
                              reading.imu_orientation_xyzw, reading.imu_angular_velocity_rad_s,
-                             reading.contact_normal_force_n > CONTACT_THRESHOLD_N)
+                             reading.contact_normal_force_n > CONTACT_THRESHOLD_N,
+                             reading.joint_effort_nm, reading.ankle_force_n)
 
     def _control(self, stamp: int, position: Any, velocity: Any, quat_xyzw: Any, gyro: Any,
-                 switches: Any) -> NDArray[np.float64]:
-        """One tick: torques, published (pre-serialized) with the reference and any gait event."""
+                 switches: Any, effort: Any = None, ankle_force: Any = None) -> NDArray[np.float64]:
+        """One tick: torques, published (pre-serialized) with the reference and any gait event.
+        ``effort`` and ``ankle_force`` (the bridge's joint torques, the 2 x 3 ankle sensor forces):
+        read with stride sensing only."""
         if self._last_stamp >= 0 and stamp > self._last_stamp:
             self.dt = (stamp - self._last_stamp) / 1e9  # 1e6 / 1e9 is exactly the in-process 1 / 1000
         if self._pending_shift is not None and stamp - self._pending_shift[1] > PENDING_SHIFT_TIMEOUT_NS:
@@ -308,14 +347,24 @@ class ControllerNode(Node):
                 reference = self.ref_cdr.encode(stamp, c.q_ref, c.qd_ref)
                 if REFERENCE.name in live:
                     self.pub_ref.publish(reference)
+            if self.stride is not None:
+                q, qd = np.asarray(position, dtype=np.float64), np.asarray(velocity, dtype=np.float64)
+                closed = np.asarray(switches, dtype=bool)
+                loaded = [bool(closed[list(FOOT_SWITCHES[leg])].any()) for leg in range(len(FEET))]
+                self.stride.update(q, qd, c.pitch_rad, float(gyro[1]), ankle_force, loaded, c.stance, c.q_ref,
+                                   float(np.abs(effort).sum()), self.dt)
             event = self.detector.update(stamp * 1e-9, c.stance, np.asarray(position)[:6], c.pitch_rad,
                                          c.landing_sole_rad)
             if event is not None:
+                decided = event.kind == "touchdown" and (self.robot.is_3d or self.stride is not None)
                 if self.robot.is_3d and event.kind == "touchdown":
                     event = self._with_rolling_state(event, position, velocity, quat_xyzw, gyro)
-                    if self.decision_wait_s > 0.0 and not self._decider_lost:
-                        self._decision_since = time.monotonic()
-                        self.decisions_awaited += 1
+                elif self.stride is not None and event.kind == "touchdown":
+                    event = dataclasses.replace(event, stride=self.stride.touchdown(
+                        q, qd, c.pitch_rad, float(gyro[1]), c.stance))
+                if decided and self.decision_wait_s > 0.0 and not self._decider_lost:
+                    self._decision_since = time.monotonic()
+                    self.decisions_awaited += 1
                 self.pub_events.publish(gait_event_msg.to_msg(event, self.robot.is_3d))
         if block is not None:
             if self.walking:

@@ -13,9 +13,12 @@ CONTROLLER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("mode", "stand", "stand: hold the standing posture; walk: follow /tfs_pattern from a right "
               "touch-down (answers no tick before the pattern has arrived)", choices=("stand", "walk"),
               read_only=True),
-    ParamSpec("decision_wait_s", 0.0, "3D, walking: wall time to hold the tick after a touch-down for the step's "
-              "/tfs_pattern (a balance agent's decision), as an in-process agent acts at the touch-down tick "
-              "(0: no wait)", "s", 0.0, 5.0),
+    ParamSpec("decision_wait_s", 0.0, "walking, 3D or with stride_sensing: wall time to hold the tick after a "
+              "touch-down for the step's /tfs_pattern (a learner's decision), as an in-process agent acts at the "
+              "touch-down tick (0: no wait)", "s", 0.0, 5.0),
+    ParamSpec("stride_sensing", False, "planar: also read the ankle force/torque sensors, estimate the push force and "
+              "record each step's constraints (core.stride_sensing), put on each touch-down's /gait_events for "
+              "/tfs_stride_agent (thesis 5.1.1)", read_only=True),
     ParamSpec("heading_gain", 0.0, "3D: swing hip yaw per rad of heading error (IMU yaw against the first walking "
               "tick's), so steps turn back to the start heading (0: eq 6.7, hip yaws held at 0; planar robots: 0 only)",
               "rad/rad", 0.0, HEADING_GAIN_MAX),

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from mujoco_bridge.core.robot import load_robot
+from tfs_controller.core.stride_sensing import StepRecord, StepSummary
 from tfs_learning.core.stride_agent import (
-    StepRecord,
     StrideAgent,
     StrideAgentConfig,
     effective_mass,
@@ -25,11 +25,11 @@ def _agent(**cfg: object) -> StrideAgent:
     return StrideAgent(StrideAgentConfig(layers=8, table_size=1 << 14, **cfg), ROBOT, 4.36, 0.3)  # type: ignore[arg-type]
 
 
-def _record(e: float = 0.01, torque: float = 100.0, foot: float = 0.001) -> StepRecord:
+def _record(e: float = 0.01, torque: float = 100.0, foot: float = 0.001) -> StepSummary:
     rec = StepRecord()
     for _ in range(10):
         rec.add(e, torque, foot)
-    return rec
+    return rec.summary()
 
 
 def test_action_set_is_table_5_2s() -> None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -20,14 +21,13 @@ from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SensorReading
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.core.slope_adaptation import load_slope_model
-from tfs_controller.core.step_length import LegGeometry, ankle_from_hip
-from tfs_controller.core.supervisor import GaitEventDetector, apply_params
+from tfs_controller.core.stride_sensing import StepSummary, StrideSensing, StrideState
+from tfs_controller.core.supervisor import apply_params
 from tfs_controller.core.support import FOOT_SWITCHES
 from tfs_controller.core.walking import WalkingController
 from tfs_controller.episode import EpisodeResult, run_episode
-from tfs_learning.core.push_force import PushForceObserver
 from tfs_learning.core.push_posture import PushPosture, PushPostureConfig
-from tfs_learning.core.stride_agent import StepRecord, StrideAgent
+from tfs_learning.core.stride_agent import StrideAgent
 from tfs_pattern_gen.core.tfs import TfsPattern
 
 FORCE_CLASSES_N = ((10.0, 20.0), (30.0, 40.0), (50.0, 60.0))  # 5.1.1: [10, 30) -> 20, ... ([50, inf) -> 60)
@@ -52,6 +52,12 @@ class AgentLog:
     force_estimate_n: list[float] = field(default_factory=list)
     force_true_n: list[float] = field(default_factory=list)  # ground truth, for the report only
 
+    def add_decision(self, t_s: float, omega_rad_s: float, source: str, force_class_n: float) -> None:
+        self.t_s.append(t_s)
+        self.omega_rad_s.append(omega_rad_s)
+        self.source.append(source)
+        self.force_class_n.append(force_class_n)
+
     def force_rms_error_n(self) -> float:
         e = np.asarray(self.force_estimate_n) - np.asarray(self.force_true_n)
         return float(np.sqrt(np.mean(e ** 2))) if e.size else math.nan
@@ -69,36 +75,24 @@ class StrideAgentHook:
         self.agent = agent
         self.dt = dt_s
         self.posture = posture
-        self.observer = PushForceObserver(robot)
-        self.geo = LegGeometry(robot.thigh.length_m, robot.shank.length_m)
-        self.detector = GaitEventDetector(self.geo, robot.trunk.com_offset_m)
-        self.record = StepRecord()
+        self.sensing = StrideSensing(robot)
         self.log = AgentLog()
         self._touchdowns = 0
         self._tick = 0
-        self.last_state: np.ndarray | None = None
-
-    def state(self, s: SensorReading, ctrl: WalkingController) -> np.ndarray:
-        q, pitch, st = s.joint_position_rad, ctrl.pitch_rad, ctrl.stance
-        x = self.detector.com_x(q, st, pitch)
-        _, z = ankle_from_hip(q[3 * st], q[3 * st + 1], self.geo, pitch)
-        theta_p = math.atan2(x, -float(z))
-        v_p = self.observer.momentum(q, s.joint_velocity_rad_s, pitch, float(s.imu_angular_velocity_rad_s[1]),
-                                     st) / self.observer.body.mass_kg
-        return np.array([theta_p, v_p, force_class(self.observer.force_n)])
+        self.last_state: StrideState | None = None  # at the last touch-down
+        self.policy = ""  # the policy file the agent came from, for reports
 
     def __call__(self, sim: BipedSim, s: SensorReading, ctrl: WalkingController) -> None:
         q, st = s.joint_position_rad, ctrl.stance
         closed = s.contact_normal_force_n > CONTACT_THRESHOLD_N
         loaded = [bool(closed[list(FOOT_SWITCHES[leg])].any()) for leg in (0, 1)]
-        f = self.observer.update(q, s.joint_velocity_rad_s, ctrl.pitch_rad, float(s.imu_angular_velocity_rad_s[1]),
-                                 s.ankle_force_n, loaded, st, self.dt)
+        pitch_rate = float(s.imu_angular_velocity_rad_s[1])
+        f = self.sensing.update(q, s.joint_velocity_rad_s, ctrl.pitch_rad, pitch_rate, s.ankle_force_n, loaded, st,
+                                ctrl.q_ref, float(np.abs(s.joint_effort_nm).sum()), self.dt)
         if self.posture is not None:
             offsets = self.posture.update(f, sim.episode_time_s)
             if offsets is not None:
                 ctrl.set_pattern(ctrl.pattern.with_changes(c_h=offsets[0], c_k=offsets[1]))
-        e = self.detector.com_x(q, st, ctrl.pitch_rad) - self.detector.com_x(ctrl.q_ref, st, 0.0)
-        self.record.add(e, float(np.abs(s.joint_effort_nm).sum()), self.observer.body.foot_pitch(q, ctrl.pitch_rad, st))
         if self._tick % DECIMATION == 0:
             self.log.tick_t_s.append(sim.episode_time_s)
             self.log.force_estimate_n.append(f)
@@ -107,27 +101,36 @@ class StrideAgentHook:
         if ctrl.support.touchdowns == self._touchdowns:
             return
         self._touchdowns = ctrl.support.touchdowns
-        now = sim.episode_time_s
-        state = self.state(s, ctrl)
-        self.last_state = state
-        if self.agent is None:
-            return
-        ok = not self.agent.step_failed(self.record) if self.record.ticks else True
-        self.agent.learn(self.record, state, fell=False)
-        omega_now = ctrl.pattern.omega_h_rad_s
-        omega = self.agent.decide(state, omega_now, ok)
-        if abs(omega - omega_now) > 1e-12:
-            ctrl.set_pattern(apply_params(ctrl.pattern, {"omega_h_rad_s": omega}))
-        self.log.t_s.append(now)
-        self.log.omega_rad_s.append(omega)
-        self.log.source.append(self.agent.last_source)
-        self.log.force_class_n.append(float(state[2]))
-        self.record = StepRecord()
+        state = self.last_state = self.sensing.touchdown(q, s.joint_velocity_rad_s, ctrl.pitch_rad, pitch_rate, st)
+        if self.agent is not None:
+            omega = decide_at_touchdown(self.agent, state, ctrl.pattern.omega_h_rad_s)
+            if abs(omega - ctrl.pattern.omega_h_rad_s) > 1e-12:
+                ctrl.set_pattern(apply_params(ctrl.pattern, {"omega_h_rad_s": omega}))
+            self.log.add_decision(sim.episode_time_s, omega, self.agent.last_source, agent_state(state)[2])
+
+    @property
+    def last_observation(self) -> np.ndarray | None:
+        """The agent's state vector at the last touch-down (theta_P, V_P, f_t in its class)."""
+        return None if self.last_state is None else agent_state(self.last_state)
 
     def finish(self, fell: bool) -> None:
         """The episode ended: a fall closes the last decision as a failure."""
         if self.agent is not None and fell:
-            self.agent.learn(self.record, None, fell=True)
+            self.agent.learn(StepSummary(), None, fell=True)
+
+
+def agent_state(state: StrideState) -> np.ndarray:
+    """The agent's state vector (5.1.1): theta_P, V_P and f_t in its force class."""
+    return np.array([state.theta_p_rad, state.v_p_mps, force_class(state.push_force_n)])
+
+
+def decide_at_touchdown(agent: StrideAgent, state: StrideState, omega_now_rad_s: float) -> float:
+    """A touch-down's work, in process and in ``/tfs_stride_agent``: the step just ended closes the
+    last decision (eq 5.1, with this state to bootstrap from), and omega_h for the next step."""
+    vector = agent_state(state)
+    ok = not agent.step_failed(state.step) if state.step.ticks else True
+    agent.learn(state.step, vector, fell=False)
+    return agent.decide(vector, omega_now_rad_s, ok)
 
 
 def push_posture_for(robot: RobotSpec, pattern_name: str, config: PushPostureConfig | None = None) -> PushPosture:
@@ -148,3 +151,23 @@ def run_with_agent(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent | N
     res = run_episode(robot, parse_terrain("flat"), pattern, v0, duration_s, pushes, tick_hook=hook, **episode)
     hook.finish(res.fell)
     return res, hook.log
+
+
+POLICIES_DIR = Path(__file__).resolve().parent / "policies"  # the shipped, trained policies
+
+
+def shipped_stride_policy(robot_name: str, pattern_name: str) -> Path:
+    return POLICIES_DIR / f"{robot_name}_{pattern_name}_stride.npz"
+
+
+def load_stride_policy(policy: str | Path | None, robot: RobotSpec, pattern_name: str) -> tuple[StrideAgent, Path]:
+    """The agent of a policy file (None: the shipped one for the robot and pattern), learning off.
+    ValueError in one line when the file is missing, corrupt, or made for another robot or pattern."""
+    path = Path(policy) if policy is not None else shipped_stride_policy(robot.name, pattern_name)
+    if policy is None and not path.exists():
+        raise ValueError(f"no shipped stride policy for robot {robot.name}, pattern {pattern_name} ({path.name}): "
+                         "train one with `tfs train stride` and pass --policy")
+    agent = StrideAgent.load(path, robot)
+    if agent.pattern is not None and agent.pattern != pattern_name:
+        raise ValueError(f"policy {path}: learnt on pattern {agent.pattern!r}, not {pattern_name!r}")
+    return agent, path

@@ -16,7 +16,7 @@ from mujoco_bridge.core.terrain import parse_terrain
 _FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
            "parameter_changes", "supervisor", "start_hip_roll_rad", "start_roll_rate_rad_s", "agent",
            "heading_gain"}
-AGENTS = ("none", "balance")  # a scenario's learner (tfs walk --agent)
+AGENTS = ("none", "balance", "stride")  # a scenario's learner (tfs walk --agent)
 NODES = ("/tfs_pattern_gen", "/tfs_supervisor")  # nodes whose parameters a scenario may change
 
 

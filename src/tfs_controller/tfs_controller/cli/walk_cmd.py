@@ -94,10 +94,11 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
     launch_args["heading_gain"] = repr(float(heading_gain))
     if extra_nodes:  # a learner deciding at touch-downs: the controller holds the next tick for its pattern,
         launch_args["decision_wait_s"] = str(DECISION_WAIT_S)  # and tick 0 waits for it to be connected
-        from tfs_learning.balance_agent_node import ACTION_TOPIC  # advertised once it reaches /tfs_pattern_gen
-
+        topics = [agent_action_topic(n.name) for n in extra_nodes]  # advertised once it reaches /tfs_pattern_gen
         # beside the launch file's default, the pattern generator's topic
-        launch_args["wait_for_topics"] = f"/tfs_pattern,{ACTION_TOPIC}"
+        launch_args["wait_for_topics"] = ",".join(["/tfs_pattern", *topics])
+        if any(n.name == "tfs_stride_agent" for n in extra_nodes):
+            launch_args["stride_sensing"] = "true"  # the controller puts the agent's state on /gait_events
     result, _ = launch_scenario(sc, bag, timeout_s, extra_args=launch_args, supervisor=supervisor, composed=composed,
                                 extra_nodes=extra_nodes, recorder_process=recorder_process)
     ran_s = bridge_ran_s(result.lines.get("mujoco_bridge", []))
@@ -137,14 +138,33 @@ def balance_agent_launch(robot: str, pattern: str, policy: Path) -> Any:
                       params={"robot": robot, "pattern": pattern, "policy": str(policy), "use_sim_time": "true"})
 
 
-def graph_agent_actions(bag: Path | None) -> list[float]:
-    """The balance agent's decisions a graph run's bag holds (/tfs_balance_agent/action)."""
-    from mujoco_bridge.bag.reader import open_messages
+def stride_agent_launch(robot: str, pattern: str, policy: Path) -> Any:
+    """/tfs_stride_agent in a walking graph, learning off (tfs_learning.stride_agent_node)."""
+    from mujoco_bridge.core.launch_description import NodeLaunch
+
+    return NodeLaunch("tfs_learning", "tfs_stride_agent", "tfs_stride_agent",
+                      params={"robot": robot, "pattern": pattern, "policy": str(policy), "use_sim_time": "true"})
+
+
+def agent_action_topic(node_name: str) -> str:
+    """The topic a learner node publishes each decision on (and advertises once connected)."""
+    if node_name == "tfs_stride_agent":
+        from tfs_learning.stride_agent_node import ACTION_TOPIC as STRIDE_TOPIC
+
+        return STRIDE_TOPIC
     from tfs_learning.balance_agent_node import ACTION_TOPIC
+
+    return ACTION_TOPIC
+
+
+def graph_agent_actions(bag: Path | None, node_name: str = "tfs_balance_agent") -> list[float]:
+    """A learner's decisions a graph run's bag holds (``agent_action_topic``)."""
+    from mujoco_bridge.bag.reader import open_messages
 
     if bag is None:
         return []
-    return [float(m.data) for *_, m in open_messages(bag, [ACTION_TOPIC])]  # type: ignore[attr-defined]
+    topic = agent_action_topic(node_name)
+    return [float(m.data) for *_, m in open_messages(bag, [topic])]  # type: ignore[attr-defined]
 
 
 def check_changes(changes: tuple[ParameterChange, ...], source: str) -> None:
@@ -316,6 +336,19 @@ def _walk(args: argparse.Namespace) -> int:
     heading_gain = pick(args.heading_gain, sc and sc.heading_gain, 0.0)
     agent_hook = agent_node = None
     agent = "none" if args.no_agent else args.agent or (sc.agent if sc is not None else "none")
+    if agent == "stride":
+        from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy
+
+        try:  # refused here, in one line, before any process starts
+            stride_agent, policy_path = load_stride_policy(args.policy, load_robot(robot), pattern)
+        except ValueError as err:
+            print(f"tfs walk: {err}", file=sys.stderr)
+            return 2
+        if args.mode == "graph":
+            agent_node = stride_agent_launch(robot, pattern, policy_path.resolve())
+        else:
+            agent_hook = StrideAgentHook(stride_agent, load_robot(robot))
+            agent_hook.policy = str(policy_path)
     if agent == "balance":
         from tfs_learning.balance_runner import hook_from_policy
 
@@ -350,7 +383,12 @@ def _walk(args: argparse.Namespace) -> int:
     if summary.get("method2_steps"):
         print(f"{'method2_step_lengths_m':26s} {[round(v, 3) for v in summary['method2_steps']]} "
               "(ground truth, the constrained steps)")
-    if agent_hook is not None or agent_node is not None:
+    if agent == "stride":
+        omegas = agent_hook.log.omega_rad_s if agent_hook is not None else graph_agent_actions(bag, "tfs_stride_agent")
+        policy = agent_hook.policy if agent_hook is not None else agent_node.params["policy"]  # type: ignore[union-attr]
+        span = f"omega_h {min(omegas):.3f}-{max(omegas):.3f} rad/s, " if omegas else ""
+        print(f"{'stride_agent_decisions':26s} {len(omegas)} ({span}policy {policy})")
+    elif agent_hook is not None or agent_node is not None:
         acts = agent_hook.log.action if agent_hook is not None else graph_agent_actions(bag)
         policy = agent_hook.policy if agent_hook is not None else agent_node.params["policy"]  # type: ignore[union-attr]
         print(f"{'balance_agent_decisions':26s} {len(acts)} (action mean {sum(acts) / max(len(acts), 1):+.4f}, "
@@ -395,13 +433,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-supervisor", action="store_true", help="no gait-event supervisor (thesis ch. 5)")
     p.add_argument("--bag", type=Path, help="bag directory (default bags/<UTC time>_walk)")
     p.add_argument("--json", type=Path, help="also write the summary as JSON")
-    p.add_argument("--agent", choices=("none", "balance"), default=None,
+    p.add_argument("--agent", choices=("none", "balance", "stride"), default=None,
                    help="balance: a frontal balance agent chooses the frontal parameter at each touch-down "
-                        "(thesis 6.3, 7.2; learning off; --mode graph: the /tfs_balance_agent node); default "
-                        "the scenario's agent, else none")
+                        "(thesis 6.3, 7.2; --mode graph: the /tfs_balance_agent node); stride: the stride-"
+                        "frequency agent chooses omega_h at each touch-down (5.1; --mode graph: "
+                        "/tfs_stride_agent); learning off; default the scenario's agent, else none")
     p.add_argument("--no-agent", action="store_true", help="no learner, whatever the scenario names (the baseline)")
     p.add_argument("--policy", default=None, metavar="FILE",
-                   help="--agent balance: its policy (default the shipped one for the robot and pattern)")
+                   help="--agent balance|stride: its policy (default the shipped one for the robot and pattern)")
     p.add_argument("--compose", action="store_true",
                    help="--mode graph: bridge and controller as two nodes in one process, the tick handed "
                         "over by a function call (every topic still published and recorded)")

@@ -33,9 +33,11 @@ class SensorValidator:
         self.contact_names = tuple(contact_names)
         self.rejected: Counter[str] = Counter()
 
-    def joints(self, names: Sequence[str], position: Sequence[float], velocity: Sequence[float]) -> bool:
-        """/joint_states: every joint, in the bridge's order, with a finite position and velocity."""
-        return self._count("joints", self._named(names, self.joint_names, position, velocity))
+    def joints(self, names: Sequence[str], position: Sequence[float], velocity: Sequence[float],
+               *more: Sequence[float]) -> bool:
+        """/joint_states: every joint, in the bridge's order, with a finite position and velocity (and
+        the ``more`` arrays a reader needs, e.g. the efforts)."""
+        return self._count("joints", self._named(names, self.joint_names, position, velocity, *more))
 
     def contacts(self, names: Sequence[str], position: Sequence[float]) -> bool:
         """/foot_contacts: every contact point's switch (position, 0 or 1)."""

@@ -60,6 +60,7 @@ from tfs_controller.core.step_length import (
     equal_scale_for_step_length,
     stance_phase_value,
 )
+from tfs_controller.core.stride_state import StrideState
 from tfs_pattern_gen.core.tfs import I_CH, I_CK, TfsPattern
 
 PATTERN_PARAMS = ("omega_h_rad_s", "R_I", "R_II", "c_h_rad", "c_k_rad")
@@ -108,6 +109,8 @@ class GaitEvent:
     # 3D, at a touch-down: the rolling state of 6.3.1 (CoMModel.rolling_state), the balance agent's input
     rolling_theta_rad: float | None = None
     rolling_theta_dot_rad_s: float | None = None
+    # Planar, at a touch-down of a controller with stride sensing: the stride agent's input (5.1.1)
+    stride: StrideState | None = None
 
     def leg(self, leg: int) -> tuple[float, float]:
         """(hip, knee) of a leg."""

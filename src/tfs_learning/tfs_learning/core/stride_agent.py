@@ -6,7 +6,8 @@ same sensed quantities; it returns the stride frequency to set.
 - **State** (at a touch-down): theta_P = atan(X / H), X the trunk CG ahead of the new stance
   ankle and H the hip's height above it (joint encoders and IMU pitch); V_P, the centre of
   mass's forward speed (encoders, gyro); f_t, the push-force observer's estimate
-  (``push_force``). Never ground truth.
+  (``tfs_controller.core.push_force``; the step's record and this state come from
+  ``tfs_controller.core.stride_sensing``). Never ground truth.
 - **Action**: omega_h from ``{0.001 n : 2.9 <= 0.001 n <= 7.0}`` (table 5.2), a CMAC input of
   width 0.1 rad/s.
 - **Reward** (eq 5.1), for the step the action governed: ``k (C - |omega_h - omega_nominal|)``
@@ -30,7 +31,7 @@ against table 5.2's 0.01 rad and 0.09 rad/s) are in ``StrideAgentConfig``'s comm
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -38,6 +39,7 @@ import numpy as np
 import yaml
 
 from mujoco_bridge.core.robot import RobotSpec
+from tfs_controller.core.stride_sensing import StepSummary
 from tfs_learning.core.policy_file import read_policy, save_policy
 from tfs_learning.core.qlearning import QConfig, QLearner
 
@@ -88,37 +90,13 @@ class StrideAgentConfig:
         return np.arange(n0, n1 + 1) * self.omega_step_rad_s
 
 
-@dataclass
-class StepRecord:
-    """Constraint measurements over one step (fed every tick by the runner)."""
-
-    e_sq_sum: float = 0.0
-    ticks: int = 0
-    torque_sum_max_nm: float = 0.0
-    foot_pitch_abs: list[float] = field(default_factory=list)
-
-    def add(self, e_m: float, torque_sum_nm: float, stance_foot_pitch_rad: float) -> None:
-        self.e_sq_sum += e_m * e_m
-        self.ticks += 1
-        self.torque_sum_max_nm = max(self.torque_sum_max_nm, torque_sum_nm)
-        self.foot_pitch_abs.append(abs(stance_foot_pitch_rad))
-
-    @property
-    def e_rms_m(self) -> float:
-        return math.sqrt(self.e_sq_sum / self.ticks) if self.ticks else 0.0
-
-    @property
-    def foot_rotation_rad(self) -> float:
-        return float(np.median(self.foot_pitch_abs)) if self.foot_pitch_abs else 0.0
-
-
-def step_failed(c: StrideAgentConfig, rec: StepRecord) -> bool:
+def step_failed(c: StrideAgentConfig, rec: StepSummary) -> bool:
     """The step broke a constraint of 5.1.1 (module docstring)."""
     return (rec.e_rms_m >= c.e_max_m or rec.torque_sum_max_nm >= c.torque_sum_max_nm
             or rec.foot_rotation_rad >= c.foot_rotation_max_rad)
 
 
-def step_reward(c: StrideAgentConfig, rec: StepRecord, omega_rad_s: float, omega_nominal_rad_s: float) -> float:
+def step_reward(c: StrideAgentConfig, rec: StepSummary, omega_rad_s: float, omega_nominal_rad_s: float) -> float:
     """Eq 5.1 for a step walked at ``omega_rad_s``."""
     if not step_failed(c, rec):
         return c.reward_k * (c.reward_c - abs(omega_rad_s - omega_nominal_rad_s))
@@ -157,15 +135,16 @@ class StrideAgent:
             alpha=config.alpha, layers=config.layers, table_size=config.table_size, initial_q=config.q_init),
             seed=seed)
         self.learning = True
+        self.pattern: str | None = None  # the basic pattern a loaded policy was learnt on (its header)
         self._pending: tuple[np.ndarray, int] | None = None
         self.last_source = "none"  # what decided the last action: q, momentum, recovery
 
     # --- reward and constraints -------------------------------------------------------------
 
-    def step_failed(self, rec: StepRecord) -> bool:
+    def step_failed(self, rec: StepSummary) -> bool:
         return step_failed(self.config, rec)
 
-    def reward(self, rec: StepRecord, omega_rad_s: float) -> float:
+    def reward(self, rec: StepSummary, omega_rad_s: float) -> float:
         return step_reward(self.config, rec, omega_rad_s, self.omega_nominal)
 
     # --- decisions --------------------------------------------------------------------------
@@ -198,7 +177,7 @@ class StrideAgent:
         self._pending = (np.asarray(state, dtype=float).copy(), index)
         return float(self.actions[index])
 
-    def learn(self, rec: StepRecord, next_state: np.ndarray | None, fell: bool) -> float | None:
+    def learn(self, rec: StepSummary, next_state: np.ndarray | None, fell: bool) -> float | None:
         """Close the pending decision: reward of its step, bootstrap from ``next_state`` unless it
         failed (constraints broken or a fall: fig. 3.5's failure update)."""
         if self._pending is None or not self.learning:
@@ -211,6 +190,10 @@ class StrideAgent:
         failed = self.step_failed(rec)
         r = self.reward(rec, float(self.actions[index]))
         return self.learner.update(state, index, r, None if failed else next_state, failed=failed)
+
+    def learn_cancelled(self) -> None:
+        """Drop the open decision unlearnt (a run that ends without its step's outcome)."""
+        self._pending = None
 
     # --- policy files -----------------------------------------------------------------------
 
@@ -227,9 +210,13 @@ class StrideAgent:
         if not isinstance(header, dict) or header.get("robot") != robot.name:
             got = header.get("robot") if isinstance(header, dict) else None
             raise ValueError(f"policy {p}: made for robot {got!r}, not {robot.name!r}")
-        cfg = dict(header["config"])
-        agent = cls(StrideAgentConfig(**cfg), robot, float(header["omega_nominal_rad_s"]),
-                    float(header["step_length_m"]), seed)
-        agent.learner.q.load_state_dict(state)
+        try:
+            agent = cls(StrideAgentConfig(**dict(header["config"])), robot, float(header["omega_nominal_rad_s"]),
+                        float(header["step_length_m"]), seed)
+            agent.learner.q.load_state_dict(state)
+        except (KeyError, TypeError, ValueError) as err:
+            raise ValueError(f"policy {p}: not a stride-agent policy ({type(err).__name__}: {err})") from err
         agent.learning = False
+        pattern = header.get("pattern")
+        agent.pattern = None if pattern is None else str(pattern)
         return agent

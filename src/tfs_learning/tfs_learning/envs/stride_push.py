@@ -45,8 +45,8 @@ class StridePushEnv(gymnasium.Env[np.ndarray, np.int64]):
         self._hook: StrideAgentHook | None = None
 
     def _obs(self) -> np.ndarray:
-        assert self._hook is not None and self._hook.last_state is not None
-        return np.clip(self._hook.last_state, OBS_LOW, OBS_HIGH).astype(np.float32)
+        assert self._hook is not None and self._hook.last_observation is not None
+        return np.clip(self._hook.last_observation, OBS_LOW, OBS_HIGH).astype(np.float32)
 
     def _walk_to_touchdown(self) -> bool:
         """Tick until the next touch-down; False when the episode ended first."""
@@ -80,13 +80,14 @@ class StridePushEnv(gymnasium.Env[np.ndarray, np.int64]):
         omega = float(self.actions[int(action)])
         ep, hook = self._episode, self._hook
         ep.ctrl.set_pattern(apply_params(ep.ctrl.pattern, {"omega_h_rad_s": omega}))
-        hook.record = type(hook.record)()
         walked = self._walk_to_touchdown()
         fell = ep.result.fell
         if fell:
             reward = self.config.fall_reward
         else:
-            reward = step_reward(self.config, hook.record, omega, self.pattern.omega_h_rad_s)
+            # The step's record closes at its touch-down (a step cut short by the episode's end: so far).
+            step = hook.last_state.step if walked and hook.last_state is not None else hook.sensing.record.summary()
+            reward = step_reward(self.config, step, omega, self.pattern.omega_h_rad_s)
         info = {"omega_h_rad_s": omega, "time_s": ep.sim.episode_time_s}
         return self._obs(), float(reward), fell, not walked and not fell, info
 

@@ -10,9 +10,9 @@ from mujoco_bridge.core.pushes import Push
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim
 from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.core.push_force import PlanarBody, PushForceObserver
 from tfs_controller.core.support import FOOT_SWITCHES
 from tfs_controller.episode import run_episode
-from tfs_learning.core.push_force import PlanarBody, PushForceObserver
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
