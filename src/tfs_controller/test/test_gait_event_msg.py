@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tfs_controller import gait_event_msg
+from tfs_controller.core.stride_state import StepSummary, StrideState
 from tfs_controller.core.supervisor import GaitEvent
 
 
@@ -38,4 +39,33 @@ def test_half_a_rolling_state_is_refused() -> None:
     msg = gait_event_msg.to_msg(GaitEvent("touchdown", 1.0, 0, (0.0,) * 6, 0.0, 0.0, None, None, 0.1, 0.2), True)
     msg.position = [*list(msg.position)[:-1], float("nan")]
     with pytest.raises(ValueError, match="rolling_theta"):
+        gait_event_msg.from_msg(msg)
+
+
+def _stride() -> StrideState:
+    return StrideState(0.12, 0.41, -23.5, StepSummary(0.012, 310.0, 0.004, 702))
+
+
+def test_a_touchdown_with_stride_sensing_carries_the_stride_state() -> None:
+    ev = GaitEvent("touchdown", 3.2, 1, (0.0,) * 6, 0.01, 0.0, 0.7, None, stride=_stride())
+    msg = gait_event_msg.to_msg(ev)
+    assert tuple(msg.name) == gait_event_msg.NAMES_STRIDE
+    assert gait_event_msg.from_msg(msg) == ev
+
+
+@pytest.mark.parametrize("index, value, why", [(-7, float("nan"), "finite"), (-1, -1.0, ">= 0"),
+                                               (-1, 2.5, "whole"), (-4, -0.1, ">= 0")])
+def test_a_malformed_stride_state_is_refused(index: int, value: float, why: str) -> None:
+    msg = gait_event_msg.to_msg(GaitEvent("touchdown", 1.0, 0, (0.0,) * 6, 0.0, 0.0, stride=_stride()))
+    position = list(msg.position)
+    position[index] = value
+    msg.position = position
+    with pytest.raises(ValueError, match=why):
+        gait_event_msg.from_msg(msg)
+
+
+def test_only_a_touchdown_carries_the_stride_state() -> None:
+    msg = gait_event_msg.to_msg(GaitEvent("touchdown", 1.0, 0, (0.0,) * 6, 0.0, 0.0, stride=_stride()))
+    msg.header.frame_id = "midstance"
+    with pytest.raises(ValueError, match="only a touch-down"):
         gait_event_msg.from_msg(msg)

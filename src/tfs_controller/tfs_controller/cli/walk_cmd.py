@@ -385,6 +385,7 @@ def _walk(args: argparse.Namespace) -> int:
               "(ground truth, the constrained steps)")
     if agent == "stride":
         omegas = agent_hook.log.omega_rad_s if agent_hook is not None else graph_agent_actions(bag, "tfs_stride_agent")
+        summary["stride_agent_omega_h_rad_s"] = [round(w, 3) for w in omegas]  # one a touch-down
         policy = agent_hook.policy if agent_hook is not None else agent_node.params["policy"]  # type: ignore[union-attr]
         span = f"omega_h {min(omegas):.3f}-{max(omegas):.3f} rad/s, " if omegas else ""
         print(f"{'stride_agent_decisions':26s} {len(omegas)} ({span}policy {policy})")
