@@ -334,7 +334,8 @@ def _walk(args: argparse.Namespace) -> int:
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
     heading_gain = pick(args.heading_gain, sc and sc.heading_gain, 0.0)
-    agent_hook = agent_node = None
+    agent_hook: Any = None  # a learner's in-process hook (balance_runner, stride_runner)
+    agent_node: Any = None  # or its node in a graph run
     agent = "none" if args.no_agent else args.agent or (sc.agent if sc is not None else "none")
     if agent == "stride":
         from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy
