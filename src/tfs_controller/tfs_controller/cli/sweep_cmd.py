@@ -68,11 +68,13 @@ def _one(job: dict[str, Any]) -> dict[str, Any]:
     changes = [ParameterChange(job.get("change_at", 0.0), PATTERN_NODE, k, v)
                for k, v in job.get("changes", {}).items()]
     tick_hook = None
-    if job.get("push_posture"):
-        # tfs_learning's push-force observer and push posture (issue 13); imported only when asked for.
-        from tfs_learning.stride_runner import StrideAgentHook, push_posture_for
+    if job.get("push_posture") or job.get("policy"):
+        # tfs_learning's stride agent and push posture (issue 13); imported only when asked for.
+        from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy, push_posture_for
 
-        tick_hook = StrideAgentHook(None, robot, posture=push_posture_for(robot, job["pattern"]))
+        agent = load_stride_policy(job["policy"], robot, job["pattern"])[0] if job.get("policy") else None
+        posture = push_posture_for(robot, job["pattern"]) if job.get("push_posture") else None
+        tick_hook = StrideAgentHook(agent, robot, posture=posture)
     res = run_episode(robot, parse_terrain(job["terrain"]), pf.pattern, job["v0"], job["duration"],
                       [parse_push(s) for s in job["push"]], job["seed"], None, slope_rad=pf.slope_rad,
                       parameter_changes=changes, tick_hook=tick_hook)
@@ -236,13 +238,24 @@ def push_start_at_phase(args: argparse.Namespace) -> float:
 
 def _sweep_push(args: argparse.Namespace) -> int:
     """push: one push of each force (N, the sign its direction) for ``--push-duration-s`` from
-    ``--change-at``; each episode walks on ``--duration`` s after the push ends. Without the stride
-    agent (issue 13); ``--push-posture`` adds the push posture of ``tfs_learning.core.push_posture``."""
+    ``--change-at``; each episode walks on ``--duration`` s after the push ends. ``--agent stride``:
+    with the stride agent of a policy (learning off, as ``tfs walk --agent stride``);
+    ``--push-posture`` adds the push posture of ``tfs_learning.core.push_posture``."""
     if not args.push_duration_s > 0:
         raise ConfigError("--push-duration-s", "value", f"must be > 0, got {args.push_duration_s}")
     t0 = args.change_at if args.at_phase is None else push_start_at_phase(args)
     t1 = t0 + args.push_duration_s
     forces = _values(args)
+    policy = None
+    if args.agent == "stride":
+        from tfs_learning.stride_runner import load_stride_policy
+
+        try:  # refused in one line before any episode runs
+            policy = str(load_stride_policy(args.policy, load_robot(args.robot), args.pattern)[1])
+        except ValueError as err:
+            raise ConfigError("--policy", "file", str(err)) from None
+    elif args.policy is not None:
+        raise ConfigError("--policy", "value", "a policy needs --agent stride")
     if args.push_posture:
         from tfs_learning.stride_runner import push_posture_for
 
@@ -251,7 +264,8 @@ def _sweep_push(args: argparse.Namespace) -> int:
         except ValueError as err:
             raise ConfigError("--push-posture", "pattern", str(err)) from None
     jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=args.v0, duration=t1 + args.duration,
-                 push=[*args.push, f"{t0}:{t1}:{f}"], seed=args.seed, value=f, push_posture=args.push_posture)
+                 push=[*args.push, f"{t0}:{t1}:{f}"], seed=args.seed, value=f, push_posture=args.push_posture,
+                 policy=policy)
             for f in forces]
     rows = _run(args, jobs, "sweep push", lambda done: f"largest walked through {largest_survived(done)} N"
                if largest_survived(done) is not None else "none walked through yet")
@@ -263,7 +277,8 @@ def _sweep_push(args: argparse.Namespace) -> int:
     best = largest_survived(rows)
     impulse = None if best is None else round(best * args.push_duration_s, 6)
     print(f"largest push walked through: {best} N ({impulse} N s)")
-    out = {"sweep": "push", "robot": args.robot, "pattern": args.pattern, "v0_mps": args.v0, "agent": "none",
+    out = {"sweep": "push", "robot": args.robot, "pattern": args.pattern, "v0_mps": args.v0, "agent": args.agent,
+           "policy": policy,
            "push_posture": args.push_posture, "at_phase": args.at_phase, "push_start_s": t0,
            "push_duration_s": args.push_duration_s,
            "walk_after_s": args.duration,
@@ -366,6 +381,8 @@ def _sweep_slope(args: argparse.Namespace) -> int:
 
 def _sweep(args: argparse.Namespace) -> int:
     check_runner_args(args.backend, args.workers, args.address)
+    if args.what != "push" and (args.agent != "none" or args.policy is not None):
+        raise ConfigError("--agent", "value", f"a learner takes part in `tfs sweep push` only, not {args.what}")
     if args.what == "slope":
         return _sweep_slope(args)
     if args.what == "push":
@@ -411,6 +428,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--push-posture", action="store_true",
                    help="push: walk each sensed push as its equivalent slope (the pattern's slope regressions, "
                         "tfs_learning.core.push_posture; force from the push-force observer)")
+    p.add_argument("--agent", choices=("none", "stride"), default="none",
+                   help="push: stride, the stride-frequency agent chooses omega_h at each touch-down (thesis 5.1, "
+                        "learning off); none (default): the basic pattern")
+    p.add_argument("--policy", default=None, metavar="FILE",
+                   help="push, --agent stride: its policy (default the shipped one for the robot and pattern)")
     p.add_argument("--scales", default="0.7,0.8,1.0,1.2,1.3", help="speed: R values crossed with the omegas")
     p.add_argument("--c-h", type=_triple, default=(-0.3, 0.15, 0.05),
                    help=f"slope: c_h grid FIRST:LAST:STEP (rad); {EQUALS_FORM}")
