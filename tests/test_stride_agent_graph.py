@@ -14,7 +14,7 @@ from graph_harness import BIN, REPO, node_process, stop, tfs, wait_for_text
 from mujoco_bridge.bag.reader import open_messages
 from tfs_learning.balance_runner import POLICIES_DIR as BALANCE_POLICIES
 
-WALK = ("pushes_513", "--duration", "8", "--no-supervisor")
+WALK = ("pushes_513", "--agent", "stride", "--duration", "8", "--no-supervisor")
 
 
 @pytest.fixture(scope="module")

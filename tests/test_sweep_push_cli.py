@@ -74,3 +74,31 @@ def test_at_phase_out_of_a_step_is_refused(tmp_path: Path) -> None:
     run = tfs("sweep", "push", "--from", "10", "--to", "10", "--step", "10", "--at-phase", "1",
               "--json", str(tmp_path / "p.json"))
     assert run.returncode == 2 and "Traceback" not in run.stderr and "--at-phase" in run.stderr, run.stderr
+
+
+def test_the_stride_agent_takes_part_with_its_policy(tmp_path: Path) -> None:
+    """--agent stride: the policy's agent sets omega_h at each touch-down (this one always by
+    momentum estimation, eqs 5.2-5.5: a higher omega_h under a forward push), so the walk differs."""
+    from mujoco_bridge.core.robot import load_robot
+    from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
+
+    policy = tmp_path / "momentum.npz"
+    config = StrideAgentConfig(layers=4, table_size=1 << 10, q_threshold=1e9)
+    StrideAgent(config, load_robot("nusbip"), 4.36, 0.3).save(policy, {"pattern": "x_sym"})
+    speeds = {}
+    for agent in (("--agent", "none"), ("--agent", "stride", "--policy", str(policy))):
+        out = tmp_path / f"{agent[1]}.json"
+        run = tfs("sweep", "push", "--from", "20", "--to", "20", "--step", "10", "--push-duration-s", "2",
+                  "--change-at", "2.0", "--duration", "1", *agent, "--json", str(out), timeout_s=300)
+        assert run.returncode == 0, run.stderr[-2000:]
+        doc = json.loads(out.read_text())
+        assert doc["agent"] == agent[1] and (doc["policy"] is None) == (agent[1] == "none")
+        speeds[agent[1]] = (doc["results"][0]["mean_speed_mps"], doc["results"][0]["steps"])
+    assert speeds["stride"] != speeds["none"], speeds
+
+
+@pytest.mark.parametrize("args, why", [(("--agent", "stride", "--policy", "/nonexistent.npz"), "cannot read it"),
+                                       (("--policy", "/nonexistent.npz"), "needs --agent stride")])
+def test_a_stride_policy_that_cannot_be_used_is_refused(tmp_path: Path, args: tuple[str, ...], why: str) -> None:
+    run = tfs("sweep", "push", "--from", "10", "--to", "10", "--step", "10", *args, "--json", str(tmp_path / "p.json"))
+    assert run.returncode == 2 and "Traceback" not in run.stderr and why in run.stderr, run.stderr

@@ -1,8 +1,8 @@
 # Thesis 5.1.3: six pushes on the trunk while x_sym walks on flat ground. Without the stride agent
-# (--no-agent) the robot falls (here at 14.3 s, during the -40 N push); the thesis's agent walks
-# through all six. `agent: stride` runs the shipped stride policy (tfs walk --agent stride).
+# the robot falls (here at 14.3 s, during the -40 N push); the thesis's agent walks through all
+# six. With a stride policy: `tfs walk pushes_513 --agent stride --policy FILE` (tfs train stride
+# makes one; none is shipped yet: none trained here meets the learning tasks, issue 13).
 name: pushes_513
-agent: stride
 launch: walk.launch.yaml
 robot: nusbip
 terrain: flat
