@@ -15,6 +15,10 @@ launch:
   # 3D: wall time the controller holds a tick after a touch-down for the step's pattern (a balance
   # agent's decision; tfs walk --agent balance sets it); 0: no wait
   - arg: {name: decision_wait_s, default: "0.0"}
+  # wall time the controller holds the tick after a gait event for the supervisor's decision (its
+  # acknowledgement, and the pattern of an accepted change), as in process; without the supervisor
+  # (--no-supervisor, a scenario's supervisor: false) tfs sets 0
+  - arg: {name: supervisor_wait_s, default: "0.08"}
   # planar: the controller's stride sensing (the push-force estimate and the step's constraints on
   # each touch-down's /gait_events, for /tfs_stride_agent; tfs walk --agent stride sets it)
   - arg: {name: stride_sensing, default: "false"}
@@ -58,6 +62,7 @@ launch:
         - {name: mode, value: walk}
         - {name: decision_wait_s, value: "$(var decision_wait_s)"}
         - {name: stride_sensing, value: "$(var stride_sensing)"}
+        - {name: supervisor_wait_s, value: "$(var supervisor_wait_s)"}
         - {name: heading_gain, value: "$(var heading_gain)"}
 
   - node:

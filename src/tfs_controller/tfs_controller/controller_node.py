@@ -34,7 +34,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import Imu, JointState
-from std_msgs.msg import Float64, Float64MultiArray
+from std_msgs.msg import Float64, Float64MultiArray, Header
 
 from mujoco_bridge.cdr_reader import LearnedLayout
 from mujoco_bridge.core.robot import CONTACT_POINTS, FEET, load_robot
@@ -56,6 +56,7 @@ from mujoco_bridge.state_msgs import (
 )
 from tfs_controller import gait_event_msg
 from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
+from tfs_controller.core.decision_gate import DecisionGate
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
 from tfs_controller.core.imu import roll_from_quaternion
 from tfs_controller.core.sensor_check import SensorValidator
@@ -72,6 +73,7 @@ from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.pattern_msg import frontal_from_array, pattern_from_array
 
 PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
+DECISION_TOPIC = "/tfs_supervisor/decision"  # the supervisor's acknowledgement of each gait event
 PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s goes alone
 DIRECT_TOPICS = (JOINT_COMMANDS, REFERENCE)  # what a composed recorder takes from this node by call
 SENSOR_TOPICS = {"joints": JOINT_STATES, "imu": IMU, "contacts": FOOT_CONTACTS,  # a tick's parts
@@ -93,13 +95,9 @@ class ControllerNode(Node):
         if p["stride_sensing"] and self.robot.is_3d:
             raise ValueError(f"stride_sensing: robot {self.robot.name} is 3D; the stride agent's sensing is planar")
         self.stride = StrideSensing(self.robot) if p["stride_sensing"] else None
-        self.decision_wait_s = float(p["decision_wait_s"])
-        # After a 3D touch-down with decision_wait_s: the wall time the wait began, the tick held.
-        self._decision_since: float | None = None
+        # After a gait event: the next tick held for its decisions (a learner's, the supervisor's).
+        self.gate = DecisionGate(float(p["decision_wait_s"]), float(p["supervisor_wait_s"]))
         self._held_tick: tuple[Any, ...] | None = None
-        self._decider_lost = False  # a decision timed out: no waiting until a pattern comes again
-        self.decisions_awaited = 0
-        self.decision_timeouts = 0
         # Until /tfs_pattern arrives (walk mode) the controller stands on x_sym's table; it
         # answers no tick meanwhile, so the lockstep bridge waits instead of starting to stand.
         # (a 3D robot stands with a level hip-roll reference until its pattern comes)
@@ -157,6 +155,7 @@ class ControllerNode(Node):
         # the supervisor; the change comes through /tfs_pattern_gen a few ms later): (shift, stamp, stance).
         self._pending_shift: tuple[float, int, int] | None = None
         self.create_subscription(Float64, PHASE_SHIFT_TOPIC, self._on_phase_shift, RELIABLE_QOS)
+        self.create_subscription(Header, DECISION_TOPIC, self._on_decision, RELIABLE_QOS)
         # Gait events for the supervisor: a few messages per step instead of its own 1 kHz subscriptions.
         self.detector = GaitEventDetector(LegGeometry(self.robot.thigh.length_m, self.robot.shank.length_m),
                                           self.robot.trunk.com_offset_m)
@@ -171,21 +170,39 @@ class ControllerNode(Node):
             elif gain != 0.0:
                 raise ValueError(f"heading_gain: robot {self.robot.name} is planar (no hip yaw joints); only 0")
         if "decision_wait_s" in changes:
-            self.decision_wait_s = float(changes["decision_wait_s"])
+            self.gate.learner_wait_s = float(changes["decision_wait_s"])
+        if "supervisor_wait_s" in changes:
+            self.gate.supervisor_wait_s = float(changes["supervisor_wait_s"])
 
     def _awaiting_decision(self) -> bool:
-        """Whether the step's decision is still awaited (decision_wait_s after the touch-down)."""
-        if self._decision_since is None:
-            return False
-        if time.monotonic() - self._decision_since <= self.decision_wait_s:
-            return True
-        self.decision_timeouts += 1  # none came: the tick goes on with the pattern it has
-        self.get_logger().warning(f"no /tfs_pattern within decision_wait_s {self.decision_wait_s:g} s of the "
-                                  "touch-down: the step goes on without a decision, and the next touch-downs "
-                                  "wait for none until a pattern comes again (the agent may have gone)")
-        self._decision_since = None
-        self._decider_lost = True
-        return False
+        """Whether the last gait event's decisions are still awaited (core.decision_gate)."""
+        counts = self.gate.counts
+        before = (counts.learner_timeouts, counts.supervisor_timeouts)
+        holding = self.gate.holding(time.monotonic())
+        if counts.learner_timeouts != before[0]:  # none came: the tick goes on with the pattern it has
+            self.get_logger().warning(f"no /tfs_pattern within decision_wait_s {self.gate.learner_wait_s:g} s of the "
+                                      "touch-down: the step goes on without a decision, and the next touch-downs "
+                                      "wait for none until a pattern comes again (the agent may have gone)")
+        if counts.supervisor_timeouts != before[1]:
+            self.get_logger().warning(f"no {DECISION_TOPIC} within supervisor_wait_s {self.gate.supervisor_wait_s:g} s "
+                                      "of the gait event: the tick goes on with the pattern it has, and the next "
+                                      "events wait for none until the supervisor is heard from again")
+        return holding
+
+    def _on_decision(self, msg: Header) -> None:
+        """The supervisor's acknowledgement of a gait event: a tick held for it may go on."""
+        changed = msg.frame_id == "change"
+        self.gate.on_ack(stamp_ns(msg.stamp), changed)
+        if changed and self._pending_shift is not None:
+            # The shift came after the pattern change it goes with (DDS keeps no order across
+            # topics): its change is in, so it applies now, before the held tick.
+            self._apply_pending_shift()
+        self._serve_held_tick()
+
+    def _serve_held_tick(self) -> None:
+        if self._held_tick is not None and not self._awaiting_decision():
+            held, self._held_tick = self._held_tick, None
+            self._control(*held)
 
     def _on_gains(self, changes: dict[str, Any]) -> None:
         self.gains = WalkingGains.from_mapping(changes, self.gains)
@@ -209,11 +226,8 @@ class ControllerNode(Node):
             self.controller.set_frontal(frontal)
         self.have_pattern = True
         self._apply_pending_shift()
-        self._decision_since = None
-        self._decider_lost = False
-        if self._held_tick is not None:  # the step's decision came: the tick held for it goes on
-            held, self._held_tick = self._held_tick, None
-            self._control(*held)
+        self.gate.on_pattern()
+        self._serve_held_tick()  # the step's decision came: the tick held for it goes on
         if first and self.walking:
             self.controller.walk()  # the start state is a right touch-down (tfs walk, scenarios)
         self.get_logger().info(f"pattern: omega_h {pattern.omega_h_rad_s:.3f} rad/s, R_I {pattern.R_I:g}, "
@@ -362,10 +376,11 @@ class ControllerNode(Node):
                 elif self.stride is not None and event.kind == "touchdown":
                     event = dataclasses.replace(event, stride=self.stride.touchdown(
                         q, qd, c.pitch_rad, float(gyro[1]), c.stance))
-                if decided and self.decision_wait_s > 0.0 and not self._decider_lost:
-                    self._decision_since = time.monotonic()
-                    self.decisions_awaited += 1
-                self.pub_events.publish(gait_event_msg.to_msg(event, self.robot.is_3d))
+                msg = gait_event_msg.to_msg(event, self.robot.is_3d)
+                # The stamp the deciders echo (the event's, as its message carries it).
+                self.gate.open(stamp_ns(msg.header.stamp), time.monotonic(), learner_decides=decided,
+                               supervisor_decides=True)
+                self.pub_events.publish(msg)
         if block is not None:
             if self.walking:
                 block.capture_command(tau, self.controller.q_ref, self.controller.qd_ref)
@@ -414,8 +429,9 @@ class ControllerNode(Node):
                 "phase_shifts": self.phase_shifts,
                 "dropped_phase_shifts": self.dropped_phase_shifts,
                 "superseded_phase_shifts": self.superseded_phase_shifts,
-                "decisions_awaited": self.decisions_awaited,
-                "decision_timeouts": self.decision_timeouts,
+                "decisions_awaited": self.gate.counts.awaited,
+                "decision_timeouts": self.gate.counts.learner_timeouts,
+                "supervisor_timeouts": self.gate.counts.supervisor_timeouts,
             }.items()],
         )
         msg = DiagnosticArray(status=[status])

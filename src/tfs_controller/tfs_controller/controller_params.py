@@ -16,6 +16,9 @@ CONTROLLER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("decision_wait_s", 0.0, "walking, 3D or with stride_sensing: wall time to hold the tick after a "
               "touch-down for the step's /tfs_pattern (a learner's decision), as an in-process agent acts at the "
               "touch-down tick (0: no wait)", "s", 0.0, 5.0),
+    ParamSpec("supervisor_wait_s", 0.0, "walking: wall time to hold the tick after a gait event for /tfs_supervisor's "
+              "decision (its acknowledgement on /tfs_supervisor/decision, and the /tfs_pattern of an accepted "
+              "change), as an in-process supervisor acts at the event's tick (0: no wait)", "s", 0.0, 5.0),
     ParamSpec("stride_sensing", False, "planar: also read the ankle force/torque sensors, estimate the push force and "
               "record each step's constraints (core.stride_sensing), put on each touch-down's /gait_events for "
               "/tfs_stride_agent (thesis 5.1.1)", read_only=True),

@@ -13,6 +13,7 @@ What /tfs_supervisor and /tfs_balance_agent do with their decisions (rclpy plumb
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from typing import Any
 
 from rclpy.clock import Clock, ClockType
@@ -36,8 +37,15 @@ class ParameterSender:
         self._pending: list[tuple[Any, dict[str, float], float]] = []  # (future, changes, wall time sent)
         node.create_timer(0.25, self._on_timer, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
-    def send(self, changes: dict[str, float]) -> bool:
-        """Send (or hold) ``changes``; False when refused at once because the target has gone."""
+    @property
+    def seen(self) -> bool:
+        """Whether the target's services have been discovered once."""
+        return self._seen
+
+    def send(self, changes: dict[str, float], on_done: Callable[[bool], None] | None = None) -> bool:
+        """Send (or hold) ``changes``; False when refused at once because the target has gone.
+        ``on_done(accepted)``: called once the target has answered (or refused, or timed out); for
+        a change held until the target is discovered, or refused at once, at once with False."""
         ready = self.client.services_are_ready()
         self._seen |= ready
         if ready and self._held:
@@ -49,12 +57,16 @@ class ParameterSender:
                 self.node.get_logger().warning(f"{self.target} not discovered yet: {changes} held until its "
                                                "parameter services appear")
             self._held.update(changes)
+            if on_done is not None:
+                on_done(False)  # nothing reaches the target now
             return True
         if not ready:
             self._refuse(changes, "it is not running (no set_parameters service)")
+            if on_done is not None:
+                on_done(False)
             return False
         future = self.client.set_parameters_atomically([Parameter(k, value=float(v)) for k, v in changes.items()])
-        future.add_done_callback(lambda f, c=changes: self._on_result(f, c))
+        future.add_done_callback(lambda f, c=changes: self._on_result(f, c, on_done))
         self._pending.append((future, changes, time.monotonic()))
         return True
 
@@ -75,9 +87,14 @@ class ParameterSender:
                 future.cancel()
                 self._refuse(changes, f"no reply within {REPLY_TIMEOUT_S:g} s, it is not running")
 
-    def _on_result(self, future: Any, changes: dict[str, float]) -> None:
+    def _on_result(self, future: Any, changes: dict[str, float], on_done: Callable[[bool], None] | None) -> None:
         if future.cancelled():
+            if on_done is not None:
+                on_done(False)
             return
         response = future.result()
-        if response is not None and not response.result.successful:
+        accepted = response is not None and response.result.successful
+        if response is not None and not accepted:
             self._refuse(changes, response.result.reason)
+        if on_done is not None:
+            on_done(accepted)

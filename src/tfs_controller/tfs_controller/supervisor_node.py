@@ -14,6 +14,11 @@ stance phase shift (5.2.1) on ``/tfs_controller/phase_shift_s``
 (std_msgs/Float64, s), published once, right after the decision; the
 controller holds it until the pattern change it goes with arrives and then
 re-synchronises its stance phase (``WalkingController.shift_stance_phase``).
+
+Every event it reads is acknowledged on ``/tfs_supervisor/decision`` (std_msgs/Header: the
+event's stamp; ``frame_id`` "change" once its change was accepted, else "none"), so a controller
+with ``supervisor_wait_s`` holds the tick after the event until the decision is in, as an
+in-process episode applies it at the event's tick (``core.decision_gate``).
 """
 
 from __future__ import annotations
@@ -25,7 +30,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64, Float64MultiArray
+from std_msgs.msg import Float64, Float64MultiArray, Header
 
 from mujoco_bridge.core.param_spec import ParamSpec
 from mujoco_bridge.core.robot import load_robot
@@ -33,7 +38,7 @@ from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_msgs import RELIABLE_QOS
 from tfs_controller import gait_event_msg
-from tfs_controller.controller_node import PHASE_SHIFT_TOPIC
+from tfs_controller.controller_node import DECISION_TOPIC, PHASE_SHIFT_TOPIC
 from tfs_controller.episode import make_supervisor
 from tfs_controller.parameter_sender import ParameterSender
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -70,6 +75,7 @@ class SupervisorNode(Node):
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         self.create_timer(1.0, self._publish_diagnostics)
         self.pub_shift = self.create_publisher(Float64, PHASE_SHIFT_TOPIC, RELIABLE_QOS)
+        self.pub_decision = self.create_publisher(Header, DECISION_TOPIC, RELIABLE_QOS)
         self.hot_subscriptions = [
             self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS),
         ]
@@ -108,13 +114,23 @@ class SupervisorNode(Node):
         if self.supervisor.slope_rad != slope_before:
             changes["slope_rad"] = self.supervisor.slope_rad
         self.decisions += bool(changes)
-        if changes and not self.sender.send(changes):
-            return  # the pattern generator has gone: refused, and no shift without its change
+        stamp = msg.header.stamp
+        if changes and not self.sender.client.services_are_ready() and self.sender.seen:
+            self.sender.send(changes)  # the pattern generator has gone: refused, and no shift without its change
+            self._acknowledge(stamp, False)
+            return
         if self.supervisor.phase_shift_s is not None:
-            # At once: the controller holds it until the pattern change it goes with arrives, and
+            # Before the change it goes with: the controller holds it until that change arrives and
             # moves it on by the sim time that passed (controller_node._apply_pending_shift).
             self.phase_shifts += 1
             self.pub_shift.publish(Float64(data=float(self.supervisor.phase_shift_s)))
+        if changes:
+            self.sender.send(changes, lambda accepted: self._acknowledge(stamp, accepted))
+        else:
+            self._acknowledge(stamp, False)
+
+    def _acknowledge(self, stamp: Any, changed: bool) -> None:
+        self.pub_decision.publish(Header(stamp=stamp, frame_id="change" if changed else "none"))
 
     def _publish_diagnostics(self) -> None:
         values = {"decisions": self.decisions, "refused_changes": self.sender.refused,

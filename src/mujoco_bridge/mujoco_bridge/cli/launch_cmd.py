@@ -90,6 +90,9 @@ def launch_scenario(sc: Scenario, bag: Path | None, timeout_s: float | None = No
         nodes = [n for n in nodes if n.executable != "recorder"]
     if not supervisor or not getattr(sc, "supervisor", True):
         nodes = [n for n in nodes if n.executable != "tfs_supervisor"]
+        # no supervisor's decision to hold a tick for
+        nodes = [dataclasses.replace(n, params={**n.params, "supervisor_wait_s": "0.0"})
+                 if "supervisor_wait_s" in n.params else n for n in nodes]
     together = ("mujoco_bridge", *(("tfs_controller",) if composed else ()),
                 *(("recorder",) if record and not recorder_process else ()))
     if len(together) > 1:  # one process (tfs_controller.composed_node)
