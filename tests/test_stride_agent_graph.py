@@ -53,9 +53,10 @@ def test_the_agent_node_walks_the_graph_decision_for_decision_as_in_process(tmp_
     print(f"FIGURE stride agent, 8 s: in process {inproc['steps']} steps (fall {inproc['fall_time_s']}), graph "
           f"{graph['steps']} steps (fall {graph['fall_time_s']}), {len(omegas)} decisions")
     assert "stride_agent_decisions" in graph["stdout"]
-    assert omegas == inproc["stride_agent_omega_h_rad_s"] and len(set(omegas)) > 1
+    why = (controller, agent, omegas, inproc["stride_agent_omega_h_rad_s"])
+    assert omegas == inproc["stride_agent_omega_h_rad_s"] and len(set(omegas)) > 1, why
     assert (graph["steps"], graph["fell"], graph["fall_time_s"], graph["distance_m"]) == (
-        inproc["steps"], inproc["fell"], inproc["fall_time_s"], inproc["distance_m"])
+        inproc["steps"], inproc["fell"], inproc["fall_time_s"], inproc["distance_m"]), why
     assert len(omegas) == graph["steps"] >= 8  # one decision a touch-down
     # (diagnostics come once a wall second: the last ones may predate the final touch-downs)
     assert controller["decision_timeouts"] == "0" and 0 < int(controller["decisions_awaited"]) <= graph["steps"]

@@ -74,7 +74,7 @@ from tfs_pattern_gen.core.pattern_msg import frontal_from_array, pattern_from_ar
 
 PHASE_SHIFT_TOPIC = "/tfs_controller/phase_shift_s"
 DECISION_TOPIC = "/tfs_supervisor/decision"  # the supervisor's acknowledgement of each gait event
-PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s goes alone
+PENDING_SHIFT_TIMEOUT_NS = 200_000_000  # a shift whose pattern change has not come in 0.2 s is dropped
 DIRECT_TOPICS = (JOINT_COMMANDS, REFERENCE)  # what a composed recorder takes from this node by call
 SENSOR_TOPICS = {"joints": JOINT_STATES, "imu": IMU, "contacts": FOOT_CONTACTS,  # a tick's parts
                  **{f"{f}_ft": ANKLE_FT[f] for f in FEET}}  # the last two with stride_sensing only
@@ -193,10 +193,13 @@ class ControllerNode(Node):
         """The supervisor's acknowledgement of a gait event: a tick held for it may go on."""
         changed = msg.frame_id == "change"
         self.gate.on_ack(stamp_ns(msg.stamp), changed)
-        if changed and self._pending_shift is not None:
-            # The shift came after the pattern change it goes with (DDS keeps no order across
-            # topics): its change is in, so it applies now, before the held tick.
-            self._apply_pending_shift()
+        if self._pending_shift is not None:
+            if changed:
+                # The shift came after the pattern change it goes with (DDS keeps no order across
+                # topics): its change is in, so it applies now, before the held tick.
+                self._apply_pending_shift()
+            else:
+                self._drop_pending_shift("its change was not accepted")
         self._serve_held_tick()
 
     def _serve_held_tick(self) -> None:
@@ -239,6 +242,13 @@ class ControllerNode(Node):
             self.get_logger().warning(f"{PHASE_SHIFT_TOPIC} dropped: {msg.data} is not finite")
             return
         self._pending_shift = (float(msg.data), max(self._last_stamp, 0), self.controller.stance)
+
+    def _drop_pending_shift(self, why: str) -> None:
+        """A shift re-synchronises the phase for its change: without the change it would only
+        upset the step."""
+        self._pending_shift = None
+        self.dropped_phase_shifts += 1
+        self.get_logger().warning(f"{PHASE_SHIFT_TOPIC} dropped: {why}")
 
     def _apply_pending_shift(self) -> None:
         """The shift with its pattern change, advanced by the sim time since it was decided.
@@ -321,8 +331,9 @@ class ControllerNode(Node):
         if self.stride is not None:
             tick += (parts["joints"][2], np.stack([parts[f"{f}_ft"][0] for f in FEET]))
         if self._awaiting_decision():
-            self._held_tick = tick  # served when the pattern comes (or at the bridge's re-send, timed out)
+            self._held_tick = tick  # served when the decision is in (or at the bridge's re-send, timed out)
             return
+        self._held_tick = None  # a held tick the bridge sent again is served now, not again later
         self._control(*tick)
 
     def direct_tick(self, stamp: int, reading: Any) -> NDArray[np.float64] | None:
@@ -343,7 +354,7 @@ class ControllerNode(Node):
         if self._last_stamp >= 0 and stamp > self._last_stamp:
             self.dt = (stamp - self._last_stamp) / 1e9  # 1e6 / 1e9 is exactly the in-process 1 / 1000
         if self._pending_shift is not None and stamp - self._pending_shift[1] > PENDING_SHIFT_TIMEOUT_NS:
-            self._apply_pending_shift()  # its pattern change was refused: the shift alone
+            self._drop_pending_shift("its pattern change did not come within 0.2 s")
         self._last_stamp = stamp
         tau = self.controller.torques(position, velocity, quat_xyzw, gyro, switches, self.dt)
         live = self.listened.live()
