@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any
 
+import pytest
 from graph_harness import tfs
 
 from mujoco_bridge.bag.reader import open_messages
+from mujoco_bridge.state_msgs import stamp_ns
 from tfs_controller.controller_node import PHASE_SHIFT_TOPIC
 from tfs_pattern_gen.core.pattern_msg import HEADER_FIELDS
 
@@ -40,3 +43,24 @@ def test_graph_supervisor_slope_and_phase_shift_reach_the_controller(tmp_path: P
     assert shifts and all(0.0 <= s < 1.0 for s in shifts), shifts
     diag = _controller_diag(bag)
     assert int(diag["phase_shifts"]) >= 1 and diag["dropped_phase_shifts"] == "0", diag  # applied, none dropped
+
+
+@pytest.mark.timeout(600)
+def test_undulating_terrain_3_walks_the_graph_with_each_change_at_the_tick_after_its_event(tmp_path: Path) -> None:
+    # Downhill 0 -> -10 -> -15 -> -5 -> -10 -> 0 deg: with the posture changes 30-40 ms late the
+    # graph fell (16.1 s, 10.6 s); the controller now holds the tick after each gait event for the
+    # supervisor's decision (core.decision_gate), so each change applies where in process it does.
+    bag = tmp_path / "bag"
+    r = tfs("walk", "undulating_3", "--mode", "graph", "--bag", str(bag), "--json", str(tmp_path / "g.json"),
+            timeout_s=500)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    graph = json.loads((tmp_path / "g.json").read_text())
+    events = [stamp_ns(m.header.stamp) for *_, m in open_messages(bag, ["/gait_events"])]
+    patterns = [ns for _t, _ty, ns, _m in open_messages(bag, ["/tfs_pattern"])][1:]  # after the start's
+    diag = _controller_diag(bag)
+    late = [p - max(e for e in events if e < p) for p in patterns]
+    print(f"FIGURE undulating 3 graph: {graph['steps']} steps, {graph['distance_m']} m, {len(patterns)} changes, "
+          f"latest {max(late) / 1e6:.1f} ms after its event, {diag.get('supervisor_timeouts')} timeouts")
+    assert not graph["fell"] and graph["steps"] >= 45  # in process: 53 steps, 18.77 m
+    assert len(patterns) >= 15 and max(late) <= 1_500_000, late  # logged at the tick after the event (1 ms)
+    assert diag["supervisor_timeouts"] == "0" and diag["dropped_phase_shifts"] == "0", diag
