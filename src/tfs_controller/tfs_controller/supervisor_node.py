@@ -26,7 +26,7 @@ from __future__ import annotations
 import sys
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
@@ -34,6 +34,7 @@ from std_msgs.msg import Float64, Float64MultiArray, Header
 
 from mujoco_bridge.core.param_spec import ParamSpec
 from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.diagnostics import status_array
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from mujoco_bridge.state_msgs import RELIABLE_QOS
@@ -136,12 +137,8 @@ class SupervisorNode(Node):
         values = {"decisions": self.decisions, "refused_changes": self.sender.refused,
                   "phase_shifts": self.phase_shifts, "rejected_events": self.rejected_events,
                   "rejected_patterns": self.rejected_patterns}
-        level = DiagnosticStatus.WARN if self.rejected_events or self.rejected_patterns else DiagnosticStatus.OK
-        status = DiagnosticStatus(level=level, name="tfs_supervisor: decisions", message="running",
-                                  values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
-        msg = DiagnosticArray(status=[status])
-        msg.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(msg)
+        warn = bool(self.rejected_events or self.rejected_patterns)
+        self.pub_diag.publish(status_array(self, "tfs_supervisor: decisions", values, warn=warn))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -20,19 +20,14 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64
 
 from mujoco_bridge.core.param_spec import ParamSpec
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from mujoco_bridge.state_msgs import RELIABLE_QOS
-from tfs_controller import gait_event_msg
-from tfs_controller.parameter_sender import ParameterSender
 from tfs_learning.balance_runner import frontal_parameter, load_balance_policy
+from tfs_learning.learner_link import LearnerLink
 
 PATTERN_NODE = "/tfs_pattern_gen"
 ACTION_TOPIC = "/tfs_balance_agent/action"
@@ -56,27 +51,14 @@ class BalanceAgentNode(Node):
         self.policy_path = loaded.path
         self.agent.learning = bool(p["learn"])
         self.save_on_exit: str = p["save_on_exit"]
-        self.sender = ParameterSender(self, PATTERN_NODE)
+        self.link = LearnerLink(self, ACTION_TOPIC, self._on_event)
+        self.sender, self.events = self.link.sender, self.link.events
         self.decisions = 0
-        self.events = gait_event_msg.EventReader(self.get_logger())  # malformed: dropped, counted, logged
         self.events_without_state = 0  # a touch-down without the rolling state (a planar controller)
         self.last_action = 0.0
-        self.pub_action: Any = None
-        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         self.create_timer(1.0, self._publish_diagnostics)
-        # Connected first: a walk's bridge waits for ACTION_TOPIC before tick 0 (wait_for_topics), so
-        # no touch-down comes before the agent can reach the pattern generator.
-        self._connect_timer = self.create_timer(0.05, self._connect, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f"policy {self.policy_path} (strategy {self.strategy}, learning "
                                f"{'on' if self.agent.learning else 'off'})")
-
-    def _connect(self) -> None:
-        if not self.sender.client.services_are_ready():
-            return
-        self._connect_timer.cancel()
-        self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS)
-        self.pub_action = self.create_publisher(Float64, ACTION_TOPIC, RELIABLE_QOS)
-        self.get_logger().info(f"connected to {PATTERN_NODE}: deciding at each touch-down")
 
     def _on_params(self, changes: dict[str, Any]) -> None:
         if "learn" in changes and hasattr(self, "agent"):
@@ -104,8 +86,7 @@ class BalanceAgentNode(Node):
         name, value = frontal_parameter(self.basic, self.strategy, action)
         self.decisions += 1
         self.last_action = action
-        if self.pub_action is not None:  # None only before _connect (no /gait_events subscription then)
-            self.pub_action.publish(Float64(data=action))
+        self.link.publish_action(action)
         self.sender.send({name: value})
 
     def _publish_diagnostics(self) -> None:
@@ -114,12 +95,7 @@ class BalanceAgentNode(Node):
                   "last_action": f"{self.last_action:+.4f}", "learning": self.agent.learning,
                   "strategy": self.strategy, "policy": str(self.policy_path)}
         bad = self.rejected_events or self.events_without_state
-        status = DiagnosticStatus(level=DiagnosticStatus.WARN if bad else DiagnosticStatus.OK,
-                                  name="tfs_balance_agent: decisions", message="running",
-                                  values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
-        msg = DiagnosticArray(status=[status])
-        msg.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(msg)
+        self.link.publish_diagnostics("tfs_balance_agent: decisions", values, warn=bool(bad))
 
     def save(self) -> None:
         if not self.save_on_exit:

@@ -20,20 +20,16 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64, Float64MultiArray
+from std_msgs.msg import Float64MultiArray
 
 from mujoco_bridge.core.param_spec import ParamSpec
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from mujoco_bridge.state_msgs import RELIABLE_QOS
-from tfs_controller import gait_event_msg
-from tfs_controller.parameter_sender import ParameterSender
+from tfs_learning.learner_link import LearnerLink
 from tfs_learning.stride_runner import decide_at_touchdown, load_stride_policy
 from tfs_pattern_gen.core.pattern_msg import pattern_from_array
 
@@ -61,29 +57,16 @@ class StrideAgentNode(Node):
                                                           self.pattern_name)  # ValueError: exit 2
         self.agent.learning = bool(p["learn"])
         self.save_on_exit: str = p["save_on_exit"]
-        self.sender = ParameterSender(self, PATTERN_NODE)
+        self.link = LearnerLink(self, ACTION_TOPIC, self._on_event, "deciding omega_h at each touch-down")
+        self.sender, self.events = self.link.sender, self.link.events
         self.decisions = 0
-        self.events = gait_event_msg.EventReader(self.get_logger())  # malformed: dropped, counted, logged
         self.events_without_state = 0  # a touch-down without the stride state (no stride_sensing)
         self.rejected_patterns = 0
         self.omega_now: float | None = None  # from /tfs_pattern
         self.last_omega = float("nan")
-        self.pub_action: Any = None
-        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", RELIABLE_QOS)
         self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
         self.create_timer(1.0, self._publish_diagnostics)
-        # Connected first: a walk's bridge waits for ACTION_TOPIC before tick 0 (wait_for_topics), so
-        # no touch-down comes before the agent can reach the pattern generator.
-        self._connect_timer = self.create_timer(0.05, self._connect, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f"policy {self.policy_path} (learning {'on' if self.agent.learning else 'off'})")
-
-    def _connect(self) -> None:
-        if not self.sender.client.services_are_ready():
-            return
-        self._connect_timer.cancel()
-        self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS)
-        self.pub_action = self.create_publisher(Float64, ACTION_TOPIC, RELIABLE_QOS)
-        self.get_logger().info(f"connected to {PATTERN_NODE}: deciding omega_h at each touch-down")
 
     def _on_params(self, changes: dict[str, Any]) -> None:
         """Online changes; a ValueError refuses them all, the old values kept (ros_params)."""
@@ -117,8 +100,7 @@ class StrideAgentNode(Node):
         omega = decide_at_touchdown(self.agent, event.stride, self.omega_now)
         self.decisions += 1
         self.last_omega = omega
-        if self.pub_action is not None:  # None only before _connect (no /gait_events subscription then)
-            self.pub_action.publish(Float64(data=omega))
+        self.link.publish_action(omega)
         self.sender.send({"omega_h_rad_s": omega})  # sent even when unchanged: the controller waits for it
 
     def _publish_diagnostics(self) -> None:
@@ -128,12 +110,7 @@ class StrideAgentNode(Node):
                   "last_source": self.agent.last_source, "learning": self.agent.learning,
                   "policy": str(self.policy_path)}
         bad = self.events.rejected or self.events_without_state or self.rejected_patterns
-        status = DiagnosticStatus(level=DiagnosticStatus.WARN if bad else DiagnosticStatus.OK,
-                                  name="tfs_stride_agent: decisions", message="running",
-                                  values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
-        msg = DiagnosticArray(status=[status])
-        msg.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(msg)
+        self.link.publish_diagnostics("tfs_stride_agent: decisions", values, warn=bool(bad))
 
     def save(self) -> None:
         if not self.save_on_exit:
