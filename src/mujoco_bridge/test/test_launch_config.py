@@ -51,9 +51,11 @@ def test_scenario_validation(tmp_path: Path) -> None:
         load_scenario(str(f))
     f.write_text("name: s\npushes: ['1:2:30', {start_s: 3, end_s: 4, force_n: -20}]\n")
     assert [p.force_n for p in load_scenario(str(f)).pushes] == [30.0, -20.0]
-    f.write_text("name: s\nagent: stride\n")
-    with pytest.raises(ConfigError, match="agent: must be one of none, balance"):
+    f.write_text("name: s\nagent: walker\n")
+    with pytest.raises(ConfigError, match="agent: must be one of none, balance, stride"):
         load_scenario(str(f))
+    f.write_text("name: s\nagent: stride\n")
+    assert load_scenario(str(f)).agent == "stride"
     assert load_scenario("walk_hoap1_balance").agent == "balance"
     for bad in ("1.5", "-0.1", ".nan", "yes"):
         f.write_text(f"name: s\nheading_gain: {bad}\n")
