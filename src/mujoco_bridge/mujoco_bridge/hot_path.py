@@ -5,27 +5,36 @@ parameter services, timers, the time source...) on each spin, which costs
 about 0.5 ms: more than the physics of a tick. In lockstep only one or two
 subscriptions carry the tick, so this loop waits on those alone, takes their
 messages directly, and lets the executor serve everything else (services,
-parameters, timers) every ``housekeeping_period_s``. Callbacks are the ones
-the subscriptions were created with, so behaviour is the executor's.
+parameters, timers) every ``housekeeping_period_s``, all that is ready each
+time. Callbacks are the ones the subscriptions were created with, so behaviour
+is the executor's.
+
+A node with no hot subscription (the pattern generator, the supervisor, the
+learners) has no per-tick traffic but /clock: it waits on everything else it
+serves and answers a service request, a reply or a message at once, not at
+the next housekeeping. A decision a held tick waits for (``awaited``) is waited on with
+the hot subscriptions and taken as it comes.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
-from rclpy.executors import Executor
+from rclpy.executors import Executor, TimeoutException
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.subscription import Subscription
+
+CLOCK_TOPIC = "/clock"
 
 
 class HotPathSpinner:
     def __init__(self, node: Node, hot: Sequence[Subscription], executor: Executor,
                  housekeeping_period_s: float = 0.01, trigger_last: bool = False,
                  drained: Sequence[Subscription] = (), slow_executor: Executor | None = None,
-                 slow_every: int = 10) -> None:
+                 slow_every: int = 10, awaited: Callable[[], Sequence[Subscription]] = lambda: ()) -> None:
         """``hot`` may grow later (a recorder subscribing to new topics): it is read each spin.
 
         ``trigger_last``: the last hot subscription is the tick's trigger, its topic published
@@ -37,7 +46,9 @@ class HotPathSpinner:
         ``drained``: subscriptions served at housekeeping only, every message waiting taken (a
         recorder composed with the bridge: its topics are not the tick's); may grow too.
         ``slow_executor``: spun every ``slow_every`` housekeeping periods only (a composed
-        recorder's services and timers: its wait set alone costs more than a tick)."""
+        recorder's services and timers: its wait set alone costs more than a tick).
+        ``awaited()``: subscriptions to wait on too, now (a controller holding a tick for its
+        decision: the acknowledgement, the pattern and the phase shift); each taken as it comes."""
         self.node = node
         self.hot = hot
         self.executor = executor
@@ -53,6 +64,7 @@ class HotPathSpinner:
         self._housekeepings = 0
         self._drain_set: Any = None
         self._drain_set_size = -1
+        self.awaited = awaited
 
     def housekeeping(self) -> None:
         """Once a housekeeping period: one executor spin, and the drained subscriptions emptied."""
@@ -60,7 +72,7 @@ class HotPathSpinner:
         if now - self._last_housekeeping < self.period_s:
             return
         self._last_housekeeping = now
-        self.executor.spin_once(timeout_sec=0.0)
+        serve_ready(self.executor)
         self._housekeepings += 1
         if self.slow_executor is not None and self._housekeepings % self.slow_every == 0:
             self.slow_executor.spin_once(timeout_sec=0.0)
@@ -85,20 +97,28 @@ class HotPathSpinner:
         """Wait up to ``timeout_s`` (never longer than the housekeeping period) for a hot message."""
         self.housekeeping()
         hot = self.hot
-        if not hot:
-            time.sleep(min(timeout_s, self.period_s))
+        awaited = self.awaited()
+        if not hot and not awaited:
+            self._wait_idle(min(timeout_s, self.period_s))
             return
-        if self._wait_set_size != len(hot):
-            self._wait_set_size = len(hot)
-            self._wait_set = _rclpy.WaitSet(self._wait_set_size, 0, 0, 0, 0, 0, self.node.context.handle)
+        size = len(hot) + len(awaited)
+        if self._wait_set_size != size:
+            self._wait_set_size = size
+            self._wait_set = _rclpy.WaitSet(size, 0, 0, 0, 0, 0, self.node.context.handle)
         ws = self._wait_set
         ws.clear_entities()
-        for sub in hot if self._wait_all or not self.trigger_last else hot[-1:]:
+        for sub in [*(hot if self._wait_all or not self.trigger_last else hot[-1:]), *awaited]:
             with sub.handle:
                 ws.add_subscription(sub.handle)
         ws.wait(int(min(timeout_s, self.period_s) * 1e9))
         ready = ws.get_ready_entities("subscription")
         if not ready:
+            return
+        for sub in awaited:
+            if sub.handle.pointer in ready:
+                while take_one(sub):
+                    pass
+        if not any(sub.handle.pointer in ready for sub in hot):
             return
         if self.trigger_last:
             took = [take_one(sub) for sub in hot]
@@ -107,6 +127,45 @@ class HotPathSpinner:
         for sub in hot:
             if sub.handle.pointer in ready:
                 take_one(sub)
+
+
+    def _wait_idle(self, timeout_s: float) -> None:
+        """A node without per-tick traffic: wait on its services, clients and subscriptions (not
+        /clock, which comes every tick and is served at housekeeping) and serve what is ready."""
+        node = self.node
+        subs = [s for s in node.subscriptions if s.topic_name != CLOCK_TOPIC]
+        services, clients = list(node.services), list(node.clients)
+        ws = _rclpy.WaitSet(len(subs), 0, 0, len(clients), len(services), 0, node.context.handle)
+        for sub in subs:
+            with sub.handle:
+                ws.add_subscription(sub.handle)
+        for client in clients:
+            with client.handle:
+                ws.add_client(client.handle)
+        for service in services:
+            with service.handle:
+                ws.add_service(service.handle)
+        ws.wait(int(timeout_s * 1e9))
+        if any(ws.get_ready_entities(kind) for kind in ("subscription", "client", "service")):
+            serve_ready(self.executor)
+
+
+def serve_ready(executor: Executor, limit: int = 64) -> None:
+    """Run every callback ready now (up to ``limit``): ``spin_once`` runs one, so a node polled
+    every housekeeping period fell behind its /clock and answered a service call tens of ms late."""
+    worked = False
+    for _ in range(limit):
+        try:
+            handler = executor.wait_for_ready_callbacks(timeout_sec=0.0)[0]
+        except TimeoutException:  # raised at the end of each zero-timeout wait's work, too
+            if not worked:
+                return
+            worked = False
+            continue
+        worked = True
+        handler()
+        if handler.exception() is not None:
+            raise handler.exception()
 
 
 def take_one(sub: Subscription) -> bool:

@@ -59,13 +59,15 @@ def run_node(
     startup_errors: tuple[type[BaseException], ...] = (ValueError,),
     exit_status: Callable[[N], int] | None = None,
     trigger_last: bool = False,
+    awaited: Callable[[N], Sequence[Subscription]] = lambda _node: (),
 ) -> int:
     """Run ``make_node()`` until a signal or ``finished(node)``; then ``on_finished(node, spin)``.
 
     ``on_exit(node)`` runs however the loop ended, before the process leaves (a
     recorder closes its bag there). ``startup_errors`` raised by ``make_node`` are one
     line on stderr and exit 2. ``exit_status(node)``: the exit code once the loop has ended
-    (default 0), e.g. a bridge whose simulation diverged. ``trigger_last``: see HotPathSpinner.
+    (default 0), e.g. a bridge whose simulation diverged. ``trigger_last``, ``awaited`` (called with
+    the node each spin): see HotPathSpinner.
     """
     stopping = init_with_stop_flag(sys.argv if argv is None else argv)
     try:
@@ -78,7 +80,7 @@ def run_node(
     guard_sim_clock(node)  # nor one /clock before the epoch
     executor = SingleThreadedExecutor()
     executor.add_node(node)
-    spinner = HotPathSpinner(node, hot(node), executor, trigger_last=trigger_last)
+    spinner = HotPathSpinner(node, hot(node), executor, trigger_last=trigger_last, awaited=lambda: awaited(node))
     try:
         while not stopping.is_set() and not finished(node):
             spinner.spin_once(timeout_s=0.1)

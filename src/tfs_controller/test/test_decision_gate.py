@@ -3,6 +3,8 @@ in, bounded in wall time, and no waiting for a decider that has gone until it is
 
 from __future__ import annotations
 
+import pytest
+
 from tfs_controller.core.decision_gate import DecisionGate
 
 T = 5_000_000  # the event's stamp (ns)
@@ -75,3 +77,25 @@ def test_a_silent_learner_times_out_and_a_pattern_brings_it_back() -> None:
     gate.on_pattern()
     gate.open(T + 2, 2.0, learner_decides=True, supervisor_decides=False)
     assert gate.holding(2.0)
+
+
+def test_a_change_with_a_phase_shift_waits_for_both_in_any_order() -> None:
+    for order in (("shift", "pattern"), ("pattern", "shift")):
+        gate = DecisionGate(0.0, 0.08)
+        gate.open(T, 0.0, learner_decides=False, supervisor_decides=True)
+        gate.on_ack(T, changed=True, shift=True)
+        getattr(gate, f"on_{order[0]}")()
+        assert gate.holding(0.01), order
+        getattr(gate, f"on_{order[1]}")()
+        assert not gate.holding(0.01), order
+
+
+def test_the_longest_hold_is_kept() -> None:
+    gate = DecisionGate(0.0, 0.08)
+    gate.open(T, 1.0, learner_decides=False, supervisor_decides=True)
+    gate.on_ack(T, changed=False)
+    assert not gate.holding(1.03)
+    gate.open(T + 1, 2.0, learner_decides=False, supervisor_decides=True)
+    gate.on_ack(T + 1, changed=False)
+    assert not gate.holding(2.01)
+    assert gate.counts.longest_hold_s == pytest.approx(0.03)

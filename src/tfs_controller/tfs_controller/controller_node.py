@@ -147,15 +147,19 @@ class ControllerNode(Node):
         ]
         self.cmd_cdr = JointStateCdr(joint_names, ("effort",))
         self.ref_cdr = JointStateCdr(joint_names, ("position", "velocity"))
-        self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
+        pattern_sub = self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
         self.phase_shifts = 0
         self.dropped_phase_shifts = 0
         self.superseded_phase_shifts = 0  # a touch-down came before the shift's pattern change
         # A phase shift waits for the pattern change it belongs to (it arrives first, straight from
         # the supervisor; the change comes through /tfs_pattern_gen a few ms later): (shift, stamp, stance).
         self._pending_shift: tuple[float, int, int] | None = None
-        self.create_subscription(Float64, PHASE_SHIFT_TOPIC, self._on_phase_shift, RELIABLE_QOS)
-        self.create_subscription(Header, DECISION_TOPIC, self._on_decision, RELIABLE_QOS)
+        # What a tick held after a gait event waits for: taken as it comes, not at housekeeping.
+        self.decision_subscriptions = [
+            pattern_sub,
+            self.create_subscription(Float64, PHASE_SHIFT_TOPIC, self._on_phase_shift, RELIABLE_QOS),
+            self.create_subscription(Header, DECISION_TOPIC, self._on_decision, RELIABLE_QOS),
+        ]
         # Gait events for the supervisor: a few messages per step instead of its own 1 kHz subscriptions.
         self.detector = GaitEventDetector(LegGeometry(self.robot.thigh.length_m, self.robot.shank.length_m),
                                           self.robot.trunk.com_offset_m)
@@ -191,19 +195,21 @@ class ControllerNode(Node):
 
     def _on_decision(self, msg: Header) -> None:
         """The supervisor's acknowledgement of a gait event: a tick held for it may go on."""
-        changed = msg.frame_id == "change"
-        self.gate.on_ack(stamp_ns(msg.stamp), changed)
-        if self._pending_shift is not None:
-            if changed:
-                # The shift came after the pattern change it goes with (DDS keeps no order across
-                # topics): its change is in, so it applies now, before the held tick.
-                self._apply_pending_shift()
-            else:
-                self._drop_pending_shift("its change was not accepted")
+        changed = msg.frame_id in ("change", "change_shift")
+        self.gate.on_ack(stamp_ns(msg.stamp), changed, msg.frame_id == "change_shift")
+        if not changed and self._pending_shift is not None:
+            self._drop_pending_shift("its change was not accepted")
         self._serve_held_tick()
+
+    @property
+    def holding_tick(self) -> bool:
+        """Whether a tick is held for a gait event's decisions."""
+        return self._held_tick is not None
 
     def _serve_held_tick(self) -> None:
         if self._held_tick is not None and not self._awaiting_decision():
+            # Everything awaited is in: a shift that came after its change applies now, before the tick.
+            self._apply_pending_shift()
             held, self._held_tick = self._held_tick, None
             self._control(*held)
 
@@ -242,6 +248,8 @@ class ControllerNode(Node):
             self.get_logger().warning(f"{PHASE_SHIFT_TOPIC} dropped: {msg.data} is not finite")
             return
         self._pending_shift = (float(msg.data), max(self._last_stamp, 0), self.controller.stance)
+        self.gate.on_shift()
+        self._serve_held_tick()
 
     def _drop_pending_shift(self, why: str) -> None:
         """A shift re-synchronises the phase for its change: without the change it would only
@@ -443,6 +451,7 @@ class ControllerNode(Node):
                 "decisions_awaited": self.gate.counts.awaited,
                 "decision_timeouts": self.gate.counts.learner_timeouts,
                 "supervisor_timeouts": self.gate.counts.supervisor_timeouts,
+                "longest_decision_hold_ms": f"{self.gate.counts.longest_hold_s * 1e3:.1f}",
             }.items()],
         )
         msg = DiagnosticArray(status=[status])
@@ -451,7 +460,8 @@ class ControllerNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    return run_node("tfs_controller", ControllerNode, lambda n: n.hot_subscriptions, argv=argv, trigger_last=True)
+    return run_node("tfs_controller", ControllerNode, lambda n: n.hot_subscriptions, argv=argv, trigger_last=True,
+                    awaited=lambda n: n.decision_subscriptions if n.holding_tick else ())
 
 
 if __name__ == "__main__":

@@ -375,7 +375,9 @@ class Episode:
             result.touchdown_step_lengths_m.append(ax[ctrl.stance] - ax[1 - ctrl.stance])
         if supervisor is not None:
             pitch = ctrl.pitch_rad
-            event = self.detector.update(sim.episode_time_s, ctrl.stance, s.joint_position_rad, pitch,
+            # The /clock stamp's seconds, as the graph's controller times its events (MuJoCo's
+            # accumulated data.time differs from it by ~1e-13 s, which the gait amplifies).
+            event = self.detector.update(stamp * 1e-9, ctrl.stance, s.joint_position_rad, pitch,
                                          ctrl.landing_sole_rad)
             if event is not None:
                 slope_before = supervisor.slope_rad

@@ -16,7 +16,8 @@ controller holds it until the pattern change it goes with arrives and then
 re-synchronises its stance phase (``WalkingController.shift_stance_phase``).
 
 Every event it reads is acknowledged on ``/tfs_supervisor/decision`` (std_msgs/Header: the
-event's stamp; ``frame_id`` "change" once its change was accepted, else "none"), so a controller
+event's stamp; ``frame_id`` "change", or "change_shift" when a phase shift goes with it, once its
+change was accepted, else "none"), so a controller
 with ``supervisor_wait_s`` holds the tick after the event until the decision is in, as an
 in-process episode applies it at the event's tick (``core.decision_gate``).
 """
@@ -77,9 +78,7 @@ class SupervisorNode(Node):
         self.create_timer(1.0, self._publish_diagnostics)
         self.pub_shift = self.create_publisher(Float64, PHASE_SHIFT_TOPIC, RELIABLE_QOS)
         self.pub_decision = self.create_publisher(Header, DECISION_TOPIC, RELIABLE_QOS)
-        self.hot_subscriptions = [
-            self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS),
-        ]
+        self.create_subscription(JointState, "/gait_events", self._on_event, RELIABLE_QOS)
         self.create_subscription(Float64MultiArray, "/tfs_pattern", self._on_pattern, LATCHED)
 
     def _on_params(self, changes: dict[str, Any]) -> None:
@@ -118,20 +117,22 @@ class SupervisorNode(Node):
         stamp = msg.header.stamp
         if changes and not self.sender.client.services_are_ready() and self.sender.seen:
             self.sender.send(changes)  # the pattern generator has gone: refused, and no shift without its change
-            self._acknowledge(stamp, False)
+            self._acknowledge(stamp, False, False)
             return
-        if self.supervisor.phase_shift_s is not None:
-            # Before the change it goes with: the controller holds it until that change arrives and
-            # moves it on by the sim time that passed (controller_node._apply_pending_shift).
+        shift = self.supervisor.phase_shift_s if changes else None  # a shift goes with its change
+        if shift is not None:
+            # Before the change: the controller holds it until that change arrives and moves it on
+            # by the sim time that passed (controller_node._apply_pending_shift).
             self.phase_shifts += 1
-            self.pub_shift.publish(Float64(data=float(self.supervisor.phase_shift_s)))
+            self.pub_shift.publish(Float64(data=float(shift)))
         if changes:
-            self.sender.send(changes, lambda accepted: self._acknowledge(stamp, accepted))
+            self.sender.send(changes, lambda accepted: self._acknowledge(stamp, accepted, shift is not None))
         else:
-            self._acknowledge(stamp, False)
+            self._acknowledge(stamp, False, False)
 
-    def _acknowledge(self, stamp: Any, changed: bool) -> None:
-        self.pub_decision.publish(Header(stamp=stamp, frame_id="change" if changed else "none"))
+    def _acknowledge(self, stamp: Any, changed: bool, shift: bool) -> None:
+        kind = ("change_shift" if shift else "change") if changed else "none"
+        self.pub_decision.publish(Header(stamp=stamp, frame_id=kind))
 
     def _publish_diagnostics(self) -> None:
         values = {"decisions": self.decisions, "refused_changes": self.sender.refused,
@@ -142,7 +143,8 @@ class SupervisorNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    return run_node("tfs_supervisor", SupervisorNode, lambda n: n.hot_subscriptions, argv=argv)
+    # No hot path: a few events a step, each answered at once from the executor (hot_path.py).
+    return run_node("tfs_supervisor", SupervisorNode, lambda n: [], argv=argv)
 
 
 if __name__ == "__main__":

@@ -19,8 +19,10 @@ from typing import Any
 
 import numpy as np
 from builtin_interfaces.msg import Duration
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.timer import Timer
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
@@ -67,6 +69,9 @@ class PatternGenNode(Node):
         self.pub_pattern = self.create_publisher(Float64MultiArray, "/tfs_pattern", LATCHED)
         self.pub_cycle = self.create_publisher(JointTrajectory, "/tfs_pattern/cycle", LATCHED)
         self.changes = 0
+        # The sampled cycle (~10 ms to build) goes out after the parameter service has answered:
+        # a supervisor's acknowledgement, and so the controller's held tick, waits for that answer.
+        self._cycle_timer: Timer | None = None
         self.publish()
         self.get_logger().info(f"pattern {loaded.name}: omega_h {self.pattern.omega_h_rad_s} rad/s")
 
@@ -124,6 +129,14 @@ class PatternGenNode(Node):
         msg.layout.dim = [MultiArrayDimension(label=label, size=len(fields), stride=len(fields))]
         msg.data = pattern_to_array(self.pattern, self.slope_rad, frontal)
         self.pub_pattern.publish(msg)
+        if self._cycle_timer is None:
+            self._cycle_timer = self.create_timer(0.0, self._publish_cycle,
+                                                  clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def _publish_cycle(self) -> None:
+        if self._cycle_timer is not None:
+            self.destroy_timer(self._cycle_timer)  # one shot: the next change makes another
+            self._cycle_timer = None
         self.pub_cycle.publish(self._cycle())
 
     def _cycle(self) -> JointTrajectory:

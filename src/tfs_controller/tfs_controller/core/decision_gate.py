@@ -10,7 +10,8 @@ awaits is in:
   unchanged value);
 - the supervisor's: its acknowledgement of the event (``/tfs_supervisor/decision``), sent once
   its change was accepted or when there was none, and for an accepted change one ``/tfs_pattern``
-  more.
+  more, and the stance phase shift that goes with it when the acknowledgement says there is one
+  (the three come on three topics, in no set order).
 
 The hold is bounded (wall time): a decider that does not answer in time is taken for gone, the
 tick goes on with the pattern it has, and no later event waits for that decider until it is heard
@@ -27,6 +28,7 @@ class GateCounts:
     awaited: int = 0  # events held for
     learner_timeouts: int = 0
     supervisor_timeouts: int = 0
+    longest_hold_s: float = 0.0  # wall time, the longest a tick waited (sizes the waits)
 
 
 class DecisionGate:
@@ -41,6 +43,8 @@ class DecisionGate:
         self._deadline_s = 0.0
         self._patterns_needed = 0
         self._patterns = 0
+        self._shifts_needed = 0
+        self._shifts = 0
         self._need_learner = False
         self._need_ack = False
 
@@ -55,6 +59,8 @@ class DecisionGate:
         self._stamp_ns = stamp_ns
         self._patterns = 0
         self._patterns_needed = int(self._need_learner)
+        self._shifts = 0
+        self._shifts_needed = 0
         self._deadline_s = max(self.learner_wait_s if self._need_learner else 0.0,
                                self.supervisor_wait_s if self._need_ack else 0.0)
         self.counts.awaited += 1
@@ -64,23 +70,29 @@ class DecisionGate:
         self.learner_lost = False
         self._patterns += 1
 
-    def on_ack(self, stamp_ns: int, changed: bool) -> None:
+    def on_shift(self) -> None:
+        """A stance phase shift came in."""
+        self._shifts += 1
+
+    def on_ack(self, stamp_ns: int, changed: bool, shift: bool = False) -> None:
         """The supervisor's acknowledgement of the event at ``stamp_ns`` (``changed``: a change of
-        its was accepted, so a /tfs_pattern comes with it)."""
+        its was accepted, so a /tfs_pattern comes with it; ``shift``: and a phase shift)."""
         self.supervisor_lost = False
         if self._since is not None and self._need_ack and stamp_ns == self._stamp_ns:
             self._need_ack = False
             self._patterns_needed += int(changed)
+            self._shifts_needed = int(changed and shift)
 
     def holding(self, now_s: float) -> bool:
         """Whether the tick after the event must still wait: False once everything is in, or at
         the deadline (the decider still missing is then marked lost and counted)."""
         if self._since is None:
             return False
-        if not self._need_ack and self._patterns >= self._patterns_needed:
-            self._since = None
+        held_s = now_s - self._since
+        if not self._need_ack and self._patterns >= self._patterns_needed and self._shifts >= self._shifts_needed:
+            self._release(held_s)
             return False
-        if now_s - self._since <= self._deadline_s:
+        if held_s <= self._deadline_s:
             return True
         if self._need_ack:
             self.counts.supervisor_timeouts += 1
@@ -88,5 +100,9 @@ class DecisionGate:
         if self._need_learner and self._patterns < 1:
             self.counts.learner_timeouts += 1
             self.learner_lost = True
-        self._since = None
+        self._release(held_s)
         return False
+
+    def _release(self, held_s: float) -> None:
+        self._since = None
+        self.counts.longest_hold_s = max(self.counts.longest_hold_s, held_s)

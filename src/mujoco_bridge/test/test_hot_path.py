@@ -1,0 +1,107 @@
+"""The hot-path spin loop serves what is not hot promptly: every ready callback at a housekeeping,
+a node without per-tick traffic from its executor at once, an awaited decision as it comes.
+
+A supervisor's acknowledgement of a gait event crosses three nodes while the controller holds a
+tick; polled one callback per 10-ms housekeeping, each hop lost up to tens of ms (holds of 50-100
+ms in the undulating-terrain graph, some past supervisor_wait_s)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator
+
+import pytest
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile
+from std_msgs.msg import Float64
+
+from mujoco_bridge.hot_path import HotPathSpinner
+
+QOS = QoSProfile(depth=50)
+
+
+@pytest.fixture
+def nodes() -> Iterator[tuple[Node, Node]]:
+    rclpy.init(args=[])
+    a, b = Node("hot_path_test_sub"), Node("hot_path_test_pub")
+    try:
+        yield a, b
+    finally:
+        a.destroy_node()
+        b.destroy_node()
+        rclpy.try_shutdown()
+
+
+def _connected(pub: object, sub_node: Node, topic: str) -> None:
+    deadline = time.monotonic() + 5.0
+    while sub_node.count_publishers(topic) == 0 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    time.sleep(0.2)  # matched both ways
+
+
+def _until(cond: object, spin: object, seconds: float = 3.0) -> None:
+    end = time.monotonic() + seconds
+    while not cond() and time.monotonic() < end:  # type: ignore[operator]
+        spin()  # type: ignore[operator]
+
+
+def test_a_housekeeping_serves_every_ready_callback(nodes: tuple[Node, Node]) -> None:
+    node, peer = nodes
+    got: list[float] = []
+    hot_got: list[float] = []
+    hot = node.create_subscription(Float64, "/hot", lambda m: hot_got.append(m.data), QOS)
+    node.create_subscription(Float64, "/slow", lambda m: got.append(m.data), QOS)
+    pub = peer.create_publisher(Float64, "/slow", QOS)
+    _connected(pub, node, "/slow")
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    spinner = HotPathSpinner(node, [hot], executor, housekeeping_period_s=0.0)
+    for i in range(5):
+        pub.publish(Float64(data=float(i)))
+    time.sleep(0.2)
+    spinner.housekeeping()
+    assert got == [0.0, 1.0, 2.0, 3.0, 4.0]  # one housekeeping: all five, not one
+
+
+@pytest.mark.parametrize("sim_time", [False, True])
+def test_a_node_without_hot_subscriptions_answers_at_once(nodes: tuple[Node, Node], sim_time: bool) -> None:
+    node, peer = nodes
+    node.set_parameters([Parameter("use_sim_time", value=sim_time)])  # True: a /clock subscription too
+    got: list[float] = []
+    node.create_subscription(Float64, "/slow", lambda m: got.append(m.data), QOS)
+    pub = peer.create_publisher(Float64, "/slow", QOS)
+    _connected(pub, node, "/slow")
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    spinner = HotPathSpinner(node, [], executor, housekeeping_period_s=3600.0)
+    spinner.housekeeping()  # the first one: the next is an hour away
+    pub.publish(Float64(data=7.0))
+    _until(lambda: got, lambda: spinner.spin_once(0.1))
+    assert got == [7.0]  # served after the wait itself, not at a housekeeping
+
+
+def test_an_awaited_subscription_is_taken_as_it_comes(nodes: tuple[Node, Node]) -> None:
+    node, peer = nodes
+    got: list[float] = []
+    hot = node.create_subscription(Float64, "/hot", lambda m: None, QOS)
+    awaited = node.create_subscription(Float64, "/decision", lambda m: got.append(m.data), QOS)
+    pub = peer.create_publisher(Float64, "/decision", QOS)
+    _connected(pub, node, "/decision")
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    waiting = [True]
+    spinner = HotPathSpinner(node, [hot], executor, housekeeping_period_s=3600.0,
+                             awaited=lambda: [awaited] if waiting[0] else [])
+    spinner.housekeeping()
+    pub.publish(Float64(data=1.0))
+    _until(lambda: got, lambda: spinner.spin_once(0.1))
+    assert got == [1.0]
+    waiting[0] = False  # no longer awaited: left to the (hour-away) housekeeping
+    pub.publish(Float64(data=2.0))
+    end = time.monotonic() + 0.5
+    while time.monotonic() < end:
+        spinner.spin_once(0.05)
+    assert got == [1.0]
