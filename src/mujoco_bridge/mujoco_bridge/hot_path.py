@@ -5,8 +5,8 @@ parameter services, timers, the time source...) on each spin, which costs
 about 0.5 ms: more than the physics of a tick. In lockstep only one or two
 subscriptions carry the tick, so this loop waits on those alone, takes their
 messages directly, and lets the executor serve everything else (services,
-parameters, timers) every ``housekeeping_period_s``, all that is ready each
-time. Callbacks are the ones the subscriptions were created with, so behaviour
+parameters, timers) every ``housekeeping_period_s``, one callback each time.
+Callbacks are the ones the subscriptions were created with, so behaviour
 is the executor's.
 
 A node with no hot subscription (the pattern generator, the supervisor, the
@@ -72,7 +72,9 @@ class HotPathSpinner:
         if now - self._last_housekeeping < self.period_s:
             return
         self._last_housekeeping = now
-        serve_ready(self.executor)
+        # One callback: serving all that is ready costs a wait-set build more each time, and the
+        # controller's /clock is always ready; what a held tick waits for is awaited instead.
+        self.executor.spin_once(timeout_sec=0.0)
         self._housekeepings += 1
         if self.slow_executor is not None and self._housekeepings % self.slow_every == 0:
             self.slow_executor.spin_once(timeout_sec=0.0)
@@ -151,8 +153,8 @@ class HotPathSpinner:
 
 
 def serve_ready(executor: Executor, limit: int = 64) -> None:
-    """Run every callback ready now (up to ``limit``): ``spin_once`` runs one, so a node polled
-    every housekeeping period fell behind its /clock and answered a service call tens of ms late."""
+    """Run every callback ready now (up to ``limit``; ``spin_once`` runs one): a parameter request
+    and its reply, a message, and the /clock that came meanwhile."""
     worked = False
     for _ in range(limit):
         try:

@@ -48,22 +48,21 @@ def _until(cond: object, spin: object, seconds: float = 3.0) -> None:
         spin()  # type: ignore[operator]
 
 
-def test_a_housekeeping_serves_every_ready_callback(nodes: tuple[Node, Node]) -> None:
+def test_an_idle_node_serves_every_ready_callback_when_it_wakes(nodes: tuple[Node, Node]) -> None:
     node, peer = nodes
     got: list[float] = []
-    hot_got: list[float] = []
-    hot = node.create_subscription(Float64, "/hot", lambda m: hot_got.append(m.data), QOS)
     node.create_subscription(Float64, "/slow", lambda m: got.append(m.data), QOS)
     pub = peer.create_publisher(Float64, "/slow", QOS)
     _connected(pub, node, "/slow")
     executor = SingleThreadedExecutor()
     executor.add_node(node)
-    spinner = HotPathSpinner(node, [hot], executor, housekeeping_period_s=0.0)
+    spinner = HotPathSpinner(node, [], executor, housekeeping_period_s=3600.0)
+    spinner.housekeeping()  # the first one: the next is an hour away
     for i in range(5):
         pub.publish(Float64(data=float(i)))
     time.sleep(0.2)
-    spinner.housekeeping()
-    assert got == [0.0, 1.0, 2.0, 3.0, 4.0]  # one housekeeping: all five, not one
+    spinner.spin_once(0.1)
+    assert got == [0.0, 1.0, 2.0, 3.0, 4.0]  # one wake-up: all five, not one
 
 
 @pytest.mark.parametrize("sim_time", [False, True])
