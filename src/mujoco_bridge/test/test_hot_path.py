@@ -8,14 +8,17 @@ ms in the undulating-terrain graph, some past supervisor_wait_s)."""
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from typing import Any
 
 import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.publisher import Publisher
 from rclpy.qos import QoSProfile
+from rclpy.subscription import Subscription
 from std_msgs.msg import Float64
 
 from mujoco_bridge.hot_path import HotPathSpinner
@@ -35,29 +38,37 @@ def nodes() -> Iterator[tuple[Node, Node]]:
         rclpy.try_shutdown()
 
 
-def _connected(pub: object, sub_node: Node, topic: str) -> None:
+def _topic(node: Node, peer: Node, topic: str, got: list[float]) -> tuple[Publisher, Subscription]:
+    """``node`` subscribed to ``topic`` (appending to ``got``), ``peer``'s publisher, matched."""
+    sub = node.create_subscription(Float64, topic, lambda m: got.append(m.data), QOS)
+    pub = peer.create_publisher(Float64, topic, QOS)
     deadline = time.monotonic() + 5.0
-    while sub_node.count_publishers(topic) == 0 and time.monotonic() < deadline:
+    while node.count_publishers(topic) == 0 and time.monotonic() < deadline:
         time.sleep(0.01)
     time.sleep(0.2)  # matched both ways
+    return pub, sub
 
 
-def _until(cond: object, spin: object, seconds: float = 3.0) -> None:
+def _spinner(node: Node, hot: list[Subscription], **kwargs: Any) -> HotPathSpinner:
+    """A spinner whose first housekeeping is done: the next is an hour away."""
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    spinner = HotPathSpinner(node, hot, executor, housekeeping_period_s=3600.0, **kwargs)
+    spinner.housekeeping()
+    return spinner
+
+
+def _spin_until(spinner: HotPathSpinner, cond: Callable[[], bool], seconds: float = 3.0) -> None:
     end = time.monotonic() + seconds
-    while not cond() and time.monotonic() < end:  # type: ignore[operator]
-        spin()  # type: ignore[operator]
+    while not cond() and time.monotonic() < end:
+        spinner.spin_once(0.1)
 
 
 def test_an_idle_node_serves_every_ready_callback_when_it_wakes(nodes: tuple[Node, Node]) -> None:
     node, peer = nodes
     got: list[float] = []
-    node.create_subscription(Float64, "/slow", lambda m: got.append(m.data), QOS)
-    pub = peer.create_publisher(Float64, "/slow", QOS)
-    _connected(pub, node, "/slow")
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    spinner = HotPathSpinner(node, [], executor, housekeeping_period_s=3600.0)
-    spinner.housekeeping()  # the first one: the next is an hour away
+    pub, _ = _topic(node, peer, "/slow", got)
+    spinner = _spinner(node, [])
     for i in range(5):
         pub.publish(Float64(data=float(i)))
     time.sleep(0.2)
@@ -70,15 +81,10 @@ def test_a_node_without_hot_subscriptions_answers_at_once(nodes: tuple[Node, Nod
     node, peer = nodes
     node.set_parameters([Parameter("use_sim_time", value=sim_time)])  # True: a /clock subscription too
     got: list[float] = []
-    node.create_subscription(Float64, "/slow", lambda m: got.append(m.data), QOS)
-    pub = peer.create_publisher(Float64, "/slow", QOS)
-    _connected(pub, node, "/slow")
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    spinner = HotPathSpinner(node, [], executor, housekeeping_period_s=3600.0)
-    spinner.housekeeping()  # the first one: the next is an hour away
+    pub, _ = _topic(node, peer, "/slow", got)
+    spinner = _spinner(node, [])
     pub.publish(Float64(data=7.0))
-    _until(lambda: got, lambda: spinner.spin_once(0.1))
+    _spin_until(spinner, lambda: bool(got))
     assert got == [7.0]  # served after the wait itself, not at a housekeeping
 
 
@@ -86,17 +92,11 @@ def test_an_awaited_subscription_is_taken_as_it_comes(nodes: tuple[Node, Node]) 
     node, peer = nodes
     got: list[float] = []
     hot = node.create_subscription(Float64, "/hot", lambda m: None, QOS)
-    awaited = node.create_subscription(Float64, "/decision", lambda m: got.append(m.data), QOS)
-    pub = peer.create_publisher(Float64, "/decision", QOS)
-    _connected(pub, node, "/decision")
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
+    pub, awaited = _topic(node, peer, "/decision", got)
     waiting = [True]
-    spinner = HotPathSpinner(node, [hot], executor, housekeeping_period_s=3600.0,
-                             awaited=lambda: [awaited] if waiting[0] else [])
-    spinner.housekeeping()
+    spinner = _spinner(node, [hot], awaited=lambda: [awaited] if waiting[0] else [])
     pub.publish(Float64(data=1.0))
-    _until(lambda: got, lambda: spinner.spin_once(0.1))
+    _spin_until(spinner, lambda: bool(got))
     assert got == [1.0]
     waiting[0] = False  # no longer awaited: left to the (hour-away) housekeeping
     pub.publish(Float64(data=2.0))
