@@ -12,8 +12,8 @@ is the executor's.
 A node with no hot subscription (the pattern generator, the supervisor, the
 learners) has no per-tick traffic but /clock: it waits on everything else it
 serves and answers a service request, a reply or a message at once, not at
-the next housekeeping. A decision a held tick waits for (``awaited``) is waited on with
-the hot subscriptions and taken as it comes.
+the next housekeeping. A decision a held tick waits for (``awaited``) is waited
+on with the hot subscriptions and taken as it comes.
 """
 
 from __future__ import annotations
@@ -129,7 +129,6 @@ class HotPathSpinner:
         for sub in hot:
             if sub.handle.pointer in ready:
                 take_one(sub)
-
 
     def _wait_idle(self, timeout_s: float) -> None:
         """A node without per-tick traffic: wait on its services, clients and subscriptions (not
