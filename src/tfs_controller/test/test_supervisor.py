@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from pathlib import Path
 
@@ -21,7 +22,13 @@ from tfs_controller.core.step_length import (
     equal_scale_for_step_length,
     solve_method2,
 )
-from tfs_controller.core.supervisor import POSTURE_STEP_RAD, GaitEvent, GaitEventDetector, Supervisor
+from tfs_controller.core.supervisor import (
+    POSTURE_STEP_DOWN_RAD,
+    POSTURE_STEP_RAD,
+    GaitEvent,
+    GaitEventDetector,
+    Supervisor,
+)
 from tfs_controller.core.support import LEFT, RIGHT
 from tfs_controller.episode import make_supervisor, run_episode
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -170,6 +177,28 @@ def test_slope_adaptation_sets_offsets_on_a_sensed_slope(x_sym):
         steps += 1
     x = sup.pattern.effective_chromosome()
     assert (x[15], x[16]) == pytest.approx(target) and 2 <= steps <= 4
+
+
+def test_downhill_posture_moves_both_genes_together(x_sym):
+    """Downhill c_h, c_k move along the straight line to the slope's posture (c_h at most
+    POSTURE_STEP_DOWN_RAD a step) and arrive together (uphill: the test above, each by its own limit)."""
+    down = SlopeRange(-15, -2, (0, 0, 0.02, 0.0), (0, 0, -0.02, 0.0))  # -15 deg: (-0.3, 0.3)
+    sup = Supervisor(x_sym, GEO, SlopeModel("x_sym", None, down))
+    flat = tuple(float(v) for v in x_sym.effective_chromosome()[15:17])
+    target = (-0.3, 0.3)
+    path = [flat]
+    for _ in range(20):
+        ev = GaitEvent("midstance", 1.0, RIGHT, (0.0,) * 6, 0.0, 0.3, landing_sole_rad=math.radians(-15.0))
+        d = sup.on_midstance(ev)
+        if not d:
+            break
+        path.append((d["c_h_rad"], d["c_k_rad"]))
+    assert path[-1] == pytest.approx(target)
+    assert len(path) - 1 == math.ceil((flat[0] - target[0]) / POSTURE_STEP_DOWN_RAD - 1e-9)
+    for (h0, _), (h1, k1) in itertools.pairwise(path):
+        assert abs(h1 - h0) <= POSTURE_STEP_DOWN_RAD + 1e-12
+        # on the straight line from the flat posture to the slope's
+        assert (k1 - flat[1]) * (target[0] - flat[0]) == pytest.approx((h1 - flat[0]) * (target[1] - flat[1]))
 
 
 def test_slope_adaptation_ignores_a_heel_strike_reading_on_flat(x_sym):

@@ -50,7 +50,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tfs_controller.core.slope_adaptation import SlopeModel, sensed_slope
+from tfs_controller.core.slope_adaptation import FLAT_BAND_DEG, SlopeModel, sensed_slope
 from tfs_controller.core.step_length import (
     LegGeometry,
     Method2Table,
@@ -74,6 +74,17 @@ SLOPE_AGREE_DEG = 3.0  # a new slope needs two consecutive touch-downs agreeing 
 # 0.15 x c_k 0.1 / 0.2 over the three undulating terrains: only (0.05, 0.2) walked all three
 # (c_h steps of 0.1 and more fell on terrain 3, downhill; c_k 0.1 fell there late).
 POSTURE_STEP_RAD = (0.05, 0.2)
+# Downhill (the slope left or the slope sensed steeper down than FLAT_BAND_DEG) c_h moves at most
+# POSTURE_STEP_DOWN_RAD per X = 0 and c_k moves in proportion, so both genes reach the new slope's
+# posture at the same X = 0, along the straight line between the two slopes' walked postures.
+# With the uphill rule c_k (0.2 a step) arrived 4-5 steps before c_h: coming off -15 onto -5 the
+# knees straightened (c_k 0.3 -> 0.0 in two steps) while c_h still held the -15 posture, the robot
+# stalled (trunk speed below zero within a step) and tripped; undulating terrain 3 fell from v0 0.7
+# and 1.0. Proportional, c_h 0.035 / 0.04 / 0.045: terrain 3 walks through from every v0 0.6-1.0 in
+# steps of 0.05, 0.04 also in steps of 0.025 (c_h 0.03 and 0.05: one fall in five). Uphill the rule
+# above stays: proportional there too (c_h 0.035, 0.045) fell on terrain 2 at its start on +15, where
+# presumably the knee must bend early for toe clearance; terrains 1 and 2 run exactly as before.
+POSTURE_STEP_DOWN_RAD = 0.04
 HIP, KNEE = 0, 1
 M2_MEASURED_POSTURE = "planned"  # method 2 at X = 0: "lag" (stance behind the clock), "offset" or "planned"
 M2_RAMP = 1.0  # method 2: R_I' goes this fraction of the way from the scale in force to R(S0) on the first step
@@ -185,6 +196,7 @@ class Supervisor:
         self.geo = geo
         self.base = pattern  # the basic pattern (its c_h, c_k are the flat values)
         self._posture_target: tuple[float, float] | None = None  # a slope's (c_h, c_k) still to reach
+        self._posture_downhill = False  # the posture change under way is to or from a downhill slope
         self.pattern = pattern
         self.slope_model = slope_model
         self.params: dict[str, object] = dict(SUPERVISOR_PARAMS)
@@ -361,16 +373,24 @@ class Supervisor:
         offsets = self.slope_model.offsets(alpha)
         x = self.base.effective_chromosome()
         self._posture_target = offsets if offsets is not None else (float(x[I_CH]), float(x[I_CK]))
+        self._posture_downhill = min(alpha, current) < -math.radians(FLAT_BAND_DEG)
         return self._posture_step()
 
     def _posture_step(self) -> dict[str, float]:
-        """The next step of c_h, c_k toward the slope's posture (at most POSTURE_STEP_RAD each)."""
+        """The next step of c_h, c_k toward the slope's posture (at most POSTURE_STEP_RAD each; downhill
+        both in proportion, c_h at most POSTURE_STEP_DOWN_RAD)."""
         if self._posture_target is None:
             return {}
         x = self.pattern.effective_chromosome()
         now = (float(x[I_CH]), float(x[I_CK]))
-        new = tuple(c + float(np.clip(t - c, -d, d)) for c, t, d in zip(now, self._posture_target, POSTURE_STEP_RAD,
-                                                                          strict=True))
+        if self._posture_downhill:
+            limits = (POSTURE_STEP_DOWN_RAD, POSTURE_STEP_RAD[1])
+            n = max(abs(t - c) / d for c, t, d in zip(now, self._posture_target, limits, strict=True))
+            f = 1.0 if n <= 1.0 else 1.0 / n
+            new = tuple(c + f * (t - c) for c, t in zip(now, self._posture_target, strict=True))
+        else:
+            new = tuple(c + float(np.clip(t - c, -d, d))
+                        for c, t, d in zip(now, self._posture_target, POSTURE_STEP_RAD, strict=True))
         if all(abs(t - n) < 1e-9 for t, n in zip(self._posture_target, new, strict=True)):
             self._posture_target = None
         if all(abs(a - b) < 1e-9 for a, b in zip(now, new, strict=True)):
