@@ -120,8 +120,8 @@ class HotPathSpinner:
             if sub.handle.pointer in ready:
                 while take_one(sub):
                     pass
-        if not any(sub.handle.pointer in ready for sub in hot):
-            return
+        if awaited and not any(sub.handle.pointer in ready for sub in hot):
+            return  # only a decision came (without one awaited, what woke the wait was hot)
         if self.trigger_last:
             took = [take_one(sub) for sub in hot]
             self._wait_all = not all(took[:-1])

@@ -117,7 +117,7 @@ class SupervisorNode(Node):
         stamp = msg.header.stamp
         if changes and not self.sender.client.services_are_ready() and self.sender.seen:
             self.sender.send(changes)  # the pattern generator has gone: refused, and no shift without its change
-            self._acknowledge(stamp, False, False)
+            self._acknowledge(stamp, False)
             return
         shift = self.supervisor.phase_shift_s if changes else None  # a shift goes with its change
         if shift is not None:
@@ -128,9 +128,9 @@ class SupervisorNode(Node):
         if changes:
             self.sender.send(changes, lambda accepted: self._acknowledge(stamp, accepted, shift is not None))
         else:
-            self._acknowledge(stamp, False, False)
+            self._acknowledge(stamp, False)
 
-    def _acknowledge(self, stamp: Any, changed: bool, shift: bool) -> None:
+    def _acknowledge(self, stamp: Any, changed: bool, shift: bool = False) -> None:
         kind = ("change_shift" if shift else "change") if changed else "none"
         self.pub_decision.publish(Header(stamp=stamp, frame_id=kind))
 
