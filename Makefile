@@ -9,15 +9,23 @@ PKGS := src/mujoco_bridge src/tfs_pattern_gen src/tfs_controller src/tfs_learnin
 export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
 export PYTHONUNBUFFERED := 1
 
+# The editable installs are built with the pinned setuptools and wheel (PEP 660: entry points land
+# in $(BIN) whatever pip the system's python brings; an older pip's legacy `setup.py develop` put
+# them under .venv/lib/<package>, as colcon's setup.cfg asks). A failed pip fails the target.
+PIP := $(BIN)/python -m pip install -q --disable-pip-version-check
+PIP_NOISE := is ignored: it is neither a file nor a directory
+
 .PHONY: venv run test lint typecheck clean soak
 
 venv: $(VENV)/.installed
 
-$(VENV)/.installed: requirements.lock $(foreach p,$(PKGS),$(p)/setup.py)
+$(VENV)/.installed: requirements.lock requirements-build.lock $(foreach p,$(PKGS),$(p)/setup.py)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install -q --disable-pip-version-check -r requirements.lock 2>&1 | grep -v "is ignored: it is neither a file nor a directory" || true
-	$(BIN)/python -m pip install -q --disable-pip-version-check --no-deps $(foreach p,$(PKGS),-e $(p)) 2>&1 | grep -v "is ignored: it is neither a file nor a directory" || true
+	$(PIP) -r requirements-build.lock 2>&1 | { grep -v "$(PIP_NOISE)" || true; }; exit $${PIPESTATUS[0]}
+	$(PIP) -r requirements.lock 2>&1 | { grep -v "$(PIP_NOISE)" || true; }; exit $${PIPESTATUS[0]}
+	$(PIP) --no-deps --use-pep517 --no-build-isolation $(foreach p,$(PKGS),-e $(p)) 2>&1 | { grep -v "$(PIP_NOISE)" || true; }; exit $${PIPESTATUS[0]}
 	$(BIN)/python -c "import rclpy, mujoco, rosbags, mujoco_bridge, tfs_controller"
+	test -x $(BIN)/tfs || { echo "make venv: $(BIN)/tfs was not installed (the packages' entry points are missing)" >&2; exit 1; }
 	touch $@
 
 run: venv

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import io
 import os
 import sys
 
@@ -62,6 +63,10 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Exit 2 on bad input (one line naming the option, or the file and field); anything else
     unexpected is one line too, exit 1, with the traceback under ``--debug``."""
+    if isinstance(sys.stdout, io.TextIOWrapper):
+        # A line printed reaches a pipe or log file at once, in its order with the errors on
+        # stderr (a run's summary line before its failure line, without PYTHONUNBUFFERED).
+        sys.stdout.reconfigure(line_buffering=True)
     ensure_local_dds()
     # Before build_parser: importing the command modules imports mujoco, which binds its GL backend then.
     ensure_gl_backend()
