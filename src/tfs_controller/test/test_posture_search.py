@@ -53,3 +53,30 @@ def test_shipped_up_slope_posture_walks_and_the_planned_one_does_not() -> None:
         grid = PostureGrid((float(h),), (float(k),))  # type: ignore[arg-type]
         (cell,) = evaluate_grid("nusbip", "slope_up10", "slope:10", pf.slope_rad, grid, [0.5], 8.0, workers=1)
         assert cell.walks is walks, (h, k, cell)
+
+
+def test_a_step_length_target_replaces_the_speed_match() -> None:
+    g = PostureGrid.spanning((-0.2, 0.2, 0.1), (0.0, 0.2, 0.1))
+    walking = {(h, k): 0.4 for h in (-0.2, -0.1, 0.0, 0.1, 0.2) for k in (0.0, 0.1, 0.2)}
+    cells = _cells(g, walking)  # every cell walks, 0.2-m steps
+    long_steps = {(-0.2, 0.2): 0.27, (0.2, 0.2): 0.25, (0.1, 0.0): 0.23}
+    for c in cells:
+        c.step_length_m = long_steps.get((c.c_h, c.c_k), c.step_length_m)
+    chosen, robust = choose(cells, g, target_speed_mps=0.4, reference=(0.1, 0.1), min_step_m=0.24)
+    # Only two corner cells step 0.24 m or more, both robust (every neighbour walks): the nearer one.
+    assert robust and chosen is not None and (chosen.c_h, chosen.c_k) == (0.2, 0.2)
+    assert choose(cells, g, 0.4, (0.0, 0.0), min_step_m=0.3) == (None, False)
+    # Without the target the speed match decides, every cell alike: the reference itself.
+    chosen, _ = choose(cells, g, 0.4, (0.0, 0.0))
+    assert chosen is not None and (chosen.c_h, chosen.c_k) == (0.0, 0.0)
+
+
+def test_shipped_long_step_up_slope_gait_steps_the_thesis_length() -> None:
+    """x_sym_up10 (x_sym at R 1.2, postured by walking for steps of at least 0.26 m) walks up
+    10 degrees in steps of at least 0.24 m (the thesis's up-slope gait: 0.26 m at 0.27 m/s)."""
+    pf = load_pattern("x_sym_up10")
+    assert (pf.pattern.R_I, pf.pattern.R_II) == (1.2, 1.2)
+    grid = PostureGrid((float(pf.pattern.c_h),), (float(pf.pattern.c_k),))  # type: ignore[arg-type]
+    (cell,) = evaluate_grid("nusbip", "x_sym_up10", "slope:10", pf.slope_rad, grid, [0.5], 10.0, workers=1)
+    assert cell.walks and cell.step_length_m is not None and cell.step_length_m >= 0.24, cell
+    assert cell.mean_speed_mps >= 0.25, cell

@@ -26,6 +26,11 @@ ankle torque acts on the whole body) does not do; the robot rolls back within
   samples move smoothly with the slope and the cubics of eqs 5.16-5.17 fit
   them). With no robust cell, the same order over every walking cell; none
   walks: None.
+- a step-length target (``min_step_m``, ``tfs posture --min-step-length``) takes the
+  place of the speed match: only the walking cells whose steps are at least that long
+  count, robust ones first, nearest the reference posture; none: None. The step-length
+  scale R (``step_scale``, R_I = R_II, thesis 5.2) applies to every cell: the thesis's
+  slope gaits are its basic pattern, scaled in step by R and postured by c_h, c_k.
 """
 
 from __future__ import annotations
@@ -95,6 +100,8 @@ class PostureResult:
 def _episode(job: dict[str, Any]) -> dict[str, Any]:
     pf = load_pattern(job["pattern"])
     pattern = pf.pattern.with_changes(c_h=job["c_h"], c_k=job["c_k"])
+    if job.get("step_scale") is not None:
+        pattern = pattern.with_changes(R_I=job["step_scale"], R_II=job["step_scale"])
     res = run_episode(load_robot(job["robot"]), parse_terrain(job["terrain"]), pattern, job["v0"],
                       job["duration_s"], slope_rad=job["slope_rad"])
     last = res.touchdown_step_lengths_m[-4:]
@@ -106,12 +113,13 @@ def _episode(job: dict[str, Any]) -> dict[str, Any]:
 
 def evaluate_grid(robot: str, pattern: str, terrain: str, slope_rad: float, grid: PostureGrid,
                   v0s: Sequence[float], duration_s: float, workers: int = WORKERS, backend: str = "local",
-                  address: str | None = None) -> list[Cell]:
+                  address: str | None = None, step_scale: float | None = None) -> list[Cell]:
     """Every cell of the grid walked from every v0 (episodes on the runner: ``workers`` local
-    processes or Ray), with progress: episodes done, time left, cells that walk so far."""
+    processes or Ray), with progress: episodes done, time left, cells that walk so far.
+    ``step_scale``: R_I = R_II in every cell (None: the pattern file's)."""
     cells = [(ch, ck) for ch in grid.c_h for ck in grid.c_k]
     jobs = [dict(robot=robot, pattern=pattern, terrain=terrain, slope_rad=slope_rad, c_h=ch, c_k=ck, v0=v,
-                 duration_s=duration_s) for ch, ck in cells for v in v0s]
+                 duration_s=duration_s, step_scale=step_scale) for ch, ck in cells for v in v0s]
     n = len(v0s)
     done: dict[int, dict[str, Any]] = {}
     walking = 0
@@ -137,7 +145,7 @@ def evaluate_grid(robot: str, pattern: str, terrain: str, slope_rad: float, grid
 
 
 def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float,
-           reference: tuple[float, float]) -> tuple[Cell | None, bool]:
+           reference: tuple[float, float], min_step_m: float | None = None) -> tuple[Cell | None, bool]:
     """The cell to use (module docstring) and whether its neighbours walk too."""
     by_index = {(grid.c_h.index(c.c_h), grid.c_k.index(c.c_k)): c for c in cells}
 
@@ -146,12 +154,15 @@ def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float,
         return all(c.walks for c in near if c is not None)
 
     walking = [(ij, c) for ij, c in by_index.items() if c.walks]
+    if min_step_m is not None:
+        walking = [(ij, c) for ij, c in walking if c.step_length_m is not None and c.step_length_m >= min_step_m]
     if not walking:
         return None, False
     robust = [c for ij, c in walking if neighbours_walk(*ij)]
     pool = robust or [c for _, c in walking]
-    match = min(abs(c.mean_speed_mps - target_speed_mps) for c in pool)
-    pool = [c for c in pool if abs(c.mean_speed_mps - target_speed_mps) <= match + SPEED_TOLERANCE_MPS]
+    if min_step_m is None:
+        match = min(abs(c.mean_speed_mps - target_speed_mps) for c in pool)
+        pool = [c for c in pool if abs(c.mean_speed_mps - target_speed_mps) <= match + SPEED_TOLERANCE_MPS]
     # Nearest to the reference posture (distances equal to 1e-6 rad tie), then the target speed.
     best = min(pool, key=lambda c: (round(math.hypot(c.c_h - reference[0], c.c_k - reference[1]), 6),
                                     abs(c.mean_speed_mps - target_speed_mps), -min(c.steps)))
@@ -160,10 +171,11 @@ def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float,
 
 def search_posture(robot: str, pattern: str, slope_deg: float, grid: PostureGrid, v0s: Sequence[float],
                    duration_s: float, target_speed_mps: float, reference: tuple[float, float],
-                   workers: int = WORKERS, backend: str = "local", address: str | None = None) -> PostureResult:
+                   workers: int = WORKERS, backend: str = "local", address: str | None = None,
+                   step_scale: float | None = None, min_step_m: float | None = None) -> PostureResult:
     """(c_h, c_k) for ``pattern`` on a constant ``slope_deg`` terrain (module docstring)."""
     terrain = "flat" if slope_deg == 0 else f"slope:{slope_deg:g}"
     cells = evaluate_grid(robot, pattern, terrain, float(np.radians(slope_deg)), grid, v0s, duration_s, workers,
-                          backend, address)
-    chosen, robust = choose(cells, grid, target_speed_mps, reference)
+                          backend, address, step_scale)
+    chosen, robust = choose(cells, grid, target_speed_mps, reference, min_step_m)
     return PostureResult(slope_deg, chosen, robust, cells)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import shlex
 import sys
 from pathlib import Path
@@ -56,6 +57,10 @@ def _command(args: argparse.Namespace) -> str:
              f"--duration {args.duration:g}"]
     if args.target_speed is not None:
         parts.append(f"--target-speed {args.target_speed:g}")
+    if args.step_scale is not None:
+        parts.append(f"--step-scale {args.step_scale:g}")
+    if args.min_step_length is not None:
+        parts.append(f"--min-step-length {args.min_step_length:g}")
     if args.out:
         parts.append(f"--out {shlex.quote(str(args.out))}")
     return " ".join(parts)
@@ -71,10 +76,11 @@ def _run(args: argparse.Namespace) -> int:
     v0s = [float(v) for v in args.v0s.split(",")]
     planned = (float(pf.pattern.chromosome[15]), float(pf.pattern.chromosome[16]))
     res = search_posture(args.robot, args.pattern, args.slope, grid, v0s, args.duration, target, planned,
-                         args.workers, args.backend, args.address)
+                         args.workers, args.backend, args.address, args.step_scale, args.min_step_length)
     print_grid(res, grid)
     if res.chosen is None:
-        print(f"no (c_h, c_k) in the grid walks {args.duration:g} s from every v0 {v0s}", file=sys.stderr)
+        steps = "" if args.min_step_length is None else f" with steps of at least {args.min_step_length:g} m"
+        print(f"no (c_h, c_k) in the grid walks {args.duration:g} s from every v0 {v0s}{steps}", file=sys.stderr)
         return 1
     c = res.chosen
     print(f"chosen c_h {c.c_h:+.3f} c_k {c.c_k:.3f} (neighbours walk: {res.robust}); mean speed "
@@ -86,12 +92,19 @@ def _run(args: argparse.Namespace) -> int:
         data: dict[str, Any] = {"name": args.out.stem if args.name is None else args.name}
         data.update({k: v for k, v in pf.meta.items() if k not in ("name", "posture")})
         data.update(chromosome=[float(v) for v in pf.pattern.chromosome],
-                    omega_h_rad_s=float(pf.pattern.omega_h_rad_s), slope_rad=pf.slope_rad,
-                    c_h=c.c_h, c_k=c.c_k)
+                    omega_h_rad_s=float(pf.pattern.omega_h_rad_s), c_h=c.c_h, c_k=c.c_k)
+        # The slope the cells walked (a flat pattern postured for a slope walks it with this slope).
+        data.update(terrain="flat" if args.slope == 0 else f"slope:{args.slope:g}",
+                    slope_rad=math.radians(args.slope))
+        r_i, r_ii = ((args.step_scale, args.step_scale) if args.step_scale is not None
+                     else (pf.pattern.R_I, pf.pattern.R_II))
+        if (r_i, r_ii) != (1.0, 1.0):
+            data.update(R_I=float(r_i), R_II=float(r_ii))
         data["posture"] = {
             "command": _command(args),
             "planned_c_h": planned[0], "planned_c_k": planned[1],
             "slope_deg": args.slope, "v0_mps": v0s, "duration_s": args.duration, "target_speed_m_s": target,
+            "min_step_length_m": args.min_step_length,
             "robust": res.robust, "mean_speed_mps": round(c.mean_speed_mps, 4),
             "step_length_m": None if c.step_length_m is None else round(c.step_length_m, 4),
             "walking_cells": sum(x.walks for x in res.cells), "cells": len(res.cells)}
@@ -113,6 +126,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--duration", type=positive_float, default=20.0, help="simulated seconds per episode (default 20)")
     p.add_argument("--target-speed", type=positive_float,
                    help="m/s (default: the pattern's target_speed_m_s, else 0.45)")
+    p.add_argument("--step-scale", type=positive_float, metavar="R",
+                   help="step-length scale R_I = R_II in every cell (thesis 5.2; default the pattern file's, "
+                        "else 1); written into --out")
+    p.add_argument("--min-step-length", type=positive_float, metavar="M",
+                   help="choose among the cells whose walks step at least M metres (ground truth, ankle to "
+                        "ankle), in place of the speed match")
     p.add_argument("--out", type=Path, help="write the pattern with the chosen c_h, c_k here")
     p.add_argument("--name", help="name in the written file (default: its file stem)")
     p.add_argument("--json", type=Path, help="every cell's result as JSON")
