@@ -38,3 +38,22 @@ def test_no_cell_stepping_long_enough_is_a_one_line_failure(tmp_path: Path) -> N
     assert r.returncode == 1
     assert r.stderr.strip().splitlines()[-1].endswith("with steps of at least 0.5 m")
     assert not out.exists()
+
+
+def test_a_new_stride_frequency_is_written_as_the_same_gait(tmp_path: Path) -> None:
+    """--omega-h: the written file at 6 rad/s is x_sym changed online to 6 rad/s, joint for joint."""
+    import numpy as np
+
+    out = tmp_path / "fast.yaml"
+    r = subprocess.run([str(BIN / "tfs"), "posture", "x_sym", "--slope", "0", "--omega-h", "6", "--step-scale", "1.3",
+                        "--c-h=-0.025:-0.025:0.025", "--c-k=0.25:0.25:0.05", "--v0s", "0.5", "--duration", "3",
+                        "--workers", "1", "--out", str(out)], capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert r.returncode == 0, r.stdout + r.stderr
+    written = load_pattern(out)
+    assert written.pattern.omega_h_rad_s == 6.0 and "--omega-h 6" in written.meta["posture"]["command"]
+    online = load_pattern("x_sym").pattern.with_changes(omega_h_rad_s=6.0, R_I=1.3, R_II=1.3, c_h=-0.025, c_k=0.25)
+    phases = np.linspace(0.0, 1.0, 50, endpoint=False)
+    a, b = written.pattern.at_phase(phases), online.at_phase(phases)
+    for x, y in zip(a, b, strict=True):
+        np.testing.assert_allclose(x, y, atol=1e-12)
+    assert written.pattern.chromosome[15] == load_pattern("x_sym").pattern.chromosome[15]  # planned c_h kept

@@ -80,3 +80,21 @@ def test_shipped_long_step_up_slope_gait_steps_the_thesis_length() -> None:
     (cell,) = evaluate_grid("nusbip", "x_sym_up10", "slope:10", pf.slope_rad, grid, [0.5], 10.0, workers=1)
     assert cell.walks and cell.step_length_m is not None and cell.step_length_m >= 0.24, cell
     assert cell.mean_speed_mps >= 0.25, cell
+
+
+def test_shipped_fast_gait_walks_at_the_thesis_top_speed() -> None:
+    """x_sym_fast (x_sym at omega_h 6, R 1.3, postured by walking for a 0.95 m/s walk that settles
+    into a limit cycle) walks 15 s flat at about 0.9 m/s in 0.4-m steps."""
+    import numpy as np
+
+    from mujoco_bridge.core.robot import load_robot
+    from mujoco_bridge.core.terrain import parse_terrain
+    from tfs_controller.episode import run_episode
+
+    pf = load_pattern("x_sym_fast")
+    assert pf.pattern.omega_h_rad_s == 6.0 and (pf.pattern.R_I, pf.pattern.R_II) == (1.3, 1.3)
+    res = run_episode(load_robot("nusbip"), parse_terrain("flat"), pf.pattern, 0.5, 15.0)
+    assert not res.fell, (res.fall_time_s, res.fall_reason)
+    t, vx = np.asarray(res.trace_t_s), np.asarray(res.trace_vx_mps)
+    assert vx[t >= 10.0].mean() > 0.85
+    assert min(res.touchdown_step_lengths_m[-6:]) > 0.38

@@ -14,7 +14,9 @@ ankle torque acts on the whole body) does not do; the robot rolls back within
 - a grid over (c_h, c_k); each cell walks from every initial speed in
   ``v0s`` for ``duration_s`` on the slope (in-process episodes, deterministic);
 - a cell *walks* when no episode falls and every episode still steps forward
-  (its last steps longer than ``MIN_STEP_M``);
+  (its last steps longer than ``MIN_STEP_M``); with ``require_cycle`` (``tfs posture
+  --converged``) every episode must also have settled into a limit cycle (the sweeps'
+  stability test, ``gait_summary.limit_cycle_period``);
 - the chosen cell walks and so do its grid neighbours (a margin for a slope
   estimate that is off); of those, the ones whose mean speed is within
   ``SPEED_TOLERANCE_MPS`` of the best match to the target speed (the
@@ -29,8 +31,9 @@ ankle torque acts on the whole body) does not do; the robot rolls back within
 - a step-length target (``min_step_m``, ``tfs posture --min-step-length``) takes the
   place of the speed match: only the walking cells whose steps are at least that long
   count, robust ones first, nearest the reference posture; none: None. The step-length
-  scale R (``step_scale``, R_I = R_II, thesis 5.2) applies to every cell: the thesis's
-  slope gaits are its basic pattern, scaled in step by R and postured by c_h, c_k.
+  scale R (``step_scale``, R_I = R_II, thesis 5.2) and the stride frequency (``omega_h``,
+  t1 and t2 following as fractions of Ts, thesis 5.1) apply to every cell: the thesis
+  changes gaits by these parameters of its basic pattern and postures them by c_h, c_k.
 """
 
 from __future__ import annotations
@@ -47,6 +50,7 @@ from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.progress import Progress
 from mujoco_bridge.runner import WORKERS, run_batch
 from tfs_controller.episode import run_episode
+from tfs_controller.gait_summary import limit_cycle_period
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 MIN_STEP_M = 0.05  # a walking cell must still step forward (the sweeps' test)
@@ -82,6 +86,7 @@ class Cell:
     fall_times_s: list[float | None] = field(default_factory=list)  # per v0
     steps: list[int] = field(default_factory=list)  # touch-downs per v0
     step_length_m: float | None = None  # median of the last steps, over the v0s
+    cycles: list[int | None] = field(default_factory=list)  # limit-cycle period in steps per v0 (None: none)
 
 
 @dataclass
@@ -102,25 +107,36 @@ def _episode(job: dict[str, Any]) -> dict[str, Any]:
     pattern = pf.pattern.with_changes(c_h=job["c_h"], c_k=job["c_k"])
     if job.get("step_scale") is not None:
         pattern = pattern.with_changes(R_I=job["step_scale"], R_II=job["step_scale"])
+    if job.get("omega_h") is not None:
+        pattern = pattern.with_changes(omega_h_rad_s=job["omega_h"])
     res = run_episode(load_robot(job["robot"]), parse_terrain(job["terrain"]), pattern, job["v0"],
                       job["duration_s"], slope_rad=job["slope_rad"])
     last = res.touchdown_step_lengths_m[-4:]
     forward = bool(last) and min(last) > MIN_STEP_M
+    cycle = None if res.fell else limit_cycle_period(res.touchdown_speeds_mps)
     return {"fell": res.fell, "fall_time_s": res.fall_time_s, "forward": forward, "steps": res.touchdowns,
+            "cycle": cycle,
             "speed": res.distance_m / res.sim_time_s if res.sim_time_s > 0 else 0.0,
             "step_length_m": float(np.median(last)) if last else None}
 
 
 def evaluate_grid(robot: str, pattern: str, terrain: str, slope_rad: float, grid: PostureGrid,
                   v0s: Sequence[float], duration_s: float, workers: int = WORKERS, backend: str = "local",
-                  address: str | None = None, step_scale: float | None = None) -> list[Cell]:
+                  address: str | None = None, step_scale: float | None = None,
+                  omega_h: float | None = None, require_cycle: bool = False) -> list[Cell]:
     """Every cell of the grid walked from every v0 (episodes on the runner: ``workers`` local
     processes or Ray), with progress: episodes done, time left, cells that walk so far.
-    ``step_scale``: R_I = R_II in every cell (None: the pattern file's)."""
+    ``step_scale``: R_I = R_II in every cell, ``omega_h``: its stride frequency (rad/s); None:
+    the pattern file's. ``require_cycle``: a cell walks only when every walk settled into a limit cycle."""
     cells = [(ch, ck) for ch in grid.c_h for ck in grid.c_k]
     jobs = [dict(robot=robot, pattern=pattern, terrain=terrain, slope_rad=slope_rad, c_h=ch, c_k=ck, v0=v,
-                 duration_s=duration_s, step_scale=step_scale) for ch, ck in cells for v in v0s]
+                 duration_s=duration_s, step_scale=step_scale, omega_h=omega_h)
+            for ch, ck in cells for v in v0s]
     n = len(v0s)
+
+    def walked(r: dict[str, Any] | None) -> bool:
+        return r is not None and not r["fell"] and r["forward"] and (not require_cycle or r["cycle"] is not None)
+
     done: dict[int, dict[str, Any]] = {}
     walking = 0
     with Progress(len(jobs), f"posture {terrain}") as bar:
@@ -128,7 +144,7 @@ def evaluate_grid(robot: str, pattern: str, terrain: str, slope_rad: float, grid
             nonlocal walking
             done[i] = run
             cell = [done.get(k) for k in range(i - i % n, i - i % n + n)]
-            if all(r is not None and not r["fell"] and r["forward"] for r in cell):
+            if all(walked(r) for r in cell):
                 walking += 1
             bar.set_best(f"{walking} cells walk")
             bar.update()
@@ -137,10 +153,10 @@ def evaluate_grid(robot: str, pattern: str, terrain: str, slope_rad: float, grid
     for i, (ch, ck) in enumerate(cells):
         mine = runs[i * n:(i + 1) * n]
         lengths = [r["step_length_m"] for r in mine if r["step_length_m"] is not None]
-        out.append(Cell(ch, ck, all(not r["fell"] and r["forward"] for r in mine),
+        out.append(Cell(ch, ck, all(walked(r) for r in mine),
                         float(np.mean([r["speed"] for r in mine])),
                         [r["fall_time_s"] for r in mine], [r["steps"] for r in mine],
-                        float(np.median(lengths)) if lengths else None))
+                        float(np.median(lengths)) if lengths else None, [r["cycle"] for r in mine]))
     return out
 
 
@@ -172,10 +188,11 @@ def choose(cells: list[Cell], grid: PostureGrid, target_speed_mps: float,
 def search_posture(robot: str, pattern: str, slope_deg: float, grid: PostureGrid, v0s: Sequence[float],
                    duration_s: float, target_speed_mps: float, reference: tuple[float, float],
                    workers: int = WORKERS, backend: str = "local", address: str | None = None,
-                   step_scale: float | None = None, min_step_m: float | None = None) -> PostureResult:
+                   step_scale: float | None = None, min_step_m: float | None = None,
+                   omega_h: float | None = None, require_cycle: bool = False) -> PostureResult:
     """(c_h, c_k) for ``pattern`` on a constant ``slope_deg`` terrain (module docstring)."""
     terrain = "flat" if slope_deg == 0 else f"slope:{slope_deg:g}"
     cells = evaluate_grid(robot, pattern, terrain, float(np.radians(slope_deg)), grid, v0s, duration_s, workers,
-                          backend, address, step_scale)
+                          backend, address, step_scale, omega_h, require_cycle)
     chosen, robust = choose(cells, grid, target_speed_mps, reference, min_step_m)
     return PostureResult(slope_deg, chosen, robust, cells)

@@ -59,8 +59,12 @@ def _command(args: argparse.Namespace) -> str:
         parts.append(f"--target-speed {args.target_speed:g}")
     if args.step_scale is not None:
         parts.append(f"--step-scale {args.step_scale:g}")
+    if args.omega_h is not None:
+        parts.append(f"--omega-h {args.omega_h:g}")
     if args.min_step_length is not None:
         parts.append(f"--min-step-length {args.min_step_length:g}")
+    if args.converged:
+        parts.append("--converged")
     if args.out:
         parts.append(f"--out {shlex.quote(str(args.out))}")
     return " ".join(parts)
@@ -76,7 +80,8 @@ def _run(args: argparse.Namespace) -> int:
     v0s = [float(v) for v in args.v0s.split(",")]
     planned = (float(pf.pattern.chromosome[15]), float(pf.pattern.chromosome[16]))
     res = search_posture(args.robot, args.pattern, args.slope, grid, v0s, args.duration, target, planned,
-                         args.workers, args.backend, args.address, args.step_scale, args.min_step_length)
+                         args.workers, args.backend, args.address, args.step_scale, args.min_step_length,
+                         args.omega_h, args.converged)
     print_grid(res, grid)
     if res.chosen is None:
         steps = "" if args.min_step_length is None else f" with steps of at least {args.min_step_length:g} m"
@@ -91,8 +96,13 @@ def _run(args: argparse.Namespace) -> int:
     if args.out:
         data: dict[str, Any] = {"name": args.out.stem if args.name is None else args.name}
         data.update({k: v for k, v in pf.meta.items() if k not in ("name", "posture")})
-        data.update(chromosome=[float(v) for v in pf.pattern.chromosome],
-                    omega_h_rad_s=float(pf.pattern.omega_h_rad_s), c_h=c.c_h, c_k=c.c_k)
+        pattern = pf.pattern if args.omega_h is None else pf.pattern.with_changes(omega_h_rad_s=args.omega_h)
+        # At a new omega_h the file's t1, t2 are the pattern's at it (TfsPattern keeps them as
+        # fractions of Ts); the posture genes stay the planned ones, c_h / c_k override them.
+        chromosome = pattern.effective_chromosome()
+        chromosome[15:17] = pf.pattern.chromosome[15:17]
+        data.update(chromosome=[float(v) for v in chromosome],
+                    omega_h_rad_s=float(pattern.omega_h_rad_s), c_h=c.c_h, c_k=c.c_k)
         # The slope the cells walked (a flat pattern postured for a slope walks it with this slope).
         data.update(terrain="flat" if args.slope == 0 else f"slope:{args.slope:g}",
                     slope_rad=math.radians(args.slope))
@@ -104,7 +114,7 @@ def _run(args: argparse.Namespace) -> int:
             "command": _command(args),
             "planned_c_h": planned[0], "planned_c_k": planned[1],
             "slope_deg": args.slope, "v0_mps": v0s, "duration_s": args.duration, "target_speed_m_s": target,
-            "min_step_length_m": args.min_step_length,
+            "min_step_length_m": args.min_step_length, "converged": args.converged,
             "robust": res.robust, "mean_speed_mps": round(c.mean_speed_mps, 4),
             "step_length_m": None if c.step_length_m is None else round(c.step_length_m, 4),
             "walking_cells": sum(x.walks for x in res.cells), "cells": len(res.cells)}
@@ -129,9 +139,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--step-scale", type=positive_float, metavar="R",
                    help="step-length scale R_I = R_II in every cell (thesis 5.2; default the pattern file's, "
                         "else 1); written into --out")
+    p.add_argument("--omega-h", type=positive_float, metavar="W",
+                   help="stride frequency omega_h (rad/s) in every cell (thesis 5.1: t1, t2 follow as "
+                        "fractions of Ts; default the pattern file's); written into --out")
     p.add_argument("--min-step-length", type=positive_float, metavar="M",
                    help="choose among the cells whose walks step at least M metres (ground truth, ankle to "
                         "ankle), in place of the speed match")
+    p.add_argument("--converged", action="store_true",
+                   help="a cell walks only when every walk also settles into a limit cycle (the sweeps' test)")
     p.add_argument("--out", type=Path, help="write the pattern with the chosen c_h, c_k here")
     p.add_argument("--name", help="name in the written file (default: its file stem)")
     p.add_argument("--json", type=Path, help="every cell's result as JSON")
