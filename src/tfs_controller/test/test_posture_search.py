@@ -82,19 +82,22 @@ def test_shipped_long_step_up_slope_gait_steps_the_thesis_length() -> None:
     assert cell.mean_speed_mps >= 0.25, cell
 
 
-def test_shipped_fast_gait_walks_at_the_thesis_top_speed() -> None:
-    """x_sym_fast (x_sym at omega_h 6, R 1.3, postured by walking for a 0.95 m/s walk that settles
-    into a limit cycle) walks 15 s flat at about 0.9 m/s in 0.4-m steps."""
+@pytest.mark.parametrize("name, omega, scale, speed, step", [("x_sym_mid", 5.0, 1.3, 0.70, 0.32),
+                                                          ("x_sym_fast", 6.0, 1.3, 0.85, 0.38)])
+def test_shipped_fast_gaits_walk_at_their_speeds(name: str, omega: float, scale: float, speed: float,
+                                                 step: float) -> None:
+    """x_sym_mid and x_sym_fast (x_sym at a higher omega_h and R 1.3, postured by walking for walks
+    that settle into a limit cycle, tfs posture --converged) walk 15 s flat at their speeds."""
     import numpy as np
 
     from mujoco_bridge.core.robot import load_robot
     from mujoco_bridge.core.terrain import parse_terrain
     from tfs_controller.episode import run_episode
 
-    pf = load_pattern("x_sym_fast")
-    assert pf.pattern.omega_h_rad_s == 6.0 and (pf.pattern.R_I, pf.pattern.R_II) == (1.3, 1.3)
+    pf = load_pattern(name)
+    assert pf.pattern.omega_h_rad_s == omega and (pf.pattern.R_I, pf.pattern.R_II) == (scale, scale)
     res = run_episode(load_robot("nusbip"), parse_terrain("flat"), pf.pattern, 0.5, 15.0)
     assert not res.fell, (res.fall_time_s, res.fall_reason)
     t, vx = np.asarray(res.trace_t_s), np.asarray(res.trace_vx_mps)
-    assert vx[t >= 10.0].mean() > 0.85
-    assert min(res.touchdown_step_lengths_m[-6:]) > 0.38
+    assert vx[t >= 10.0].mean() > speed
+    assert min(res.touchdown_step_lengths_m[-6:]) > step
