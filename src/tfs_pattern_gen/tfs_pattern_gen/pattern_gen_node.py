@@ -46,7 +46,9 @@ class PatternGenNode(Node):
         files = declare_params(self, PATTERN_FILE_PARAMS)
         loaded = load_pattern(files["pattern"])
         base = loaded.pattern
-        x = base.chromosome
+        # The posture the file walks: its c_h / c_k overrides where it has them (a posture chosen
+        # by walking, tfs posture), else the chromosome's planned genes, as in-process runs.
+        x = base.effective_chromosome()
         from_file = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,
                      "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
         f = loaded.frontal
