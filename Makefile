@@ -13,7 +13,8 @@ export PYTHONUNBUFFERED := 1
 # in $(BIN) whatever pip the system's python brings; an older pip's legacy `setup.py develop` put
 # them under .venv/lib/<package>, as colcon's setup.cfg asks). A failed pip fails the target.
 PIP := $(BIN)/python -m pip install -q --disable-pip-version-check
-PIP_NOISE := is ignored: it is neither a file nor a directory
+# pip's output without its find-links noise, and pip's own exit status.
+PIP_FILTERED := 2>&1 | { grep -v "is ignored: it is neither a file nor a directory" || true; }; exit $${PIPESTATUS[0]}
 
 .PHONY: venv run test lint typecheck clean soak
 
@@ -21,9 +22,9 @@ venv: $(VENV)/.installed
 
 $(VENV)/.installed: requirements.lock requirements-build.lock $(foreach p,$(PKGS),$(p)/setup.py)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(PIP) -r requirements-build.lock 2>&1 | { grep -v "$(PIP_NOISE)" || true; }; exit $${PIPESTATUS[0]}
-	$(PIP) -r requirements.lock 2>&1 | { grep -v "$(PIP_NOISE)" || true; }; exit $${PIPESTATUS[0]}
-	$(PIP) --no-deps --use-pep517 --no-build-isolation $(foreach p,$(PKGS),-e $(p)) 2>&1 | { grep -v "$(PIP_NOISE)" || true; }; exit $${PIPESTATUS[0]}
+	$(PIP) -r requirements-build.lock $(PIP_FILTERED)
+	$(PIP) -r requirements.lock $(PIP_FILTERED)
+	$(PIP) --no-deps --use-pep517 --no-build-isolation $(foreach p,$(PKGS),-e $(p)) $(PIP_FILTERED)
 	$(BIN)/python -c "import rclpy, mujoco, rosbags, mujoco_bridge, tfs_controller"
 	test -x $(BIN)/tfs || { echo "make venv: $(BIN)/tfs was not installed (the packages' entry points are missing)" >&2; exit 1; }
 	touch $@

@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 REPO = Path(__file__).resolve().parents[1]
@@ -42,8 +44,6 @@ def test_no_cell_stepping_long_enough_is_a_one_line_failure(tmp_path: Path) -> N
 
 def test_a_new_stride_frequency_is_written_as_the_same_gait(tmp_path: Path) -> None:
     """--omega-h: the written file at 6 rad/s is x_sym changed online to 6 rad/s, joint for joint."""
-    import numpy as np
-
     out = tmp_path / "fast.yaml"
     r = subprocess.run([str(BIN / "tfs"), "posture", "x_sym", "--slope", "0", "--omega-h", "6", "--step-scale", "1.3",
                         "--c-h=-0.025:-0.025:0.025", "--c-k=0.25:0.25:0.05", "--v0s", "0.5", "--duration", "3",

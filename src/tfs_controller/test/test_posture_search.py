@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
+from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.episode import run_episode
 from tfs_controller.posture_search import Cell, PostureGrid, choose, evaluate_grid
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
@@ -88,12 +92,6 @@ def test_shipped_fast_gaits_walk_at_their_speeds(name: str, omega: float, scale:
                                                  step: float) -> None:
     """x_sym_mid and x_sym_fast (x_sym at a higher omega_h and R 1.3, postured by walking for walks
     that settle into a limit cycle, tfs posture --converged) walk 15 s flat at their speeds."""
-    import numpy as np
-
-    from mujoco_bridge.core.robot import load_robot
-    from mujoco_bridge.core.terrain import parse_terrain
-    from tfs_controller.episode import run_episode
-
     pf = load_pattern(name)
     assert pf.pattern.omega_h_rad_s == omega and (pf.pattern.R_I, pf.pattern.R_II) == (scale, scale)
     res = run_episode(load_robot("nusbip"), parse_terrain("flat"), pf.pattern, 0.5, 15.0)

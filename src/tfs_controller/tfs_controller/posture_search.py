@@ -104,11 +104,12 @@ class PostureResult:
 
 def _episode(job: dict[str, Any]) -> dict[str, Any]:
     pf = load_pattern(job["pattern"])
-    pattern = pf.pattern.with_changes(c_h=job["c_h"], c_k=job["c_k"])
+    changes = {"c_h": job["c_h"], "c_k": job["c_k"]}
     if job.get("step_scale") is not None:
-        pattern = pattern.with_changes(R_I=job["step_scale"], R_II=job["step_scale"])
+        changes.update(R_I=job["step_scale"], R_II=job["step_scale"])
     if job.get("omega_h") is not None:
-        pattern = pattern.with_changes(omega_h_rad_s=job["omega_h"])
+        changes.update(omega_h_rad_s=job["omega_h"])
+    pattern = pf.pattern.with_changes(**changes)
     res = run_episode(load_robot(job["robot"]), parse_terrain(job["terrain"]), pattern, job["v0"],
                       job["duration_s"], slope_rad=job["slope_rad"])
     last = res.touchdown_step_lengths_m[-4:]

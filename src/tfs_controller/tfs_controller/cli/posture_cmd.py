@@ -19,6 +19,7 @@ from typing import Any
 from mujoco_bridge.cli.argtypes import finite_float, positive_float
 from mujoco_bridge.runner import add_runner_options, check_runner_args
 from tfs_controller.posture_search import PostureGrid, PostureResult, search_posture
+from tfs_pattern_gen.core.tfs import I_CH, I_CK
 
 #: argparse reads "-0.3:..." after a space as an option, so a negative FIRST needs "--c-h=FIRST:...".
 EQUALS_FORM = "write it with '=' (--c-h=-0.3:0.15:0.025), as a negative FIRST read after a space is taken for an option"
@@ -78,7 +79,7 @@ def _run(args: argparse.Namespace) -> int:
     target = args.target_speed if args.target_speed is not None else float(pf.meta.get("target_speed_m_s", 0.45))
     grid = PostureGrid.spanning(args.c_h, args.c_k)
     v0s = [float(v) for v in args.v0s.split(",")]
-    planned = (float(pf.pattern.chromosome[15]), float(pf.pattern.chromosome[16]))
+    planned = (float(pf.pattern.chromosome[I_CH]), float(pf.pattern.chromosome[I_CK]))
     res = search_posture(args.robot, args.pattern, args.slope, grid, v0s, args.duration, target, planned,
                          args.workers, args.backend, args.address, args.step_scale, args.min_step_length,
                          args.omega_h, args.converged)
@@ -100,7 +101,7 @@ def _run(args: argparse.Namespace) -> int:
         # At a new omega_h the file's t1, t2 are the pattern's at it (TfsPattern keeps them as
         # fractions of Ts); the posture genes stay the planned ones, c_h / c_k override them.
         chromosome = pattern.effective_chromosome()
-        chromosome[15:17] = pf.pattern.chromosome[15:17]
+        chromosome[[I_CH, I_CK]] = pf.pattern.chromosome[[I_CH, I_CK]]
         data.update(chromosome=[float(v) for v in chromosome],
                     omega_h_rad_s=float(pattern.omega_h_rad_s), c_h=c.c_h, c_k=c.c_k)
         # The slope the cells walked (a flat pattern postured for a slope walks it with this slope).
