@@ -51,3 +51,15 @@ def test_the_category_2_pattern_converges_to_a_two_step_cycle(v0: float) -> None
     speeds = np.asarray(res.touchdown_speeds_mps[-10:])
     assert limit_cycle_period(speeds) == 2
     assert abs(speeds[0::2].mean() - speeds[1::2].mean()) > 0.1  # 0.73 against 0.60 m/s
+
+
+@pytest.mark.parametrize("v0", [0.3, 0.8, 1.2])
+def test_the_category_1_pattern_converges_to_a_one_step_cycle(v0: float) -> None:
+    """Thesis 4.3.1: a pattern with uniform planned speed and an asymmetric end posture (x_cat1)
+    entrains a one-step limit cycle, V_0i = V_ti, from low and high initial speeds."""
+    from tfs_controller.gait_summary import limit_cycle_period
+
+    pf = load_pattern("x_cat1")
+    res = run_episode(load_robot("nusbip"), parse_terrain("flat"), pf.pattern, v0, 30.0)
+    assert not res.fell
+    assert limit_cycle_period(np.asarray(res.touchdown_speeds_mps[-10:])) == 1

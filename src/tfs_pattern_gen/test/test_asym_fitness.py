@@ -47,6 +47,20 @@ def test_category_1_levels_make_the_symmetric_pattern_pay_in_s1() -> None:
     assert _evaluate("x_sym", load_config("op1", step_length_m=0.33, speed_m_s=0.45)).s[0, 0] == 0
 
 
+def test_category_1_walkable_asks_for_an_asymmetric_end_posture_in_s1() -> None:
+    """Ours (asym1_walkable): s1 also holds | |x+| - |x-| | (eq 3.17) >= 50 mm, so a plan that meets
+    a_min, b_min with a symmetric end posture still pays. x_sym ends 17 mm off, x_asym1 65 mm, x_cat1 50."""
+    cat1 = load_config("op1_walkable", section="asym1", step_length_m=0.27, speed_m_s=0.36)
+    assert cat1.end_asym_min_m == 0.05
+    levels_only = load_config("op1_walkable", section="asym1", step_length_m=0.27, speed_m_s=0.36,
+                              end_asym_min_m=0.0)
+    sym, sym_levels = _evaluate("x_sym", cat1), _evaluate("x_sym", levels_only)
+    # x_sym ends 33 mm short of the level: s1 grows by 33 (mm), the level is its only change.
+    assert sym.s[0, 0] - sym_levels.s[0, 0] == pytest.approx(1000.0 * (0.05 - 0.017), abs=1.0)
+    assert _evaluate("x_asym1", cat1).s[0, 0] == _evaluate("x_asym1", levels_only).s[0, 0]
+    assert load_config("op1", section="asym1").end_asym_min_m == 0.0  # table 4.3 itself has no such level
+
+
 def test_only_op1_takes_a_fourth_weight() -> None:
     with pytest.raises(ValueError, match="3 weights"):
         FitnessConfig(objective="op2", w=(1.0, 1.0, 1.0, 1.0))

@@ -48,6 +48,15 @@ def test_x_asym3_is_the_more_asymmetric_in_speed() -> None:
     assert d3 > d4
 
 
+def test_the_projects_category_1_pattern_plans_what_table_4_3_and_our_level_asked_of_it() -> None:
+    """x_cat1 (tfs optimize --weights asym1 --step-length 0.27 --speed 0.36, asym1_walkable's end-posture
+    level of 50 mm): uniform speed, the CG ends the step 50 mm further past the ankle than it began."""
+    x_minus, x_plus, v_before, v_after, step = _planned("x_cat1")
+    assert x_plus - x_minus == pytest.approx(0.05, abs=0.002)
+    assert abs(v_before - v_after) < 0.01 and v_before == pytest.approx(0.36, abs=0.015)
+    assert step == pytest.approx(0.27, abs=0.01)
+
+
 def test_the_projects_category_2_pattern_plans_what_table_4_4_asked_of_it() -> None:
     """x_cat2 (tfs optimize --weights asym2 --speed 0.47 --speed-after 0.43): symmetric end posture,
     the two planned speeds, the thesis's step."""

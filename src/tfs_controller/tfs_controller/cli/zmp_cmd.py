@@ -17,7 +17,7 @@ from mujoco_bridge.core.robot import load_robot
 from tfs_controller.limit_cycle_zmp import PHASE, ZmpComparison, across_patterns, planned_zmp, walked_zmp
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
-DEFAULT_PATTERNS = "x_sym,flat_op1,x_asym1,x_cat2"  # the shipped flat patterns that walk 30 s from 0.8 m/s
+DEFAULT_PATTERNS = "x_sym,flat_op1,x_asym1,x_cat1,x_cat2"  # the shipped flat patterns that walk 30 s from 0.8 m/s
 
 
 def plot(comparisons: list[ZmpComparison], r_across: float | None, path: Path, foot: Any) -> None:

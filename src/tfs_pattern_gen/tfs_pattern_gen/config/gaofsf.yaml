@@ -116,6 +116,9 @@ fitness:
     a_max: 1000.0
     b_min: 6.0
     b_max: 1000.0
+    # Ours: the end posture Category 1 is defined by, | |x+| - |x-| | >= 50 mm (eq 3.17; x_asym1
+    # 65 mm, x_sym 17 mm), in mm in s1. Without it the levels above were met symmetrically.
+    end_asym_min_m: 0.05
     p_feasibility: [20, 20, 0, 20, 20]
   asym2_walkable:          # table 4.4's, f5 in mm
     w: [10, 10, 10, 10]

@@ -72,7 +72,11 @@ backwards. So:
   answers with its whole toe-down budget and the robot stops and falls
   backward within a few steps (every pattern of 30 that fell had 0.22-0.61);
 * Asymmetric patterns (4.3, tables 4.3-4.4): Category 1 is op1 with non-zero
-  equivalent levels ``a_min``, ``b_min`` in s1 (sections ``asym1``); Category 2
+  equivalent levels ``a_min``, ``b_min`` in s1 (sections ``asym1``). Those levels
+  alone let the optimiser meet them with a symmetric end posture (|x-| 0.160 m,
+  |x+| 0.165 m: no Category 1 pattern), so ``asym1_walkable`` adds a third level
+  to s1, ``end_asym_min_m``: | |x+| - |x-| | (eq 3.17) at least that much, in mm
+  (x_asym1 plans 0.065 m, x_asym2 0.062, x_sym 0.017). Category 2
   gives f3 two speeds, V_B1 before X = 0 and V_B2 (``speed_after_m_s``) after,
   and adds "Op2: f5", the end-posture symmetry of eq 3.17, as op1's fourth term
   (a fourth weight in ``w``, section ``asym2``; ``f5_unit``).
@@ -118,6 +122,9 @@ class FitnessConfig:
     a_max: float = 1.0
     b_min: float = 0.0
     b_max: float = 0.05
+    # Ours (Category 1, module docstring): a least end-posture asymmetry | |x+| - |x-| | in s1.
+    end_asym_min_m: float = 0.0
+    end_asym_unit: float = 1000.0  # mm
     step_tol_m: float = 0.005
     touchdown_tol_s: float = 0.005
     switch_window: float = 0.15  # fraction of Ts at each end of the step left out of s2 and s3
@@ -294,6 +301,8 @@ def penalties(plan: PlannedStep, f: Array, cfg: FitnessConfig) -> Array:
     if cfg.objective == "op1":  # eq 3.20: symmetry level
         s1 = (np.maximum(f[:, 0] - cfg.a_max, 0) + np.maximum(cfg.a_min - f[:, 0], 0)
               + cfg.s1_f2_unit * (np.maximum(f[:, 1] - cfg.b_max, 0) + np.maximum(cfg.b_min - f[:, 1], 0)))
+        if cfg.end_asym_min_m > 0:
+            s1 = s1 + cfg.end_asym_unit * np.maximum(cfg.end_asym_min_m - _end_posture_asymmetry(plan), 0)
     else:  # eq 3.21: mean ZMP inside the stance foot-print
         s1 = np.maximum(np.abs(_mean_zmp(plan) - plan.foot_center_x) - 0.5 * plan.foot_length_x, 0)
     ts = plan.step_period_s
