@@ -73,3 +73,16 @@ def test_a_policy_keeps_the_heading_gain_it_was_trained_with(tmp_path: Path) -> 
     walk = tfs("walk", "--robot", "hoap1", "--pattern", "hoap1_c1_shifted", "--agent", "balance", "--policy",
                str(policy), "--duration", "1", "--no-supervisor", "--bag", str(tmp_path / "bag"), timeout_s=300)
     assert "trained with heading gain 0.5; this walk uses 0" in walk.stderr, walk.stderr
+
+
+def test_the_pre_learning_search_walks_on_from_its_states(tmp_path: Path) -> None:
+    """`tfs train balance --prelearn` branches the episode once per action at each touch-down: the
+    branches walk (until session 19 every copy of an Episode fell within a second, 0 of 50 states)."""
+    run = tmp_path / "prelearn.json"
+    done = tfs("train", "balance", "--robot", "hoap1", "--pattern", "hoap1_basic", "--strategy", "c1", "--prelearn",
+               "--states", "4", "--json", str(run), timeout_s=600)
+    assert done.returncode == 0, done.stderr
+    doc = json.loads(run.read_text())
+    assert len(doc["states"]) == 4 and doc["restarts"] == 0
+    assert all(s["walked_on"] and s["surviving_actions"] == 41 for s in doc["states"])  # every c1 of +-0.02
+    assert np.isfinite(doc["bound_theta_rad"]) and doc["bound_theta_rad"] < 0.05

@@ -106,3 +106,31 @@ def test_foot_wrenches_equal_the_sum_of_their_contact_forces(robot) -> None:  # 
                 f, t = _contact_force_sum(sim, foot)
                 assert np.allclose(g.foot_force_n[foot], f, atol=1e-8)
                 assert np.allclose(g.foot_torque_nm[foot], t, atol=1e-8)
+
+
+def test_a_deep_copy_steps_and_senses_its_own_state(robot) -> None:  # type: ignore[no-untyped-def]
+    """copy.deepcopy(sim) (the pre-learning search branches an Episode so): the copy's torques reach
+    its own MjData and its reading follows it, as the original's do, and neither touches the other."""
+    import copy
+
+    sim = BipedSim(robot, parse_terrain("flat"))
+    torques = np.array([5.0, -3.0, 2.0, -5.0, 3.0, -2.0])
+    for _ in range(50):
+        sim.step(torques)
+    held = sim.sense()
+    twin = copy.deepcopy(sim)
+    assert twin.sense() is not held
+    for _ in range(200):
+        sim.step(torques)
+        twin.step(torques)
+    a, b = sim.sense(), twin.sense()
+    for name in ("joint_position_rad", "joint_velocity_rad_s", "imu_orientation_xyzw", "contact_normal_force_n",
+                 "ankle_force_n"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    np.testing.assert_array_equal(sim.data.qpos, twin.data.qpos)
+    np.testing.assert_array_equal(twin.data.ctrl, twin.sense().joint_effort_nm)  # the copy's own torques
+    twin.step(-torques)  # the copy alone moves on
+    assert not np.array_equal(twin.data.qpos, sim.data.qpos)
+    r = twin.sense()
+    np.testing.assert_array_equal(r.joint_position_rad, twin.data.qpos[twin._qpos_adr])
+    assert np.shares_memory(r.joint_position_rad, twin.reading_flat)  # a recorder copies reading_flat

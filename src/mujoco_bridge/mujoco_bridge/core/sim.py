@@ -9,9 +9,10 @@ recording and analysis only.
 
 from __future__ import annotations
 
+import copy
 import math
-from dataclasses import dataclass, field
-from typing import NamedTuple
+from dataclasses import dataclass, field, fields
+from typing import Any, NamedTuple
 
 import mujoco
 import numpy as np
@@ -168,19 +169,38 @@ class BipedSim:
         # One flat buffer under every field (views): a recorder copies a tick's reading in one go.
         self.reading_flat = np.zeros(reading_size(n_joints))
         self._reading = reading_views(self.reading_flat, n_joints)
-        self._watch = DivergenceWatch(self.data)
         # Kept for step(), which runs every tick: properties and views made once.
         self._substeps = self.config.substeps
         self._period_s = self.config.control_period_ns * 1e-9
         self._neg_torque_limit = -self._torque_limit
-        self._ctrl = self.data.ctrl
-        # MjData's arrays, kept: each attribute read makes a new numpy view (MjData's memory stays put).
-        self._sense_sources = (self.data.qpos, self.data.qvel, self.data.sensordata)
+        self._bind_views()
+        self.reset()
+
+    def _bind_views(self) -> None:
+        """The views kept into MjData's arrays and into ``reading_flat``: each attribute read of MjData
+        makes a new numpy view (its memory stays put), too slow for every tick."""
         d = self.data
+        self._watch = DivergenceWatch(d)
+        self._ctrl = d.ctrl
+        self._sense_sources = (d.qpos, d.qvel, d.sensordata)
         self._truth_sources = (d.cfrc_ext, d.subtree_com, d.xanchor, d.xpos, d.xmat, d.qpos, d.qvel, d.sensordata,
                                d.xfrc_applied)
-        self._sensed_tail = self.reading_flat[3 * n_joints :]
-        self.reset()
+        self._sensed_tail = self.reading_flat[3 * len(self.joint_names) :]
+
+    def __deepcopy__(self, memo: dict[int, Any]) -> BipedSim:
+        """A copy that steps its own MjData. A plain deep copy leaves the kept views as detached
+        arrays: the copy's torques never reach its MjData and its sensing freezes (the pre-learning
+        search's branches, which copy an Episode, all fell within a second). The copy's reading
+        object (shared through ``memo`` with whoever holds it) gets its fields back as views."""
+        new = type(self).__new__(type(self))
+        memo[id(self)] = new
+        for key, value in self.__dict__.items():
+            setattr(new, key, copy.deepcopy(value, memo))
+        views = reading_views(new.reading_flat, len(new.joint_names))
+        for f in fields(SensorReading):
+            setattr(new._reading, f.name, getattr(views, f.name))
+        new._bind_views()
+        return new
 
     def _index_model(self) -> None:
         m = self.model
