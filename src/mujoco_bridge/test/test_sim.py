@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 import pytest
 
@@ -111,8 +113,6 @@ def test_foot_wrenches_equal_the_sum_of_their_contact_forces(robot) -> None:  # 
 def test_a_deep_copy_steps_and_senses_its_own_state(robot) -> None:  # type: ignore[no-untyped-def]
     """copy.deepcopy(sim) (the pre-learning search branches an Episode so): the copy's torques reach
     its own MjData and its reading follows it, as the original's do, and neither touches the other."""
-    import copy
-
     sim = BipedSim(robot, parse_terrain("flat"))
     torques = np.array([5.0, -3.0, 2.0, -5.0, 3.0, -2.0])
     for _ in range(50):

@@ -15,6 +15,7 @@ import pytest
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.episode import run_episode
+from tfs_controller.gait_summary import limit_cycle_period
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 CASES = {  # pattern: (terrain, initial speeds m/s)
@@ -43,8 +44,6 @@ def test_ga_pattern_walks_30_s(name: str) -> None:
 def test_the_category_2_pattern_converges_to_a_two_step_cycle(v0: float) -> None:
     """Thesis 4.3.2: a pattern planned with uneven speed before and after X = 0 entrains a
     two-step limit cycle (odd and even touch-down speeds each steady, different from each other)."""
-    from tfs_controller.gait_summary import limit_cycle_period
-
     pf = load_pattern("x_cat2")
     res = run_episode(load_robot("nusbip"), parse_terrain("flat"), pf.pattern, v0, 30.0)
     assert not res.fell
@@ -57,8 +56,6 @@ def test_the_category_2_pattern_converges_to_a_two_step_cycle(v0: float) -> None
 def test_the_category_1_pattern_converges_to_a_one_step_cycle(v0: float) -> None:
     """Thesis 4.3.1: a pattern with uniform planned speed and an asymmetric end posture (x_cat1)
     entrains a one-step limit cycle, V_0i = V_ti, from low and high initial speeds."""
-    from tfs_controller.gait_summary import limit_cycle_period
-
     pf = load_pattern("x_cat1")
     res = run_episode(load_robot("nusbip"), parse_terrain("flat"), pf.pattern, v0, 30.0)
     assert not res.fell
