@@ -10,7 +10,7 @@ setup(
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
     ],
-    package_data={PACKAGE: ["**/*.yaml", "**/*.xml", "policies/*.npz"]},
+    package_data={PACKAGE: ["**/*.yaml", "**/*.xml", "policies/*.npz", "policies/*/*.npz"]},
     include_package_data=True,
     install_requires=["setuptools"],
     zip_safe=False,

@@ -93,3 +93,19 @@ def test_cli_values_parse_like_ros2_param_set(text: str, current: object, expect
 def test_nan_and_inf_are_floats_so_the_node_can_refuse_them() -> None:
     assert math.isnan(parse_cli_value("nan", 1.0))
     assert parse_cli_value("-inf", 1.0) == -math.inf
+
+
+def test_speed_stages_are_validated_in_order(tmp_path: Path) -> None:
+    f = tmp_path / "s.yaml"
+    f.write_text("name: s\nspeed_stages: [{at_step: 6, pattern: a}, {at_step: 20, pattern: b}]\n")
+    assert [(st.at_step, st.pattern) for st in load_scenario(str(f)).speed_stages] == [(6, "a"), (20, "b")]
+    for bad, field in (("[{at_step: 0, pattern: a}]", r"speed_stages\[0\]\.at_step: must be a touch-down count"),
+                       ("[{at_step: 2.5, pattern: a}]", r"speed_stages\[0\]\.at_step"),
+                       ("[{at_step: 6, pattern: a}, {at_step: 6, pattern: b}]",
+                        r"speed_stages\[1\]\.at_step: must come after the stage before"),
+                       ("[{at_step: 6}]", r"speed_stages\[0\]: must be a mapping with exactly at_step and pattern"),
+                       ("[{at_step: 6, pattern: ''}]", r"speed_stages\[0\]\.pattern"),
+                       ("{at_step: 6}", "speed_stages: must be a list")):
+        f.write_text(f"name: s\nspeed_stages: {bad}\n")
+        with pytest.raises(ConfigError, match=field):
+            load_scenario(str(f))

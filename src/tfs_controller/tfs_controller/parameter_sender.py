@@ -13,7 +13,7 @@ What /tfs_supervisor and /tfs_balance_agent do with their decisions (rclpy plumb
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from rclpy.clock import Clock, ClockType
@@ -33,8 +33,8 @@ class ParameterSender:
         self.client = AsyncParameterClient(node, target)
         self.refused = 0
         self._seen = False
-        self._held: dict[str, float] = {}
-        self._pending: list[tuple[Any, dict[str, float], float]] = []  # (future, changes, wall time sent)
+        self._held: dict[str, float | str] = {}
+        self._pending: list[tuple[Any, Mapping[str, float | str], float]] = []  # (future, changes, wall time sent)
         node.create_timer(0.25, self._on_timer, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     @property
@@ -42,7 +42,7 @@ class ParameterSender:
         """Whether the target's services have been discovered once."""
         return self._seen
 
-    def send(self, changes: dict[str, float], on_done: Callable[[bool], None] | None = None) -> bool:
+    def send(self, changes: Mapping[str, float | str], on_done: Callable[[bool], None] | None = None) -> bool:
         """Send (or hold) ``changes``; False when refused at once because the target has gone.
         ``on_done(accepted)``: called once the target has answered (or refused, or timed out); for
         a change held until the target is discovered, or refused at once, at once with False."""
@@ -65,12 +65,13 @@ class ParameterSender:
             if on_done is not None:
                 on_done(False)
             return False
-        future = self.client.set_parameters_atomically([Parameter(k, value=float(v)) for k, v in changes.items()])
+        future = self.client.set_parameters_atomically([Parameter(k, value=v if isinstance(v, str) else float(v))
+                                                             for k, v in changes.items()])
         future.add_done_callback(lambda f, c=changes: self._on_result(f, c, on_done))
         self._pending.append((future, changes, time.monotonic()))
         return True
 
-    def _refuse(self, changes: dict[str, float], why: str) -> None:
+    def _refuse(self, changes: Mapping[str, float | str], why: str) -> None:
         self.refused += 1
         self.node.get_logger().warning(f"{self.target} refused {changes}: {why}; the controller walks on with "
                                        "the last pattern")
@@ -87,7 +88,8 @@ class ParameterSender:
                 future.cancel()
                 self._refuse(changes, f"no reply within {REPLY_TIMEOUT_S:g} s, it is not running")
 
-    def _on_result(self, future: Any, changes: dict[str, float], on_done: Callable[[bool], None] | None) -> None:
+    def _on_result(self, future: Any, changes: Mapping[str, float | str],
+                   on_done: Callable[[bool], None] | None) -> None:
         if future.cancelled():
             if on_done is not None:
                 on_done(False)

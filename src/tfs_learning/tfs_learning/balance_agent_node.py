@@ -12,6 +12,10 @@ holds the decisions.
 ``learn`` on: the touch-down's reward updates the CMAC online (eqs 6.12-6.13); a fall ends the
 run with the last decision open (this node senses no fall), which is dropped, not learnt.
 ``save_on_exit``: the policy is written there when the node stops.
+
+``speed_stages`` (variable-speed walking, thesis 6.4, 7.3): at each listed touch-down the next
+basic pattern takes over with its own agent; the node sends /tfs_pattern_gen its ``basic_pattern``
+and that file's online values in the same call as the step's action.
 """
 
 from __future__ import annotations
@@ -26,7 +30,7 @@ from sensor_msgs.msg import JointState
 from mujoco_bridge.core.param_spec import ParamSpec
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from tfs_learning.balance_runner import frontal_parameter, load_balance_policy
+from tfs_learning.balance_runner import frontal_parameter, load_balance_policy, load_stages, parse_stages_text
 from tfs_learning.learner_link import LearnerLink
 
 PATTERN_NODE = "/tfs_pattern_gen"
@@ -37,6 +41,10 @@ BALANCE_AGENT_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("pattern", "hoap1_c1_shifted", "the basic pattern the policy was trained on", read_only=True),
     ParamSpec("policy", "", "policy file (.npz; empty: the shipped one for robot, pattern and strategy)",
               read_only=True),
+    ParamSpec("speed_stages", "", "variable speed: STEP:PATTERN,... the basic patterns that take over at those "
+              "touch-downs, each with its shipped policy (thesis 6.4, 7.3; empty: none)", read_only=True),
+    ParamSpec("stage_policy_dir", "", "the speed stages' policies (a scenario's, tfs train balance --scenario; "
+              "empty: each pattern's shipped one)", read_only=True),
     ParamSpec("learn", False, "online CMAC updates at each touch-down (eqs 6.12-6.13)"),
     ParamSpec("save_on_exit", "", "write the policy here when the node stops (empty: not saved)"),
 )
@@ -49,7 +57,11 @@ class BalanceAgentNode(Node):
         loaded = load_balance_policy(p["policy"] or None, p["robot"], p["pattern"])  # ValueError: exit 2
         self.agent, self.basic, self.strategy = loaded.agent, loaded.basic, loaded.strategy
         self.policy_path = loaded.path
-        self.agent.learning = bool(p["learn"])
+        self.stages = load_stages(p["robot"], self.strategy, parse_stages_text(p["speed_stages"]), agents=True,
+                                  policy_dir=Path(p["stage_policy_dir"]) if p["stage_policy_dir"] else None)
+        for agent in (self.agent, *(st.agent for st in self.stages if st.agent is not None)):
+            agent.learning = bool(p["learn"])
+        self.touchdowns = 0
         self.save_on_exit: str = p["save_on_exit"]
         self.link = LearnerLink(self, ACTION_TOPIC, self._on_event)
         self.sender, self.events = self.link.sender, self.link.events
@@ -62,7 +74,8 @@ class BalanceAgentNode(Node):
 
     def _on_params(self, changes: dict[str, Any]) -> None:
         if "learn" in changes and hasattr(self, "agent"):
-            self.agent.learning = bool(changes["learn"])
+            for agent in (self.agent, *(st.agent for st in self.stages if st.agent is not None)):
+                agent.learning = bool(changes["learn"])
             if not self.agent.learning:
                 self.agent.drop_pending()
         self.save_on_exit = changes.get("save_on_exit", getattr(self, "save_on_exit", ""))
@@ -80,14 +93,21 @@ class BalanceAgentNode(Node):
         if event.rolling_theta_rad is None or event.rolling_theta_dot_rad_s is None:
             self.events_without_state += 1
             return
-        state = self.agent.error_state(event.rolling_theta_rad, event.rolling_theta_dot_rad_s)
-        self.agent.learn(state, fell=False)
-        action = self.agent.decide(state)
+        self.touchdowns += 1
+        theta, theta_dot = event.rolling_theta_rad, event.rolling_theta_dot_rad_s
+        self.agent.learn(self.agent.error_state(theta, theta_dot), fell=False)
+        stage: dict[str, float | str] = {}
+        while self.stages and self.stages[0].at_step <= self.touchdowns:  # the next basic pattern, its agent
+            st = self.stages.pop(0)
+            assert st.agent is not None  # load_stages(agents=True)
+            self.agent, self.basic, stage = st.agent, st.basic, st.parameters
+            self.get_logger().info(f"touch-down {self.touchdowns}: basic pattern {st.name}")
+        action = self.agent.decide(self.agent.error_state(theta, theta_dot))
         name, value = frontal_parameter(self.basic, self.strategy, action)
         self.decisions += 1
         self.last_action = action
         self.link.publish_action(action)
-        self.sender.send({name: value})
+        self.sender.send({**stage, name: value})  # one call: the pattern and the action together
 
     def _publish_diagnostics(self) -> None:
         values = {"decisions": self.decisions, "refused_changes": self.sender.refused,

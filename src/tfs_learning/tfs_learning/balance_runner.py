@@ -72,6 +72,21 @@ def frontal_parameter(basic: Any, strategy: str, action: float) -> tuple[str, fl
 
 
 @dataclass
+class Stage:
+    """A basic pattern of variable-speed walking (thesis 6.4, 7.3) from its ``at_step``-th touch-down:
+    the sagittal pattern (its omega_h, R_I, R_II), the basic frontal reference, the stage's own
+    agent (one CMAC per basic pattern; None: the basic pattern unadjusted)."""
+
+    at_step: int
+    name: str
+    pattern: TfsPattern
+    basic: Any
+    agent: BalanceAgent | None = None
+    # What a graph's /tfs_pattern_gen is set to for it: basic_pattern (the file) and the file's online values
+    parameters: dict[str, float | str] = field(default_factory=dict)
+
+
+@dataclass
 class BalanceLog:
     t_s: list[float] = field(default_factory=list)  # decision times (touch-downs)
     theta_rad: list[float] = field(default_factory=list)  # sensed rolling state at the touch-down
@@ -79,6 +94,8 @@ class BalanceLog:
     action: list[float] = field(default_factory=list)
     lateral_offset_m: list[float] = field(default_factory=list)  # ground truth, for the report only
     lateral_velocity_m_s: list[float] = field(default_factory=list)
+    stage: list[str] = field(default_factory=list)  # the basic pattern each decision was made for
+    stage_starts: list[tuple[float, int, str]] = field(default_factory=list)  # (t, touch-down, pattern)
 
 
 def lateral_truth(sim: BipedSim, stance: int) -> tuple[float, float]:
@@ -94,14 +111,25 @@ def lateral_truth(sim: BipedSim, stance: int) -> tuple[float, float]:
 class BalanceAgentHook:
     """Per-tick hook of an episode driving a ``BalanceAgent`` (None: the basic pattern, logged)."""
 
-    def __init__(self, agent: BalanceAgent | None, basic: Any, robot: RobotSpec, strategy: str = "c1") -> None:
+    def __init__(self, agent: BalanceAgent | None, basic: Any, robot: RobotSpec, strategy: str = "c1",
+                 stages: tuple[Stage, ...] | list[Stage] = (), name: str = "") -> None:
         self.agent = agent
         self.basic = basic
         self.model = CoMModel.for_robot(robot)
         self.strategy = agent.config.strategy if agent is not None else strategy
         self.log = BalanceLog()
         self.policy: str | None = None  # the file the agent came from, when it did
+        self.stage_name = name or (agent.pattern if agent is not None else "")
+        self._stages = sorted(stages, key=lambda st: st.at_step)  # those still to come
         self._touchdowns = 0
+
+    def _enter(self, stage: Stage, ctrl: WalkingController, t_s: float) -> None:
+        """Switch to the next basic pattern at this touch-down (phase kept): its sagittal pattern, its
+        frontal reference and its agent. The decision of the stage before was closed already."""
+        ctrl.set_pattern(stage.pattern)
+        ctrl.set_frontal(stage.basic)  # type: ignore[attr-defined]
+        self.basic, self.agent, self.stage_name = stage.basic, stage.agent, stage.name
+        self.log.stage_starts.append((t_s, self._touchdowns, stage.name))
 
     def __call__(self, sim: BipedSim, s: SensorReading, ctrl: WalkingController) -> None:
         if ctrl.support.touchdowns == self._touchdowns:
@@ -115,11 +143,15 @@ class BalanceAgentHook:
         p0, vy = lateral_truth(sim, ctrl.stance)
         log.lateral_offset_m.append(p0)
         log.lateral_velocity_m_s.append(vy)
+        if self.agent is not None:  # the last step's outcome, against the pattern it was walked for
+            self.agent.learn(self.agent.error_state(theta, theta_dot), fell=False)
+        while self._stages and self._stages[0].at_step <= self._touchdowns:
+            self._enter(self._stages.pop(0), ctrl, sim.episode_time_s)
+        log.stage.append(self.stage_name)
         if self.agent is None:
             log.action.append(0.0)
             return
         state = self.agent.error_state(theta, theta_dot)
-        self.agent.learn(state, fell=False)
         action = self.agent.decide(state)
         log.action.append(action)
         ctrl.set_frontal(frontal_for_action(self.basic, self.strategy, action))  # type: ignore[attr-defined]
@@ -216,9 +248,93 @@ def load_balance_policy(policy: str | Path | None, robot_name: str, pattern_name
     return LoadedPolicy(agent, pf.frontal, robot, strategy, path)
 
 
-def hook_from_policy(policy: str | Path | None, robot_name: str, pattern_name: str) -> BalanceAgentHook:
-    """The hook ``tfs walk --agent balance`` runs in process (load_balance_policy)."""
+def policy_file(directory: Path, robot_name: str, pattern_name: str, strategy: str) -> Path:
+    """Where a policy for the robot, pattern and strategy lives in a policy directory."""
+    return directory / f"{robot_name}_{pattern_name}_{strategy}.npz"
+
+
+def scenario_policy_dir(scenario_name: str) -> Path:
+    """The shipped policies of a variable-speed scenario, trained in it (``tfs train balance --scenario``)."""
+    return POLICIES_DIR / scenario_name
+
+
+def scenario_policies(policy: str | None, scenario_name: str, robot_name: str,
+                      pattern_name: str) -> tuple[Path | None, Path | None]:
+    """(first pattern's policy, policy directory) of a variable-speed scenario's walk: ``policy``, a
+    directory; by default the scenario's shipped one; (None, None) without either: each pattern's
+    shipped policy. ValueError (one line) for a --policy that is no directory."""
+    from tfs_pattern_gen.core.pattern_file import load_pattern
+
+    directory = Path(policy) if policy else scenario_policy_dir(scenario_name)
+    if not directory.is_dir():
+        if policy:
+            raise ValueError(f"--policy {policy}: a scenario with speed_stages takes a directory of policies "
+                             "(tfs train balance --scenario ... --out DIR)")
+        return None, None
+    pf = load_pattern(pattern_name)
+    return policy_file(directory, robot_name, pf.name, strategy_of(pf.frontal)), directory
+
+
+def load_stages(robot_name: str, strategy: str, stages: Any, agents: bool,
+                policy_dir: Path | None = None) -> list[Stage]:
+    """The later basic patterns of a variable-speed scenario (``Scenario.speed_stages``), each with its
+    policy when ``agents`` (one CMAC per basic pattern, thesis 6.4, 7.3): from ``policy_dir`` (a
+    scenario's own, trained in it), else the pattern's shipped one. ValueError (one line) for a
+    pattern of another strategy or without a policy."""
+    from tfs_pattern_gen.core.pattern_file import load_pattern, online_values
+
+    out = []
+    for st in stages:
+        pf = load_pattern(st.pattern)
+        if strategy_of(pf.frontal) != strategy:
+            raise ValueError(f"speed stage at step {st.at_step}: pattern {pf.name} is for strategy "
+                             f"{strategy_of(pf.frontal)}, the walk's is {strategy}")
+        policy = None if policy_dir is None else policy_file(policy_dir, robot_name, pf.name, strategy)
+        agent = load_balance_policy(policy, robot_name, st.pattern).agent if agents else None
+        params: dict[str, float | str] = {"basic_pattern": st.pattern, **online_values(pf)}
+        out.append(Stage(st.at_step, pf.name, pf.pattern, pf.frontal, agent, params))
+    return out
+
+
+def stages_text(stages: Any) -> str:
+    """``Scenario.speed_stages`` as /tfs_balance_agent's ``speed_stages`` parameter: ``STEP:PATTERN,...``."""
+    return ",".join(f"{st.at_step}:{st.pattern}" for st in stages)
+
+
+def parse_stages_text(text: str) -> list[Any]:
+    """The reverse of ``stages_text``; ValueError (one line) for a malformed entry."""
+    from mujoco_bridge.core.scenario import SpeedStage
+
+    out: list[SpeedStage] = []
+    for item in filter(None, (t.strip() for t in text.split(","))):
+        step, sep, pattern = item.partition(":")
+        if not sep or not step.strip().isdigit() or int(step) < 1 or not pattern.strip():
+            raise ValueError(f"speed_stages: {item!r} is not STEP:PATTERN (STEP a touch-down count >= 1)")
+        if out and int(step) <= out[-1].at_step:
+            raise ValueError(f"speed_stages: step {int(step)} does not come after {out[-1].at_step}")
+        out.append(SpeedStage(int(step), pattern.strip()))
+    return out
+
+
+def hook_from_policy(policy: str | Path | None, robot_name: str, pattern_name: str,
+                     stages: Any = (), policy_dir: Path | None = None) -> BalanceAgentHook:
+    """The hook ``tfs walk --agent balance`` runs in process (load_balance_policy), with a
+    variable-speed scenario's ``stages`` (load_stages) after the first pattern, their policies
+    from ``policy_dir`` when given."""
     loaded = load_balance_policy(policy, robot_name, pattern_name)
-    hook = BalanceAgentHook(loaded.agent, loaded.basic, loaded.robot, loaded.strategy)
+    hook = BalanceAgentHook(loaded.agent, loaded.basic, loaded.robot, loaded.strategy,
+                            load_stages(robot_name, loaded.strategy, stages, agents=True, policy_dir=policy_dir))
     hook.policy = str(loaded.path)
     return hook
+
+
+def unadjusted_stages_hook(robot_name: str, pattern_name: str, stages: Any) -> BalanceAgentHook:
+    """A variable-speed scenario without an agent (``tfs walk --no-agent``): each basic pattern
+    unadjusted from its step, the baseline."""
+    from mujoco_bridge.core.robot import load_robot
+    from tfs_pattern_gen.core.pattern_file import load_pattern
+
+    pf = load_pattern(pattern_name)
+    strategy = strategy_of(pf.frontal)
+    return BalanceAgentHook(None, pf.frontal, load_robot(robot_name), strategy,
+                            load_stages(robot_name, strategy, stages, agents=False), name=pf.name)

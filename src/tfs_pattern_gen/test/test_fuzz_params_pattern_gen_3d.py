@@ -52,3 +52,27 @@ def test_frontal_parameters_survive_hostile_values(node: PatternGenNode, changes
 def test_phi_on_a_pattern_without_damping_is_refused_with_why(node: PatternGenNode) -> None:
     result = node.set_parameters([rclpy.parameter.Parameter("frontal_phi_m_s", value=0.01)])[0]
     assert not result.successful and "no damping reference" in result.reason
+
+
+def test_another_basic_pattern_takes_over_with_the_values_sent_beside_it(node: PatternGenNode) -> None:
+    # Variable-speed walking (thesis 6.4): /tfs_balance_agent sends the next basic pattern and its
+    # file's online values in one call; a planar or missing file is refused and nothing changes.
+    from rclpy.parameter import Parameter
+
+    from tfs_pattern_gen.core.pattern_file import load_pattern, online_values
+
+    before = (node.pattern, node.frontal_pattern())
+    for bad, why in (("x_sym", "x_sym is not 3D"), ("no_such_pattern", "basic_pattern:")):
+        result = node.set_parameters([Parameter("basic_pattern", value=bad)])[0]
+        assert not result.successful and why in result.reason
+        assert (node.pattern, node.frontal_pattern()) == before
+    slow = load_pattern("hoap1_c1_slow")
+    values = online_values(slow) | {"frontal_c1_rad": slow.frontal.halves[0] + 0.01}
+    result = node.set_parameters_atomically([Parameter("basic_pattern", value="hoap1_c1_slow"),
+                                             *(Parameter(k, value=float(v)) for k, v in values.items())])
+    assert result.successful, result.reason
+    assert node.pattern.omega_h_rad_s == slow.pattern.omega_h_rad_s
+    assert list(node.pattern.effective_chromosome()) == list(slow.pattern.effective_chromosome())
+    assert node.frontal_pattern() == slow.frontal.with_c1(slow.frontal.halves[0] + 0.01)
+    node.set_parameters([Parameter("basic_pattern", value="hoap1_c1_shifted")])  # back, for the other tests
+    assert node.pattern.omega_h_rad_s == slow.pattern.omega_h_rad_s  # the online values are kept

@@ -26,13 +26,20 @@ from rclpy.timer import Timer
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
+from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from tfs_pattern_gen.core.frontal import FrontalPattern
-from tfs_pattern_gen.core.pattern_file import load_pattern
+from tfs_pattern_gen.core.pattern_file import load_pattern, online_values
 from tfs_pattern_gen.core.pattern_msg import FIELDS, FIELDS_3D, LAYOUT_LABEL, LAYOUT_LABEL_3D, pattern_to_array
 from tfs_pattern_gen.core.tfs import I_CH, I_CK, JOINT_NAMES, TfsPattern
-from tfs_pattern_gen.pattern_gen_params import BALANCE_PARAMS, ONLINE_PARAMS, PATTERN_FILE_PARAMS, SLOPE_PARAM
+from tfs_pattern_gen.pattern_gen_params import (
+    BALANCE_PARAMS,
+    BASIC_PATTERN_PARAM,
+    ONLINE_PARAMS,
+    PATTERN_FILE_PARAMS,
+    SLOPE_PARAM,
+)
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 CYCLE_SAMPLE_S = 0.01
@@ -48,23 +55,15 @@ class PatternGenNode(Node):
         base = loaded.pattern
         # The posture the file walks: its c_h / c_k overrides where it has them (a posture chosen
         # by walking, tfs posture), else the chromosome's planned genes, as in-process runs.
-        x = base.effective_chromosome()
-        from_file = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,
-                     "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
-        f = loaded.frontal
-        if f is not None:
-            from_file.update(frontal_r=f.r, frontal_c_rad=f.c)
-            if f.halves is not None:
-                from_file["frontal_c1_rad"] = f.halves[0]
-            if f.damping is not None:
-                from_file["frontal_phi_m_s"] = f.damping.phi_m_s
+        from_file = online_values(loaded)
         specs = tuple(dataclasses.replace(s, default=from_file.get(s.name, s.default))
                       for s in (*ONLINE_PARAMS, *BALANCE_PARAMS))
         # Start: the slope the pattern was made for, as in-process runs.
         slope = dataclasses.replace(SLOPE_PARAM, default=float(loaded.slope_rad))
-        self.frontal_file = f  # None: a planar pattern (the frontal parameters do not apply)
+        basic = dataclasses.replace(BASIC_PATTERN_PARAM, default=str(files["pattern"]))
+        self.frontal_file = loaded.frontal  # None: a planar pattern (the frontal parameters do not apply)
         self.pattern_name = loaded.name
-        p = declare_params(self, (*specs, slope), self._on_change)
+        p = declare_params(self, (*specs, slope, basic), self._on_change)
         self.slope_rad: float = p["slope_rad"]
         self.pattern = self._apply(base, p)
         self.frontal = {k: p[k] for k in FRONTAL_PARAM_NAMES}
@@ -86,39 +85,59 @@ class PatternGenNode(Node):
         """Accepted by the ParamSpec ranges; the pattern itself may still refuse (ValueError)."""
         if not hasattr(self, "pub_pattern"):
             return  # start-up values, applied in __init__
+        pattern, frontal_file, name = self.pattern, self.frontal_file, self.pattern_name
+        if "basic_pattern" in changes:
+            pattern, frontal_file, name = self._basic_pattern(str(changes["basic_pattern"]))  # ValueError: refused
         frontal = {**self.frontal, **{k: v for k, v in changes.items() if k in FRONTAL_PARAM_NAMES}}
-        if any(k in FRONTAL_PARAM_NAMES for k in changes):
-            self._frontal_for(frontal, changes)  # ValueError: refused, nothing changed
-        self.pattern = self._apply(self.pattern, changes)
+        if any(k in FRONTAL_PARAM_NAMES for k in changes) or "basic_pattern" in changes:
+            self._frontal_for(frontal, changes, frontal_file, name)  # ValueError: refused, nothing changed
+        self.pattern = self._apply(pattern, changes)
+        self.frontal_file, self.pattern_name = frontal_file, name
         self.slope_rad = float(changes.get("slope_rad", self.slope_rad))
         self.frontal = frontal
         self.changes += 1
         self.publish()
         self.get_logger().info(f"pattern changed: {changes}")
 
+    def _basic_pattern(self, name_or_path: str) -> tuple[TfsPattern, FrontalPattern | None, str]:
+        """Another basic pattern (variable-speed walking, thesis 6.4, 7.3): its chromosome and frontal
+        reference, with this node's online values, which the same call may set (phase kept: the
+        controller plays the new pattern from its current phase). ValueError: refused, with why."""
+        try:
+            loaded = load_pattern(name_or_path)
+        except ConfigError as err:
+            raise ValueError(f"basic_pattern: {err}") from None
+        if (loaded.frontal is None) != (self.frontal_file is None):
+            kind = "3D" if self.frontal_file is not None else "planar"
+            raise ValueError(f"basic_pattern: {loaded.name} is not {kind}, as the walk's pattern is")
+        x = self.pattern.effective_chromosome()
+        keep = {"omega_h_rad_s": self.pattern.omega_h_rad_s, "R_I": self.pattern.R_I, "R_II": self.pattern.R_II,
+                "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
+        return self._apply(loaded.pattern, keep), loaded.frontal, loaded.name
+
     def frontal_pattern(self) -> FrontalPattern | None:
         """The file's frontal reference with this node's frontal parameters (eqs 6.8, 6.11, 7.1)."""
-        return self._frontal_for(self.frontal, {})
+        return self._frontal_for(self.frontal, {}, self.frontal_file, self.pattern_name)
 
-    def _frontal_for(self, values: dict[str, Any], changes: dict[str, Any]) -> FrontalPattern | None:
-        """``values`` applied to the file's frontal reference; ValueError naming a changed parameter
-        the pattern has no place for (c1 without eq 6.11's halves, phi without damping)."""
-        f = self.frontal_file
+    def _frontal_for(self, values: dict[str, Any], changes: dict[str, Any], f: FrontalPattern | None,
+                     pattern_name: str) -> FrontalPattern | None:
+        """``values`` applied to frontal reference ``f`` (the basic pattern's); ValueError naming a
+        changed parameter the pattern has no place for (c1 without eq 6.11's halves, phi without damping)."""
         if f is None:
             if any(k in FRONTAL_PARAM_NAMES for k in changes):
-                raise ValueError(f"pattern {self.pattern_name} is planar: it has no frontal reference")
+                raise ValueError(f"pattern {pattern_name} is planar: it has no frontal reference")
             return None
         out = FrontalPattern(f.d, float(values["frontal_r"]), float(values["frontal_c_rad"]), f.halves, f.damping)
         c1, phi = float(values["frontal_c1_rad"]), float(values["frontal_phi_m_s"])
         if f.halves is None:
             if "frontal_c1_rad" in changes:
-                raise ValueError(f"frontal_c1_rad: pattern {self.pattern_name} has no eq 6.11 two-half frontal "
+                raise ValueError(f"frontal_c1_rad: pattern {pattern_name} has no eq 6.11 two-half frontal "
                                  "reference (c1, R1, c2)")
         else:
             out = out.with_c1(c1)
         if f.damping is None:
             if "frontal_phi_m_s" in changes:
-                raise ValueError(f"frontal_phi_m_s: pattern {self.pattern_name} has no damping reference "
+                raise ValueError(f"frontal_phi_m_s: pattern {pattern_name} has no damping reference "
                                  "(frontal: damping:, strategy 2)")
         else:
             out = out.with_damping(f.damping.with_phi(phi))

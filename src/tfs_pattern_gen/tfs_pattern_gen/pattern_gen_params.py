@@ -37,3 +37,10 @@ BALANCE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("frontal_phi_m_s", 0.0, "the damping reference's lateral velocity phi (strategy 2, eq 7.1; damping "
               "patterns)", "m/s", -MAX_PHI_M_S, MAX_PHI_M_S),
 )
+
+# Online too: the basic pattern (variable-speed walking, thesis 6.4, 7.3; /tfs_balance_agent sets it at
+# a speed stage's touch-down). Its chromosome and frontal reference replace the walk's; the online
+# parameters keep their values unless the same call sets them (the agent sends the new file's).
+# Default: the start file (``pattern``).
+BASIC_PATTERN_PARAM = ParamSpec("basic_pattern", "", "the basic pattern walked (name or path; same kind, 3D or "
+                                "planar, as the start file; default: pattern)")

@@ -15,7 +15,7 @@ from mujoco_bridge.core.terrain import parse_terrain
 
 _FIELDS = {"name", "launch", "robot", "terrain", "duration_s", "pushes", "description", "pattern", "v0_mps",
            "parameter_changes", "supervisor", "start_hip_roll_rad", "start_roll_rate_rad_s", "agent",
-           "heading_gain"}
+           "heading_gain", "speed_stages"}
 AGENTS = ("none", "balance", "stride")  # a scenario's learner (tfs walk --agent)
 NODES = ("/tfs_pattern_gen", "/tfs_supervisor")  # nodes whose parameters a scenario may change
 
@@ -28,6 +28,16 @@ class ParameterChange:
     node: str
     name: str
     value: float | bool | str
+
+
+@dataclass(frozen=True)
+class SpeedStage:
+    """Variable-speed 3D walking (thesis 6.4, 7.3): from the ``at_step``-th touch-down on, walk
+    ``pattern``, the basic pattern of another speed (its omega_h, R and frontal reference), with
+    its own balance agent."""
+
+    at_step: int
+    pattern: str
 
 
 def workspace_dir() -> Path:
@@ -59,6 +69,7 @@ class Scenario:
     lateral: tuple[float, float] | None = None
     agent: str = "none"  # walking scenarios: a learner in the walk (tfs walk --agent), its shipped policy
     heading_gain: float = 0.0  # 3D walking scenarios: the controller's heading hold (tfs walk --heading-gain)
+    speed_stages: tuple[SpeedStage, ...] = field(default_factory=tuple)  # 3D: later basic patterns, by step
 
     def launch_args(self) -> dict[str, str]:
         extra = {} if self.pattern is None else {"pattern": self.pattern}
@@ -124,6 +135,7 @@ def load_scenario(name_or_path: str) -> Scenario:
     if v0 is not None and not _finite(v0):
         raise ConfigError(source, "v0_mps", f"must be a finite speed in m/s, got {_short(v0)}")
     changes = _parameter_changes(doc.get("parameter_changes"), source)
+    stages = _speed_stages(doc.get("speed_stages"), source)
     supervisor = doc.get("supervisor", True)
     if not isinstance(supervisor, bool):
         raise ConfigError(source, "supervisor", f"must be true or false, got {supervisor!r}")
@@ -160,6 +172,7 @@ def load_scenario(name_or_path: str) -> Scenario:
         lateral=lateral,
         agent=str(agent),
         heading_gain=float(heading_gain),
+        speed_stages=stages,
     )
 
 
@@ -216,3 +229,26 @@ def _parameter_changes(items: Any, source: str) -> tuple[ParameterChange, ...]:
             raise ConfigError(source, f"{where}.value", f"a pattern parameter takes a number, got {value!r}")
         out.append(ParameterChange(float(t), node, name, value if isinstance(value, bool | str) else float(value)))
     return tuple(sorted(out, key=lambda c: c.t_s))
+
+
+def _speed_stages(items: Any, source: str) -> tuple[SpeedStage, ...]:
+    """Validate ``speed_stages``: a list of {at_step, pattern}, at_step >= 1 and increasing."""
+    if items is None:
+        return ()
+    if not isinstance(items, list):
+        raise ConfigError(source, "speed_stages", "must be a list of {at_step, pattern}")
+    out: list[SpeedStage] = []
+    for i, item in enumerate(items):
+        where = f"speed_stages[{i}]"
+        if not isinstance(item, dict) or set(item) != {"at_step", "pattern"}:
+            raise ConfigError(source, where, f"must be a mapping with exactly at_step and pattern, got {_short(item)}")
+        step, pattern = item["at_step"], item["pattern"]
+        if isinstance(step, bool) or not isinstance(step, int) or step < 1:
+            raise ConfigError(source, f"{where}.at_step", f"must be a touch-down count >= 1, got {_short(step)}")
+        if out and step <= out[-1].at_step:
+            raise ConfigError(source, f"{where}.at_step", f"must come after the stage before (at_step "
+                                                          f"{out[-1].at_step}), got {step}")
+        if not isinstance(pattern, str) or not pattern.strip():
+            raise ConfigError(source, f"{where}.pattern", f"must be a pattern name or path, got {_short(pattern)}")
+        out.append(SpeedStage(step, pattern))
+    return tuple(out)

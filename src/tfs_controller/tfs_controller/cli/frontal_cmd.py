@@ -16,6 +16,7 @@ import json
 import math
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -40,18 +41,48 @@ def _print_outcome(o: StepOutcome, check_steps: int, steps_walked: int) -> None:
     print(f"steps walked with it unadjusted (of {check_steps}): {steps_walked}")
 
 
+def _speed_options(args: argparse.Namespace) -> str:
+    return ("" if args.omega_h is None else f" --omega-h {args.omega_h:g}") + (
+        "" if args.step_scale is None else f" --step-scale {args.step_scale:g}")
+
+
+def load_at_speed(args: argparse.Namespace) -> Any:
+    """The pattern file, at ``--omega-h`` (t1, t2 kept as fractions of Ts, as an online change keeps
+    them) and ``--step-scale`` (R_I = R_II) when given: the basic pattern of another speed
+    (variable-speed walking, thesis 6.4, 7.3)."""
+    pf = load_pattern(args.pattern)
+    changes: dict[str, float] = {}
+    if args.omega_h is not None:
+        if not 1.0 <= args.omega_h <= 12.0:
+            raise ValueError(f"--omega-h must be within 1 .. 12 rad/s, got {args.omega_h:g}")
+        changes["omega_h_rad_s"] = args.omega_h
+    if args.step_scale is not None:
+        if not 0.1 <= args.step_scale <= 2.0:
+            raise ValueError(f"--step-scale must be within 0.1 .. 2, got {args.step_scale:g}")
+        changes["R_I"] = changes["R_II"] = args.step_scale
+    return replace(pf, pattern=pf.pattern.with_changes(**changes)) if changes else pf
+
+
+def _scales(pattern: Any) -> dict[str, float]:
+    """The pattern's step-length scales, when not 1 (the search walked with them, so its file keeps them)."""
+    return {k: float(getattr(pattern, k)) for k in ("R_I", "R_II") if getattr(pattern, k) != 1.0}
+
+
 def _record(args: argparse.Namespace, robot: Any, terrain: Any, pf: Any, strategy_options: str,
             search_options: str, frontal: dict[str, Any], start: dict[str, float]) -> dict[str, Any]:
     """The pattern file a search writes: its frontal part, its start, and the command that made it."""
     assert pf.frontal is not None
     return {
         "name": args.out.stem,
-        "source": f"tfs frontal {strategy_options}--robot {args.robot} --pattern {args.pattern} --v0 {args.v0} "
+        "source": f"tfs frontal {strategy_options}--robot {args.robot} --pattern {args.pattern}{_speed_options(args)} "
+                  f"--v0 {args.v0} "
                   f"{search_options}--seed {args.seed} --generations {args.generations}"
                   + ("" if args.start is None else " --start " + " ".join(f"{v:g}" for v in args.start)),
         "robot": robot.name, "terrain": terrain.spec, "omega_h_rad_s": pf.pattern.omega_h_rad_s,
+        **_scales(pf.pattern),
         "frontal": frontal,
-        "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.chromosome)],
+        # t1, t2 in seconds at the omega_h written beside them (a --omega-h search keeps them as fractions of Ts)
+        "chromosome": [float(v) for v in (*pf.frontal.d, *pf.pattern.effective_chromosome())],
         "start_v0_mps": args.v0, **start,
     }
 
@@ -79,7 +110,7 @@ def _run(args: argparse.Namespace) -> int:
         return _run_damping(args)
     try:
         robot = load_robot(args.robot)
-        pf = load_pattern(args.pattern)
+        pf = load_at_speed(args)
         pf.check_robot(robot.name, robot.is_3d)
         rate = args.start_roll_rate
         if rate is None:
@@ -112,7 +143,7 @@ def _run(args: argparse.Namespace) -> int:
 def _run_damping(args: argparse.Namespace) -> int:
     try:
         robot = load_robot(args.robot)
-        pf = load_pattern(args.pattern)
+        pf = load_at_speed(args)
         pf.check_robot(robot.name, robot.is_3d)
         if not math.isfinite(args.phi) or abs(args.phi) > 1.0:
             raise ValueError(f"--phi must be within +-1 m/s, got {args.phi}")
@@ -159,6 +190,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="damping: match the start at each of the first N touch-downs (default 1, the thesis's)")
     p.add_argument("--robot", default="hoap1", help="a 3D robot (default hoap1)")
     p.add_argument("--pattern", default="hoap1_fit", help="a 3D pattern: its D1 and sagittal part are kept")
+    p.add_argument("--omega-h", type=finite_float, default=None, metavar="RAD_S",
+                   help="search at this stride frequency (t1, t2 kept as fractions of Ts): a basic pattern of "
+                        "another speed (default the pattern's)")
+    p.add_argument("--step-scale", type=finite_float, default=None, metavar="R",
+                   help="search at R_I = R_II = R (default the pattern's)")
     p.add_argument("--terrain", default="flat")
     p.add_argument("--v0", type=finite_float, default=0.3, help="initial forward speed, m/s (default 0.3)")
     p.add_argument("--start-hip-roll", type=finite_float, default=0.0, metavar="RAD")

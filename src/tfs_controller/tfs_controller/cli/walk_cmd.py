@@ -130,12 +130,17 @@ def bridge_ran_s(lines: list[str]) -> float | None:
         return None
 
 
-def balance_agent_launch(robot: str, pattern: str, policy: Path) -> Any:
-    """/tfs_balance_agent in a walking graph, learning off (tfs_learning.balance_agent_node)."""
+def balance_agent_launch(robot: str, pattern: str, policy: Path, stages: Any = (),
+                         policy_dir: Path | None = None) -> Any:
+    """/tfs_balance_agent in a walking graph, learning off (tfs_learning.balance_agent_node), with a
+    variable-speed scenario's stages and their policy directory."""
     from mujoco_bridge.core.launch_description import NodeLaunch
+    from tfs_learning.balance_runner import stages_text
 
     return NodeLaunch("tfs_learning", "tfs_balance_agent", "tfs_balance_agent",
-                      params={"robot": robot, "pattern": pattern, "policy": str(policy), "use_sim_time": "true"})
+                      params={"robot": robot, "pattern": pattern, "policy": str(policy), "use_sim_time": "true",
+                              "speed_stages": stages_text(stages),
+                              "stage_policy_dir": "" if policy_dir is None else str(policy_dir.resolve())})
 
 
 def stride_agent_launch(robot: str, pattern: str, policy: Path) -> Any:
@@ -350,11 +355,25 @@ def _walk(args: argparse.Namespace) -> int:
         else:
             agent_hook = StrideAgentHook(stride_agent, load_robot(robot))
             agent_hook.policy = str(policy_path)
+    stages = sc.speed_stages if sc is not None else ()
+    if stages and args.mode == "graph" and agent != "balance":
+        print("tfs walk: a variable-speed scenario (speed_stages) without its agent walks in process only: in the "
+              "graph /tfs_balance_agent switches the basic patterns", file=sys.stderr)
+        return 2
+    if stages and agent == "stride":
+        print("tfs walk: speed_stages are basic patterns of the balance agents: use --agent balance or --no-agent",
+              file=sys.stderr)
+        return 2
     if agent == "balance":
         from tfs_learning.balance_runner import hook_from_policy
 
         try:  # refused here, in one line, before any process starts
-            agent_hook = hook_from_policy(args.policy, robot, pattern)
+            first_policy, policy_dir = args.policy, None
+            if stages:
+                from tfs_learning.balance_runner import scenario_policies
+
+                first_policy, policy_dir = scenario_policies(args.policy, sc.name, robot, pattern)  # type: ignore[union-attr]
+            agent_hook = hook_from_policy(first_policy, robot, pattern, stages, policy_dir)
         except ValueError as err:
             print(f"tfs walk: {err}", file=sys.stderr)
             return 2
@@ -363,8 +382,17 @@ def _walk(args: argparse.Namespace) -> int:
             print(f"tfs walk: note: policy {agent_hook.policy} was trained with heading gain {trained_with:g}; "
                   f"this walk uses {heading_gain:g}", file=sys.stderr)
         if args.mode == "graph":
-            agent_node = balance_agent_launch(robot, pattern, Path(str(agent_hook.policy)).resolve())
+            agent_node = balance_agent_launch(robot, pattern, Path(str(agent_hook.policy)).resolve(), stages,
+                                              policy_dir)
             agent_hook = None
+    elif stages:
+        from tfs_learning.balance_runner import unadjusted_stages_hook
+
+        try:
+            agent_hook = unadjusted_stages_hook(robot, pattern, stages)
+        except ValueError as err:
+            print(f"tfs walk: {err}", file=sys.stderr)
+            return 2
     try:
         summary = walk_once(robot, terrain, pattern, v0, duration, args.push, args.seed, bag, args.mode,
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
@@ -384,13 +412,18 @@ def _walk(args: argparse.Namespace) -> int:
     if summary.get("method2_steps"):
         print(f"{'method2_step_lengths_m':26s} {[round(v, 3) for v in summary['method2_steps']]} "
               "(ground truth, the constrained steps)")
+    if stages and agent_hook is not None:
+        starts = agent_hook.log.stage_starts
+        summary["speed_stages"] = [{"t_s": round(t, 3), "touchdown": n, "pattern": name} for t, n, name in starts]
+        print(f"{'speed_stages':26s} " + (", ".join(f"{name} from touch-down {n} ({t:.2f} s)" for t, n, name in starts)
+                                           or "none reached"))
     if agent == "stride":
         omegas = agent_hook.log.omega_rad_s if agent_hook is not None else graph_agent_actions(bag, "tfs_stride_agent")
         summary["stride_agent_omega_h_rad_s"] = [round(w, 3) for w in omegas]  # one a touch-down
         policy = agent_hook.policy if agent_hook is not None else agent_node.params["policy"]  # type: ignore[union-attr]
         span = f"omega_h {min(omegas):.3f}-{max(omegas):.3f} rad/s, " if omegas else ""
         print(f"{'stride_agent_decisions':26s} {len(omegas)} ({span}policy {policy})")
-    elif agent_hook is not None or agent_node is not None:
+    elif agent == "balance":
         acts = agent_hook.log.action if agent_hook is not None else graph_agent_actions(bag)
         policy = agent_hook.policy if agent_hook is not None else agent_node.params["policy"]  # type: ignore[union-attr]
         print(f"{'balance_agent_decisions':26s} {len(acts)} (action mean {sum(acts) / max(len(acts), 1):+.4f}, "

@@ -202,6 +202,10 @@ def register_balance(agents: argparse._SubParsersAction) -> None:
                         "eq 6.7); kept in the policy file")
     b.add_argument("--out", type=Path, default=None, help="policy file to write (.npz; required unless --prelearn)")
     b.add_argument("--json", type=Path, default=None, help="run record; plots go next to it (.png)")
+    b.add_argument("--scenario", default=None, metavar="SCENARIO",
+                   help="a variable-speed scenario (speed_stages): train one agent per basic pattern in the "
+                        "scenario's walk (thesis 6.4, 7.3); --out is then a directory of policies (robot, pattern, "
+                        "strategy and heading gain from the scenario)")
     b.add_argument("--prelearn", action="store_true", help="run the pre-learning boundary search instead")
     b.add_argument("--states", type=int, default=50, help="pre-learning: states to collect (default 50)")
     b.set_defaults(func=_balance)
@@ -211,6 +215,10 @@ def _balance(args: argparse.Namespace) -> int:
     if args.out is None and not args.prelearn:
         raise ConfigError("--out", "value", "a policy file is required (or --prelearn)")
     try:
+        if args.scenario is not None:
+            from tfs_learning.cli.train_stages_cmd import train_scenario
+
+            return train_scenario(args)
         return _train(args)
     except RefusedError as err:
         print(f"tfs train balance: {err}", file=sys.stderr)

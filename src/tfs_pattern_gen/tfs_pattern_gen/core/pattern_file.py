@@ -33,7 +33,7 @@ from tfs_pattern_gen.core.frontal import (
     DampingPattern,
     FrontalPattern,
 )
-from tfs_pattern_gen.core.tfs import N_GENES, TfsPattern
+from tfs_pattern_gen.core.tfs import I_CH, I_CK, N_GENES, TfsPattern
 
 PATTERNS_DIR = Path(__file__).resolve().parent.parent / "patterns"
 
@@ -175,3 +175,21 @@ def save_pattern(path: Path, data: dict[str, Any]) -> None:
     """Write a pattern file (validated first, so what is written loads back)."""
     pattern_from_dict(data, str(path))
     path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+
+
+def online_values(pf: PatternFile) -> dict[str, float]:
+    """The online parameters a pattern file starts /tfs_pattern_gen with (pattern_gen_params):
+    omega_h, R_I, R_II, the posture it walks (its c_h / c_k overrides, else the chromosome's genes)
+    and, for a 3D file, its frontal R, c, c1 (eq 6.11) and phi (a damping reference)."""
+    base = pf.pattern
+    x = base.effective_chromosome()
+    values = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,
+              "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
+    f = pf.frontal
+    if f is not None:
+        values.update(frontal_r=f.r, frontal_c_rad=f.c)
+        if f.halves is not None:
+            values["frontal_c1_rad"] = f.halves[0]
+        if f.damping is not None:
+            values["frontal_phi_m_s"] = f.damping.phi_m_s
+    return values

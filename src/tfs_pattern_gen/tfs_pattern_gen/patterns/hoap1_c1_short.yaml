@@ -1,0 +1,39 @@
+name: hoap1_c1_short
+source: tfs frontal --robot hoap1 --pattern hoap1_fit --step-scale 0.78 --v0 0.3 --start-roll-rate
+  1.3072 --seed 1 --generations 40
+robot: hoap1
+terrain: flat
+omega_h_rad_s: 7.015879
+R_I: 0.78
+R_II: 0.78
+frontal:
+  c1: -0.127332
+  R1: 1.390229
+  c2: 0.020698
+chromosome:
+- 0.2298
+- -0.0002
+- -0.0042
+- 0.0003
+- 0.0001
+- 0.346573
+- -0.121009
+- 0.053684
+- -0.015603
+- 0.004863
+- -0.373841
+- -0.185698
+- -0.091113
+- -0.012703
+- -0.00043
+- 0.297057
+- 0.234175
+- 0.047058
+- -0.116909
+- -0.086432
+- -0.071916
+- 0.0
+- 0.111923
+- 0.260452
+start_v0_mps: 0.3
+start_roll_rate_rad_s: 1.307238595535965
