@@ -57,3 +57,19 @@ def test_a_stage_of_another_strategy_is_refused_in_one_line(tmp_path: Path) -> N
     done = tfs("walk", str(sc), "--bag", str(tmp_path / "b"))
     assert done.returncode == 2
     assert "pattern hoap1_c1_shifted is for strategy c1, the walk's is phi" in done.stderr
+
+
+def test_frontal_searches_a_basic_pattern_of_another_speed_and_its_file_keeps_it(tmp_path: Path) -> None:
+    from tfs_pattern_gen.core.pattern_file import load_pattern
+
+    out = tmp_path / "slow.yaml"
+    done = tfs("frontal", "--robot", "hoap1", "--pattern", "hoap1_fit", "--omega-h", "5.42", "--step-scale", "0.9",
+               "--generations", "1", "--check-steps", "2", "--out", str(out), timeout_s=300)
+    assert done.returncode in (0, 1), done.stderr[-2000:]
+    fit, slow = load_pattern("hoap1_fit").pattern, load_pattern(str(out))
+    assert (slow.pattern.omega_h_rad_s, slow.pattern.R_I, slow.pattern.R_II) == (5.42, 0.9, 0.9)
+    # t1, t2 as the same fractions of the step (as an online omega_h change keeps them)
+    assert slow.pattern.effective_chromosome()[-2:] == pytest.approx(fit.chromosome[-2:] * fit.omega_h_rad_s / 5.42)
+    assert "--omega-h 5.42 --step-scale 0.9" in slow.meta["source"]
+    bad = tfs("frontal", "--pattern", "hoap1_fit", "--omega-h", "20", "--out", str(tmp_path / "x.yaml"))
+    assert bad.returncode == 2 and bad.stderr.strip() == "tfs frontal: --omega-h must be within 1 .. 12 rad/s, got 20"
