@@ -20,7 +20,7 @@ def test_the_equivalent_slope_opposes_the_push_and_is_odd(force_n: float, gain: 
     a = equivalent_slope_rad(force_n, MASS_KG, gain)
     assert abs(a) < math.pi / 2
     assert a == pytest.approx(-equivalent_slope_rad(-force_n, MASS_KG, gain))
-    if force_n < 0:
+    if -gain * force_n / (MASS_KG * 9.81) > 0:  # a backward push the float resolves (not a subnormal one)
         assert a > 0  # pushed back: uphill
     assert math.tan(a) == pytest.approx(-gain * force_n / (MASS_KG * 9.81), rel=1e-9, abs=1e-12)
 
