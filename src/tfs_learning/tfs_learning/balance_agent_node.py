@@ -30,7 +30,13 @@ from sensor_msgs.msg import JointState
 from mujoco_bridge.core.param_spec import ParamSpec
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
-from tfs_learning.balance_runner import frontal_parameter, load_balance_policy, load_stages, parse_stages_text
+from tfs_learning.balance_runner import (
+    StageQueue,
+    frontal_parameter,
+    load_balance_policy,
+    load_stages,
+    parse_stages_text,
+)
 from tfs_learning.learner_link import LearnerLink
 
 PATTERN_NODE = "/tfs_pattern_gen"
@@ -57,10 +63,10 @@ class BalanceAgentNode(Node):
         loaded = load_balance_policy(p["policy"] or None, p["robot"], p["pattern"])  # ValueError: exit 2
         self.agent, self.basic, self.strategy = loaded.agent, loaded.basic, loaded.strategy
         self.policy_path = loaded.path
-        self.stages = load_stages(p["robot"], self.strategy, parse_stages_text(p["speed_stages"]), agents=True,
-                                  policy_dir=Path(p["stage_policy_dir"]) if p["stage_policy_dir"] else None)
-        for agent in (self.agent, *(st.agent for st in self.stages if st.agent is not None)):
-            agent.learning = bool(p["learn"])
+        self.stages = StageQueue(load_stages(
+            p["robot"], self.strategy, parse_stages_text(p["speed_stages"]), agents=True,
+            policy_dir=Path(p["stage_policy_dir"]) if p["stage_policy_dir"] else None))
+        self._set_learning(bool(p["learn"]))
         self.touchdowns = 0
         self.save_on_exit: str = p["save_on_exit"]
         self.link = LearnerLink(self, ACTION_TOPIC, self._on_event)
@@ -74,11 +80,14 @@ class BalanceAgentNode(Node):
 
     def _on_params(self, changes: dict[str, Any]) -> None:
         if "learn" in changes and hasattr(self, "agent"):
-            for agent in (self.agent, *(st.agent for st in self.stages if st.agent is not None)):
-                agent.learning = bool(changes["learn"])
+            self._set_learning(bool(changes["learn"]))
             if not self.agent.learning:
                 self.agent.drop_pending()
         self.save_on_exit = changes.get("save_on_exit", getattr(self, "save_on_exit", ""))
+
+    def _set_learning(self, on: bool) -> None:
+        for agent in (self.agent, *self.stages.agents()):
+            agent.learning = on
 
     @property
     def rejected_events(self) -> int:
@@ -97,8 +106,8 @@ class BalanceAgentNode(Node):
         theta, theta_dot = event.rolling_theta_rad, event.rolling_theta_dot_rad_s
         self.agent.learn(self.agent.error_state(theta, theta_dot), fell=False)
         stage: dict[str, float | str] = {}
-        while self.stages and self.stages[0].at_step <= self.touchdowns:  # the next basic pattern, its agent
-            st = self.stages.pop(0)
+        st = self.stages.due(self.touchdowns)
+        if st is not None:  # the next basic pattern, its agent
             assert st.agent is not None  # load_stages(agents=True)
             self.agent, self.basic, stage = st.agent, st.basic, st.parameters
             self.get_logger().info(f"touch-down {self.touchdowns}: basic pattern {st.name}")

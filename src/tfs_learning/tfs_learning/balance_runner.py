@@ -86,6 +86,24 @@ class Stage:
     parameters: dict[str, float | str] = field(default_factory=dict)
 
 
+class StageQueue:
+    """The speed stages still to come, in step order: the one due at a touch-down count, once."""
+
+    def __init__(self, stages: tuple[Stage, ...] | list[Stage] = ()) -> None:
+        self._stages = sorted(stages, key=lambda st: st.at_step)
+
+    def due(self, touchdowns: int) -> Stage | None:
+        """The stage that takes over at this touch-down, taken off the queue (None: no change)."""
+        stage = None
+        while self._stages and self._stages[0].at_step <= touchdowns:
+            stage = self._stages.pop(0)
+        return stage
+
+    def agents(self) -> list[BalanceAgent]:
+        """The agents of the stages to come."""
+        return [st.agent for st in self._stages if st.agent is not None]
+
+
 @dataclass
 class BalanceLog:
     t_s: list[float] = field(default_factory=list)  # decision times (touch-downs)
@@ -120,7 +138,7 @@ class BalanceAgentHook:
         self.log = BalanceLog()
         self.policy: str | None = None  # the file the agent came from, when it did
         self.stage_name = name or (agent.pattern if agent is not None else "")
-        self._stages = sorted(stages, key=lambda st: st.at_step)  # those still to come
+        self._stages = StageQueue(stages)
         self._touchdowns = 0
 
     def _enter(self, stage: Stage, ctrl: WalkingController, t_s: float) -> None:
@@ -145,8 +163,9 @@ class BalanceAgentHook:
         log.lateral_velocity_m_s.append(vy)
         if self.agent is not None:  # the last step's outcome, against the pattern it was walked for
             self.agent.learn(self.agent.error_state(theta, theta_dot), fell=False)
-        while self._stages and self._stages[0].at_step <= self._touchdowns:
-            self._enter(self._stages.pop(0), ctrl, sim.episode_time_s)
+        stage = self._stages.due(self._touchdowns)
+        if stage is not None:
+            self._enter(stage, ctrl, sim.episode_time_s)
         log.stage.append(self.stage_name)
         if self.agent is None:
             log.action.append(0.0)
@@ -175,19 +194,25 @@ class BalanceTrial:
 
 
 def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent | None, v0: float,
-                      lateral: LateralStart | None = None, max_steps: int = TARGET_STEPS,
+                      lateral: LateralStart | None = None, max_steps: int | None = TARGET_STEPS,
                       max_duration_s: float | None = None, strategy: str = "c1",
-                      heading_gain: float = 0.0) -> BalanceTrial:
-    """Walk from the touch-down start until a fall, ``max_steps`` touch-downs or ``max_duration_s``
-    (``heading_gain``: the controller's heading hold, ``WalkingController3D``)."""
-    period = math.pi / pattern.omega_h_rad_s
-    duration = max_duration_s if max_duration_s is not None else 2.0 * period * (max_steps + 2)
-    hook = BalanceAgentHook(agent, basic, robot, strategy)
+                      heading_gain: float = 0.0, stages: tuple[Stage, ...] | list[Stage] = (),
+                      name: str = "") -> BalanceTrial:
+    """Walk from the touch-down start until a fall, ``max_steps`` touch-downs (None: no limit) or
+    ``max_duration_s`` (``heading_gain``: the controller's heading hold, ``WalkingController3D``;
+    ``stages``: a variable-speed scenario's later basic patterns, ``name`` the first's)."""
+    if max_duration_s is not None:
+        duration = max_duration_s
+    elif max_steps is not None:
+        duration = 2.0 * math.pi / pattern.omega_h_rad_s * (max_steps + 2)
+    else:
+        raise ValueError("run_balance_trial needs max_steps or max_duration_s")
+    hook = BalanceAgentHook(agent, basic, robot, strategy, stages, name)
     ep = Episode(robot, parse_terrain("flat"), pattern, v0, duration, gains=None, frontal=basic, lateral=lateral,
                  tick_hook=hook, heading_gain=heading_gain)
     try:
         while ep.tick():
-            if ep.ctrl.support.touchdowns >= max_steps:
+            if max_steps is not None and ep.ctrl.support.touchdowns >= max_steps:
                 break
     finally:
         res = ep.close()
@@ -301,19 +326,17 @@ def stages_text(stages: Any) -> str:
     return ",".join(f"{st.at_step}:{st.pattern}" for st in stages)
 
 
-def parse_stages_text(text: str) -> list[Any]:
-    """The reverse of ``stages_text``; ValueError (one line) for a malformed entry."""
-    from mujoco_bridge.core.scenario import SpeedStage
+def parse_stages_text(text: str) -> tuple[Any, ...]:
+    """The reverse of ``stages_text``, validated as a scenario's ``speed_stages``; ValueError
+    (ConfigError, one line) for a malformed entry."""
+    from mujoco_bridge.core.scenario import speed_stages_from
 
-    out: list[SpeedStage] = []
+    items = []
     for item in filter(None, (t.strip() for t in text.split(","))):
         step, sep, pattern = item.partition(":")
-        if not sep or not step.strip().isdigit() or int(step) < 1 or not pattern.strip():
-            raise ValueError(f"speed_stages: {item!r} is not STEP:PATTERN (STEP a touch-down count >= 1)")
-        if out and int(step) <= out[-1].at_step:
-            raise ValueError(f"speed_stages: step {int(step)} does not come after {out[-1].at_step}")
-        out.append(SpeedStage(int(step), pattern.strip()))
-    return out
+        items.append({"at_step": int(step) if step.strip().isdigit() else step, "pattern": pattern.strip()} if sep
+                     else item)
+    return speed_stages_from(items, "speed_stages")
 
 
 def hook_from_policy(policy: str | Path | None, robot_name: str, pattern_name: str,

@@ -20,43 +20,32 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import replace
-from typing import Any
 
 import numpy as np
 
 from mujoco_bridge.core.robot import RobotSpec
-from mujoco_bridge.core.terrain import parse_terrain
-from tfs_controller.episode import Episode
 from tfs_controller.initial_state_3d import LateralStart
-from tfs_learning.balance_runner import BalanceAgentHook, BalanceLog, Stage, measure_target
+from tfs_learning.balance_runner import BalanceLog, BalanceTrial, Stage, measure_target, run_balance_trial
 from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord
 
 TRANSITION_STEPS = 2  # touch-downs after a switch left out of the new pattern's target
 
 
-def walk_stages(robot: RobotSpec, first: Stage, stages: list[Stage], v0: float, lateral: LateralStart | None,
-                duration_s: float, heading_gain: float, strategy: str) -> tuple[BalanceAgentHook, Any, int, float]:
-    """One walk of the scenario (each stage's agent as it is: learning or not); (hook, result,
-    touch-downs, time walked)."""
-    hook = BalanceAgentHook(first.agent, first.basic, robot, strategy, [replace(st) for st in stages], name=first.name)
-    ep = Episode(robot, parse_terrain("flat"), first.pattern, v0, duration_s, gains=None, frontal=first.basic,
-                 lateral=lateral, tick_hook=hook, heading_gain=heading_gain)
-    try:
-        while ep.tick():
-            pass
-    finally:
-        res = ep.close()
-    hook.finish(res.fell or res.diverged is not None)
-    return hook, res, ep.ctrl.support.touchdowns, ep.sim.episode_time_s
+def _walk(robot: RobotSpec, first: Stage, stages: list[Stage], v0: float, lateral: LateralStart | None,
+          duration_s: float, heading_gain: float, strategy: str) -> BalanceTrial:
+    """One walk of the scenario, each stage's agent as it is (learning or not)."""
+    return run_balance_trial(robot, first.pattern, first.basic, first.agent, v0, lateral, max_steps=None,
+                             max_duration_s=duration_s, strategy=strategy, heading_gain=heading_gain, stages=stages,
+                             name=first.name)
 
 
 def stage_targets(robot: RobotSpec, first: Stage, stages: list[Stage], v0: float, lateral: LateralStart | None,
                   duration_s: float, heading_gain: float, strategy: str) -> dict[str, tuple[float, float]]:
     """Each basic pattern's touch-down state in the scenario walked unadjusted (module docstring)."""
     bare = [replace(st, agent=None) for st in (first, *stages)]
-    hook, res, _, _ = walk_stages(robot, bare[0], bare[1:], v0, lateral, duration_s, heading_gain, strategy)
-    log: BalanceLog = hook.log
-    fell_last = 1 if res.fell or res.diverged is not None else 0  # the fall has begun at the last touch-down
+    walk = _walk(robot, bare[0], bare[1:], v0, lateral, duration_s, heading_gain, strategy)
+    log: BalanceLog = walk.log
+    fell_last = 1 if walk.fell else 0  # the fall has begun at the last touch-down
     out: dict[str, tuple[float, float]] = {}
     for i, st in enumerate(bare):
         idx = [k for k, name in enumerate(log.stage[:len(log.stage) - fell_last]) if name == st.name]
@@ -79,12 +68,11 @@ def train_stages(robot: RobotSpec, first: Stage, stages: list[Stage], v0: float,
     start = time.perf_counter()
     for k in range(1, trials + 1):
         t0 = time.perf_counter()
-        _, res, steps, walked = walk_stages(robot, first, stages, v0, lateral, duration_s, heading_gain, strategy)
-        fell = res.fell or res.diverged is not None
-        rec = BalanceTrialRecord(k, steps, round(walked, 3), fell, res.fall_reason or res.diverged,
+        walk = _walk(robot, first, stages, v0, lateral, duration_s, heading_gain, strategy)
+        rec = BalanceTrialRecord(k, walk.steps, round(walk.time_walked_s, 3), walk.fell, walk.fall_reason,
                                  round(time.perf_counter() - t0, 2))
         run.trials.append(rec)
-        if not fell:  # an episode ends at its duration or a fall
+        if not walk.fell:  # a walk ends at its duration or a fall
             run.trials_to_target = k
         progress(rec)
         if run.trials_to_target is not None:

@@ -30,9 +30,9 @@ from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.node_runner import run_node
 from mujoco_bridge.ros_params import declare_params
 from tfs_pattern_gen.core.frontal import FrontalPattern
-from tfs_pattern_gen.core.pattern_file import load_pattern, online_values
+from tfs_pattern_gen.core.pattern_file import load_pattern, online_values, sagittal_values
 from tfs_pattern_gen.core.pattern_msg import FIELDS, FIELDS_3D, LAYOUT_LABEL, LAYOUT_LABEL_3D, pattern_to_array
-from tfs_pattern_gen.core.tfs import I_CH, I_CK, JOINT_NAMES, TfsPattern
+from tfs_pattern_gen.core.tfs import JOINT_NAMES, TfsPattern
 from tfs_pattern_gen.pattern_gen_params import (
     BALANCE_PARAMS,
     BASIC_PATTERN_PARAM,
@@ -110,10 +110,7 @@ class PatternGenNode(Node):
         if (loaded.frontal is None) != (self.frontal_file is None):
             kind = "3D" if self.frontal_file is not None else "planar"
             raise ValueError(f"basic_pattern: {loaded.name} is not {kind}, as the walk's pattern is")
-        x = self.pattern.effective_chromosome()
-        keep = {"omega_h_rad_s": self.pattern.omega_h_rad_s, "R_I": self.pattern.R_I, "R_II": self.pattern.R_II,
-                "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
-        return self._apply(loaded.pattern, keep), loaded.frontal, loaded.name
+        return self._apply(loaded.pattern, sagittal_values(self.pattern)), loaded.frontal, loaded.name
 
     def frontal_pattern(self) -> FrontalPattern | None:
         """The file's frontal reference with this node's frontal parameters (eqs 6.8, 6.11, 7.1)."""

@@ -135,7 +135,7 @@ def load_scenario(name_or_path: str) -> Scenario:
     if v0 is not None and not _finite(v0):
         raise ConfigError(source, "v0_mps", f"must be a finite speed in m/s, got {_short(v0)}")
     changes = _parameter_changes(doc.get("parameter_changes"), source)
-    stages = _speed_stages(doc.get("speed_stages"), source)
+    stages = speed_stages_from(doc.get("speed_stages"), source)
     supervisor = doc.get("supervisor", True)
     if not isinstance(supervisor, bool):
         raise ConfigError(source, "supervisor", f"must be true or false, got {supervisor!r}")
@@ -231,7 +231,7 @@ def _parameter_changes(items: Any, source: str) -> tuple[ParameterChange, ...]:
     return tuple(sorted(out, key=lambda c: c.t_s))
 
 
-def _speed_stages(items: Any, source: str) -> tuple[SpeedStage, ...]:
+def speed_stages_from(items: Any, source: str) -> tuple[SpeedStage, ...]:
     """Validate ``speed_stages``: a list of {at_step, pattern}, at_step >= 1 and increasing."""
     if items is None:
         return ()

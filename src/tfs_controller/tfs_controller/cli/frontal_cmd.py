@@ -27,6 +27,7 @@ from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.frontal_search import StepOutcome, first_step, search_basic_frontal, search_damping
 from tfs_controller.initial_state_3d import THESIS_ROLL_RATE_RAD_S, LateralStart, natural_roll_rate_rad_s
 from tfs_pattern_gen.core.pattern_file import load_pattern, save_pattern
+from tfs_pattern_gen.pattern_gen_params import ONLINE_PARAMS
 
 
 def _print_outcome(o: StepOutcome, check_steps: int, steps_walked: int) -> None:
@@ -41,6 +42,9 @@ def _print_outcome(o: StepOutcome, check_steps: int, steps_walked: int) -> None:
     print(f"steps walked with it unadjusted (of {check_steps}): {steps_walked}")
 
 
+_ONLINE = {spec.name: spec for spec in ONLINE_PARAMS}
+
+
 def _speed_options(args: argparse.Namespace) -> str:
     return ("" if args.omega_h is None else f" --omega-h {args.omega_h:g}") + (
         "" if args.step_scale is None else f" --step-scale {args.step_scale:g}")
@@ -52,14 +56,16 @@ def load_at_speed(args: argparse.Namespace) -> Any:
     (variable-speed walking, thesis 6.4, 7.3)."""
     pf = load_pattern(args.pattern)
     changes: dict[str, float] = {}
-    if args.omega_h is not None:
-        if not 1.0 <= args.omega_h <= 12.0:
-            raise ValueError(f"--omega-h must be within 1 .. 12 rad/s, got {args.omega_h:g}")
-        changes["omega_h_rad_s"] = args.omega_h
-    if args.step_scale is not None:
-        if not 0.1 <= args.step_scale <= 2.0:
-            raise ValueError(f"--step-scale must be within 0.1 .. 2, got {args.step_scale:g}")
-        changes["R_I"] = changes["R_II"] = args.step_scale
+    for option, value, keys in (("--omega-h", args.omega_h, ("omega_h_rad_s",)),
+                                ("--step-scale", args.step_scale, ("R_I", "R_II"))):
+        if value is None:
+            continue
+        spec = _ONLINE[keys[0]]  # the range /tfs_pattern_gen takes online
+        low, high = float(spec.low or 0.0), float(spec.high or 0.0)
+        unit = f" {spec.unit}" if spec.unit else ""
+        if not low <= value <= high:
+            raise ValueError(f"{option} must be within {low:g} .. {high:g}{unit}, got {value:g}")
+        changes.update(dict.fromkeys(keys, value))
     return replace(pf, pattern=pf.pattern.with_changes(**changes)) if changes else pf
 
 

@@ -80,6 +80,37 @@ def plot_run(run: BalanceTrainingRun, strategy: str, path: Path) -> list[Path]:
     return out
 
 
+def agent_config(strategy: str, args: argparse.Namespace) -> BalanceAgentConfig:
+    """The strategy's agent config (``--config``, else the package's), with ``--q-init`` when given."""
+    config = BalanceAgentConfig.for_strategy(strategy, args.config)
+    if args.q_init is not None:
+        config = BalanceAgentConfig(**{**vars(config), "q_init": args.q_init})
+    return config
+
+
+class TrialProgress:
+    """The training's progress bar on stderr (a line a trial when stderr is no terminal)."""
+
+    def __init__(self, trials: int, desc: str, reached: str, show_best: bool) -> None:
+        from tqdm import tqdm
+
+        self.bar = tqdm(total=trials, desc=desc, unit="trial", file=sys.stderr, dynamic_ncols=True, disable=None)
+        self.reached, self.show_best, self.best = reached, show_best, 0
+
+    def __call__(self, rec: BalanceTrialRecord) -> None:
+        self.best = max(self.best, rec.steps)
+        best = {"best": self.best} if self.show_best else {}
+        self.bar.set_postfix(steps=rec.steps, **best, walked=f"{rec.time_walked_s:.1f}s")
+        self.bar.update(1)
+        if self.bar.disable:
+            print(f"trial {rec.trial}: {rec.steps} steps, {rec.time_walked_s:.1f} s "
+                  f"({rec.fall_reason or self.reached})" + (f"; best {self.best}" if self.show_best else ""),
+                  file=sys.stderr, flush=True)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
 def _setup(args: argparse.Namespace) -> tuple[Any, ...]:
     if args.trials < 1:
         raise ConfigError("--trials", "value", f"must be >= 1, got {args.trials}")
@@ -89,9 +120,7 @@ def _setup(args: argparse.Namespace) -> tuple[Any, ...]:
     pf = load_pattern(args.pattern)
     try:
         pf.check_robot(robot.name, robot.is_3d)
-        config = BalanceAgentConfig.for_strategy(args.strategy, args.config)
-        if args.q_init is not None:
-            config = BalanceAgentConfig(**{**vars(config), "q_init": args.q_init})
+        config = agent_config(args.strategy, args)
     except ValueError as err:
         if isinstance(err, ConfigError):
             raise
@@ -118,23 +147,10 @@ def _train(args: argparse.Namespace) -> int:
     if args.prelearn:
         return _prelearn(args, robot, pf, config, basic, v0, target, lateral)
     agent = BalanceAgent(config, robot.name, pf.name, target, seed=args.seed)
-    from tqdm import tqdm
-
-    bar = tqdm(total=args.trials, desc=f"train balance {args.strategy}", unit="trial", file=sys.stderr,
-               dynamic_ncols=True, disable=None)
-    best = [0]
-
-    def progress(rec: BalanceTrialRecord) -> None:
-        best[0] = max(best[0], rec.steps)
-        bar.set_postfix(steps=rec.steps, best=best[0], walked=f"{rec.time_walked_s:.1f}s")
-        bar.update(1)
-        if bar.disable:
-            print(f"trial {rec.trial}: {rec.steps} steps, {rec.time_walked_s:.1f} s "
-                  f"({rec.fall_reason or 'target reached'}); best {best[0]}", file=sys.stderr, flush=True)
-
+    progress = TrialProgress(args.trials, f"train balance {args.strategy}", "target reached", show_best=True)
     run = train_balance(robot, pf.pattern, basic, agent, v0, args.trials, lateral, target_steps=args.target_steps,
                         progress=progress, heading_gain=args.heading_gain)
-    bar.close()
+    progress.close()
     command = (f"tfs train balance --robot {shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} "
                f"--strategy {args.strategy} --trials {args.trials} --target-steps {args.target_steps} "
                f"--seed {args.seed}" + ("" if args.v0 is None else f" --v0 {args.v0}")

@@ -6,21 +6,19 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import load_scenario
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_runner import Stage, load_stages, policy_file, strategy_of
-from tfs_learning.core.balance_agent import BalanceAgent, BalanceAgentConfig
-from tfs_learning.train_balance import BalanceTrialRecord
+from tfs_learning.core.balance_agent import BalanceAgent
 from tfs_learning.train_stages import stage_targets, train_stages
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
 def train_scenario(args: argparse.Namespace) -> int:
-    from tfs_learning.cli.train_balance_cmd import RefusedError, plot_run
+    from tfs_learning.cli.train_balance_cmd import RefusedError, TrialProgress, agent_config, plot_run
 
     sc = load_scenario(args.scenario)
     if not sc.speed_stages or sc.pattern is None:
@@ -29,9 +27,7 @@ def train_scenario(args: argparse.Namespace) -> int:
     try:
         pf.check_robot(robot.name, robot.is_3d)
         strategy = strategy_of(pf.frontal)
-        config = BalanceAgentConfig.for_strategy(strategy, args.config)
-        if args.q_init is not None:
-            config = BalanceAgentConfig(**{**vars(config), "q_init": args.q_init})
+        config = agent_config(strategy, args)
         later = load_stages(robot.name, strategy, sc.speed_stages, agents=False)
     except ValueError as err:
         raise RefusedError(str(err)) from err
@@ -45,20 +41,9 @@ def train_scenario(args: argparse.Namespace) -> int:
     stages = [first, *later]
     for i, st in enumerate(stages):
         st.agent = BalanceAgent(config, robot.name, st.name, targets[st.name], seed=args.seed + i)
-    from tqdm import tqdm
-
-    bar = tqdm(total=args.trials, desc=f"train balance {sc.name}", unit="trial", file=sys.stderr,
-               dynamic_ncols=True, disable=None)
-
-    def progress(rec: BalanceTrialRecord) -> None:
-        bar.set_postfix(steps=rec.steps, walked=f"{rec.time_walked_s:.1f}s")
-        bar.update(1)
-        if bar.disable:
-            print(f"trial {rec.trial}: {rec.steps} steps, {rec.time_walked_s:.1f} s "
-                  f"({rec.fall_reason or 'walked through'})", file=sys.stderr, flush=True)
-
+    progress = TrialProgress(args.trials, f"train balance {sc.name}", "walked through", show_best=False)
     run = train_stages(robot, first, later, v0, lateral, sc.duration_s, args.trials, heading, strategy, progress)
-    bar.close()
+    progress.close()
     command = (f"tfs train balance --scenario {sc.name} --trials {args.trials} --seed {args.seed}"
                + ("" if args.q_init is None else f" --q-init {args.q_init}"))
     out: Path = args.out

@@ -177,14 +177,18 @@ def save_pattern(path: Path, data: dict[str, Any]) -> None:
     path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
 
 
+def sagittal_values(pattern: TfsPattern) -> dict[str, float]:
+    """A pattern's sagittal online parameters (pattern_gen_params): omega_h, R_I, R_II and the
+    posture it walks (its c_h / c_k overrides, else the chromosome's genes)."""
+    x = pattern.effective_chromosome()
+    return {"omega_h_rad_s": pattern.omega_h_rad_s, "R_I": pattern.R_I, "R_II": pattern.R_II,
+            "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
+
+
 def online_values(pf: PatternFile) -> dict[str, float]:
-    """The online parameters a pattern file starts /tfs_pattern_gen with (pattern_gen_params):
-    omega_h, R_I, R_II, the posture it walks (its c_h / c_k overrides, else the chromosome's genes)
-    and, for a 3D file, its frontal R, c, c1 (eq 6.11) and phi (a damping reference)."""
-    base = pf.pattern
-    x = base.effective_chromosome()
-    values = {"omega_h_rad_s": base.omega_h_rad_s, "R_I": base.R_I, "R_II": base.R_II,
-              "c_h_rad": float(x[I_CH]), "c_k_rad": float(x[I_CK])}
+    """The online parameters a pattern file starts /tfs_pattern_gen with: ``sagittal_values`` and,
+    for a 3D file, its frontal R, c, c1 (eq 6.11) and phi (a damping reference)."""
+    values = sagittal_values(pf.pattern)
     f = pf.frontal
     if f is not None:
         values.update(frontal_r=f.r, frontal_c_rad=f.c)
