@@ -98,9 +98,10 @@ def test_a_killed_balance_agent_leaves_the_robot_walking_and_the_controller_stop
     assert not summary["fell"] and summary["sim_time_s"] == pytest.approx(DURATION_S, abs=0.01)
     # The first touch-down after the kill waits decision_wait_s in vain, the later ones not at all.
     assert text.count("no /tfs_pattern within decision_wait_s") == 1, text[-3000:]
+    # Late commands are a wall-time figure (one wait in vain costs one here, more on a loaded
+    # machine): printed, not asserted; `tfs soak` measures lateness.
     late = int(next(ln for ln in text.splitlines() if "slowest round trip" in ln).split("late commands ")[1]
                .split()[0])
-    assert late <= 1
     print(f"FIGURE kill balance agent: exit {code}, {summary['steps']} steps, fell {summary['fell']}, "
           f"late commands {late}")
 
