@@ -86,3 +86,14 @@ def test_the_pre_learning_search_walks_on_from_its_states(tmp_path: Path) -> Non
     assert len(doc["states"]) == 4 and doc["restarts"] == 0
     assert all(s["walked_on"] and s["surviving_actions"] == 41 for s in doc["states"])  # every c1 of +-0.02
     assert np.isfinite(doc["bound_theta_rad"]) and doc["bound_theta_rad"] < 0.05
+
+
+def test_a_pre_learning_search_too_short_for_bounds_says_so(tmp_path: Path) -> None:
+    """Two states: neither is walked 3 steps beyond, so there are no bounds yet; said in words and
+    null in the JSON (it printed nan before)."""
+    run = tmp_path / "prelearn.json"
+    done = tfs("train", "balance", "--prelearn", "--states", "2", "--json", str(run), timeout_s=600)
+    assert done.returncode == 0, done.stderr
+    assert "bounds: none yet" in done.stdout and "nan" not in done.stdout, done.stdout
+    doc = json.loads(run.read_text())
+    assert doc["bound_theta_rad"] is None and doc["bound_theta_dot_rad_s"] is None

@@ -6,6 +6,14 @@ the frontal parameter at every touch-down and learning online, until it falls or
 first trial that reaches the target (the thesis's "the experiment was terminated when the target
 of 50 steps of stable walking was achieved") or after ``trials``.
 
+With ``check_s`` (beyond the thesis: a trained policy, learning off, should walk on), every trial
+walks up to ``check_s`` seconds instead, and one that walks it through is followed by a check: a
+copy of the agent with learning off walks ``check_s`` seconds from the same start. Training then
+stops at the first check without a fall, not at the first trial that reaches the target; a check
+that falls leaves the agent as it was, and training goes on. ``trials_to_target`` is still the
+first trial that walked ``target_steps`` steps (its first steps are those of the shorter trial,
+learning included), the thesis's count.
+
 Deterministic for a seed: the trials start from the same state, the episodes have no
 randomness, and the only random choice, the tie-break between equally valued actions, comes
 from the learner's generator seeded with ``seed``.
@@ -13,6 +21,7 @@ from the learner's generator seeded with ``seed``.
 
 from __future__ import annotations
 
+import copy
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -36,9 +45,23 @@ class BalanceTrialRecord:
 
 
 @dataclass
+class FrozenCheck:
+    """A check of the agent with learning off after ``trial`` (module docstring)."""
+
+    trial: int
+    steps: int
+    time_walked_s: float
+    fell: bool
+    fall_reason: str | None
+    wall_s: float
+
+
+@dataclass
 class BalanceTrainingRun:
     trials: list[BalanceTrialRecord] = field(default_factory=list)
     trials_to_target: int | None = None
+    checks: list[FrozenCheck] = field(default_factory=list)
+    check_s: float | None = None
     wall_time_s: float = 0.0
     decisions: list[tuple[float, float, float]] = field(default_factory=list)  # (action, P0 m, v_y m/s)
 
@@ -46,10 +69,25 @@ class BalanceTrainingRun:
     def best_steps(self) -> int:
         return max((t.steps for t in self.trials), default=0)
 
+    @property
+    def checked(self) -> FrozenCheck | None:
+        """The check training stopped at (None: none walked ``check_s`` through, or no checks)."""
+        return next((c for c in self.checks if not c.fell), None)
+
+    @property
+    def done(self) -> bool:
+        """Training reached what it was asked: the target, and with ``check_s`` a check walked through."""
+        return self.trials_to_target is not None and (self.check_s is None or self.checked is not None)
+
     def to_dict(self) -> dict[str, Any]:
-        return {"trials": len(self.trials), "trials_to_target": self.trials_to_target,
-                "best_steps": self.best_steps, "wall_time_s": round(self.wall_time_s, 1),
-                "history": [vars(t) for t in self.trials]}
+        out = {"trials": len(self.trials), "trials_to_target": self.trials_to_target,
+               "best_steps": self.best_steps, "wall_time_s": round(self.wall_time_s, 1),
+               "history": [vars(t) for t in self.trials]}
+        if self.check_s is not None:
+            checked = self.checked
+            out |= {"check_s": self.check_s, "trials_to_check": None if checked is None else checked.trial,
+                    "checks": [vars(c) for c in self.checks]}
+        return out
 
 
 def _decisions(log: BalanceLog) -> list[tuple[float, float, float]]:
@@ -57,25 +95,46 @@ def _decisions(log: BalanceLog) -> list[tuple[float, float, float]]:
     return list(zip(log.action, log.lateral_offset_m, log.lateral_velocity_m_s, strict=True))
 
 
+def _frozen_check(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent, v0: float,
+                  lateral: LateralStart | None, check_s: float, heading_gain: float, trial: int) -> FrozenCheck:
+    """The agent as it is now, learning off (as ``tfs walk --agent balance`` loads it), for ``check_s``."""
+    frozen = copy.deepcopy(agent)
+    frozen.learning = False
+    t0 = time.perf_counter()
+    walk = run_balance_trial(robot, pattern, basic, frozen, v0, lateral, max_steps=None, max_duration_s=check_s,
+                             heading_gain=heading_gain)
+    return FrozenCheck(trial, walk.steps, round(walk.time_walked_s, 3), walk.fell, walk.fall_reason,
+                       round(time.perf_counter() - t0, 2))
+
+
 def train_balance(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent, v0: float,
                   trials: int, lateral: LateralStart | None = None, target_steps: int = TARGET_STEPS,
                   progress: Callable[[BalanceTrialRecord], None] = lambda r: None,
-                  heading_gain: float = 0.0) -> BalanceTrainingRun:
-    """The loop of the module docstring; ``progress(record)`` after every trial."""
-    run = BalanceTrainingRun()
+                  heading_gain: float = 0.0, check_s: float | None = None,
+                  on_check: Callable[[FrozenCheck], None] = lambda c: None) -> BalanceTrainingRun:
+    """The loop of the module docstring; ``progress(record)`` after every trial, ``on_check`` after
+    every check."""
+    run = BalanceTrainingRun(check_s=check_s)
     start = time.perf_counter()
     for k in range(1, trials + 1):
         t0 = time.perf_counter()
-        trial = run_balance_trial(robot, pattern, basic, agent, v0, lateral, max_steps=target_steps,
-                                  heading_gain=heading_gain)
+        if check_s is None:
+            trial = run_balance_trial(robot, pattern, basic, agent, v0, lateral, max_steps=target_steps,
+                                      heading_gain=heading_gain)
+        else:
+            trial = run_balance_trial(robot, pattern, basic, agent, v0, lateral, max_steps=None,
+                                      max_duration_s=check_s, heading_gain=heading_gain)
         rec = BalanceTrialRecord(k, trial.steps, round(trial.time_walked_s, 3), trial.fell, trial.fall_reason,
                                  round(time.perf_counter() - t0, 2))
         run.trials.append(rec)
-        if trial.steps >= target_steps and not trial.fell:
+        if run.trials_to_target is None and trial.steps >= target_steps and (check_s is not None or not trial.fell):
             run.trials_to_target = k
-            run.decisions = _decisions(trial.log)
+            run.decisions = _decisions(trial.log)[:target_steps]
         progress(rec)
-        if run.trials_to_target is not None:
+        if check_s is not None and not trial.fell:
+            run.checks.append(_frozen_check(robot, pattern, basic, agent, v0, lateral, check_s, heading_gain, k))
+            on_check(run.checks[-1])
+        if run.done:
             break
     run.wall_time_s = time.perf_counter() - start
     return run

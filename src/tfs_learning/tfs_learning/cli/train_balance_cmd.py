@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import shlex
 import sys
 from pathlib import Path
@@ -18,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from mujoco_bridge.cli.argtypes import finite_float
+from mujoco_bridge.cli.argtypes import finite_float, positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from tfs_controller.cli.walk_cmd import heading_gain_arg
@@ -26,7 +27,7 @@ from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_prelearn import PrelearnState, prelearn
 from tfs_learning.balance_runner import TARGET_STEPS, measure_target
 from tfs_learning.core.balance_agent import STRATEGIES, BalanceAgent, BalanceAgentConfig
-from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, train_balance
+from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, FrozenCheck, train_balance
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
@@ -148,20 +149,29 @@ def _train(args: argparse.Namespace) -> int:
         return _prelearn(args, robot, pf, config, basic, v0, target, lateral)
     agent = BalanceAgent(config, robot.name, pf.name, target, seed=args.seed)
     progress = TrialProgress(args.trials, f"train balance {args.strategy}", "target reached", show_best=True)
+    def on_check(c: FrozenCheck) -> None:
+        progress.bar.write(f"check after trial {c.trial}, learning off: {c.steps} steps, {c.time_walked_s:.1f} s "
+                           f"({c.fall_reason or 'walked through'}; {c.wall_s:.0f} s)", file=sys.stderr)
+
     run = train_balance(robot, pf.pattern, basic, agent, v0, args.trials, lateral, target_steps=args.target_steps,
-                        progress=progress, heading_gain=args.heading_gain)
+                        progress=progress, heading_gain=args.heading_gain, check_s=args.check_s, on_check=on_check)
     progress.close()
     command = (f"tfs train balance --robot {shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} "
                f"--strategy {args.strategy} --trials {args.trials} --target-steps {args.target_steps} "
                f"--seed {args.seed}" + ("" if args.v0 is None else f" --v0 {args.v0}")
                + ("" if args.q_init is None else f" --q-init {args.q_init}")
-               + ("" if not args.heading_gain else f" --heading-gain {args.heading_gain:g}"))
+               + ("" if not args.heading_gain else f" --heading-gain {args.heading_gain:g}")
+               + ("" if args.check_s is None else f" --check-s {args.check_s:g}"))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
                           "trials_to_target": run.trials_to_target, "v0_mps": v0,
-                          "heading_gain": args.heading_gain})
+                          "heading_gain": args.heading_gain} | _check_meta(run))
     reached = (f"reached {args.target_steps} steps at trial {run.trials_to_target}" if run.trials_to_target
                else f"did not reach {args.target_steps} steps in {len(run.trials)} trials (best {run.best_steps})")
+    if args.check_s is not None:
+        checked = run.checked
+        reached += (f"; learning off it walked {args.check_s:g} s ({checked.steps} steps) after trial {checked.trial}"
+                    if checked else f"; no check of {len(run.checks)} walked {args.check_s:g} s learning off")
     print(f"{reached}, {run.wall_time_s:.0f} s; policy {args.out}")
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
@@ -174,7 +184,15 @@ def _train(args: argparse.Namespace) -> int:
         args.json.write_text(json.dumps(doc, indent=2), encoding="utf-8")
         for p in plot_run(run, args.strategy, args.json.with_suffix(".png")):
             print(f"plot: {p}")
-    return 0 if run.trials_to_target is not None else 1
+    return 0 if run.done else 1
+
+
+def _check_meta(run: BalanceTrainingRun) -> dict[str, Any]:
+    """The policy file's record of the learning-off check training stopped at (``--check-s``)."""
+    if run.check_s is None:
+        return {}
+    checked = run.checked
+    return {"check_s": run.check_s, "trials_to_check": None if checked is None else checked.trial}
 
 
 def _prelearn(args: argparse.Namespace, robot: Any, pf: Any, config: BalanceAgentConfig, basic: Any, v0: float,
@@ -190,11 +208,15 @@ def _prelearn(args: argparse.Namespace, robot: Any, pf: Any, config: BalanceAgen
     ok = sum(s.walked_on for s in result.states)
     print(f"pre-learning: {len(result.states)} states ({ok} walked on, {len(result.states) - ok} failed, "
           f"{result.restarts} restarts)")
-    print(f"bounds: |d theta| < {b_theta:.4f} rad, |d theta_dot| < {b_rate:.4f} rad/s "
-          f"(the thesis's HOAP-I: 0.01, 0.2)")
+    if math.isnan(b_theta):
+        print("bounds: none yet, no state was walked 3 steps beyond (collect more with --states)")
+    else:
+        print(f"bounds: |d theta| < {b_theta:.4f} rad, |d theta_dot| < {b_rate:.4f} rad/s "
+              f"(the thesis's HOAP-I: 0.01, 0.2)")
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({"bound_theta_rad": b_theta, "bound_theta_dot_rad_s": b_rate,
+        b_theta_doc, b_rate_doc = (None, None) if math.isnan(b_theta) else (b_theta, b_rate)
+        args.json.write_text(json.dumps({"bound_theta_rad": b_theta_doc, "bound_theta_dot_rad_s": b_rate_doc,
                                          "target": list(target), "restarts": result.restarts,
                                          "states": [vars(s) for s in result.states]}, indent=2), encoding="utf-8")
     return 0
@@ -216,6 +238,10 @@ def register_balance(agents: argparse._SubParsersAction) -> None:
     b.add_argument("--heading-gain", type=heading_gain_arg, default=0.0, metavar="G",
                    help="the controller's heading hold in every trial (as tfs walk --heading-gain; default 0: "
                         "eq 6.7); kept in the policy file")
+    b.add_argument("--check-s", type=positive_float, default=None, metavar="S",
+                   help="beyond the thesis: every trial walks up to S s, and one that walks it through is "
+                        "checked with learning off for S s; training stops at the first check without a fall "
+                        "(trials_to_target stays the first trial of --target-steps steps)")
     b.add_argument("--out", type=Path, default=None, help="policy file to write (.npz; required unless --prelearn)")
     b.add_argument("--json", type=Path, default=None, help="run record; plots go next to it (.png)")
     b.add_argument("--scenario", default=None, metavar="SCENARIO",
