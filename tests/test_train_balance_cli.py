@@ -97,3 +97,40 @@ def test_a_pre_learning_search_too_short_for_bounds_says_so(tmp_path: Path) -> N
     assert "bounds: none yet" in done.stdout and "nan" not in done.stdout, done.stdout
     doc = json.loads(run.read_text())
     assert doc["bound_theta_rad"] is None and doc["bound_theta_dot_rad_s"] is None
+
+
+def test_check_s_trains_on_until_the_policy_learning_off_walks_the_check(tmp_path: Path) -> None:
+    """`--check-s S`: a trial that walks S s is followed by a learning-off walk of S s; one that
+    falls leaves training going; the policy written is one whose check walked through, and `tfs walk`
+    with it walks what the check walked."""
+    policy, run = tmp_path / "p.npz", tmp_path / "run.json"
+    done = tfs("train", "balance", "--pattern", "hoap1_damping", "--strategy", "phi", "--target-steps", "4",
+               "--check-s", "4", "--trials", "30", "--seed", "1", "--out", str(policy), "--json", str(run),
+               timeout_s=600)
+    doc = json.loads(run.read_text())
+    history, checks = doc["history"], doc["checks"]
+    assert doc["check_s"] == 4.0 and checks, done.stderr
+    for c in checks:  # a check only after a trial that walked the S s
+        assert not history[c["trial"] - 1]["fell"] and history[c["trial"] - 1]["time_walked_s"] == 4.0
+    assert all(c["fell"] for c in checks[:-1]), "training stops at the first check that walks through"
+    assert doc["trials_to_target"] == next(t["trial"] for t in history if t["steps"] >= 4)
+    if doc["trials_to_check"] is None:
+        assert done.returncode == 1 and checks[-1]["fell"]
+        return
+    assert done.returncode == 0 and doc["trials_to_check"] == checks[-1]["trial"] == doc["trials"]
+    assert "learning off it walked 4 s" in done.stdout
+    summary = tmp_path / "walk.json"
+    tfs("walk", "--robot", "hoap1", "--pattern", "hoap1_damping", "--agent", "balance", "--policy", str(policy),
+        "--v0", "0.3", "--no-supervisor", "--duration", "4", "--json", str(summary), "--bag", str(tmp_path / "bag"),
+        timeout_s=300)
+    walked = json.loads(summary.read_text())
+    assert not walked["fell"] and walked["steps"] == checks[-1]["steps"]
+    print(f"FIGURE check-s: {len(checks)} checks, {sum(c['fell'] for c in checks)} fell, policy after trial "
+          f"{doc['trials_to_check']}, walked {walked['steps']} steps")
+
+
+def test_a_check_shorter_than_the_target_is_refused_in_one_line() -> None:
+    done = tfs("train", "balance", "--pattern", "hoap1_damping", "--strategy", "phi", "--check-s", "8",
+               "--out", "/nonexistent/p.npz", timeout_s=120)
+    assert done.returncode == 2 and "--check-s" in done.stderr and "shorter than the 50 steps" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1, done.stderr

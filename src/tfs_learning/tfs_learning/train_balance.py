@@ -22,6 +22,7 @@ from the learner's generator seeded with ``seed``.
 from __future__ import annotations
 
 import copy
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -95,6 +96,11 @@ def _decisions(log: BalanceLog) -> list[tuple[float, float, float]]:
     return list(zip(log.action, log.lateral_offset_m, log.lateral_velocity_m_s, strict=True))
 
 
+def target_walk_s(pattern: TfsPattern, target_steps: int) -> float:
+    """How long ``target_steps`` steps take (a step lasts Ts = pi / omega_h)."""
+    return target_steps * math.pi / pattern.omega_h_rad_s
+
+
 def _frozen_check(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent, v0: float,
                   lateral: LateralStart | None, check_s: float, heading_gain: float, trial: int) -> FrozenCheck:
     """The agent as it is now, learning off (as ``tfs walk --agent balance`` loads it), for ``check_s``."""
@@ -114,6 +120,9 @@ def train_balance(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: Bala
                   on_check: Callable[[FrozenCheck], None] = lambda c: None) -> BalanceTrainingRun:
     """The loop of the module docstring; ``progress(record)`` after every trial, ``on_check`` after
     every check."""
+    if check_s is not None and check_s < target_walk_s(pattern, target_steps):
+        raise ValueError(f"check of {check_s:g} s: shorter than the {target_steps} steps of the target take "
+                         f"({target_walk_s(pattern, target_steps):.1f} s at omega_h {pattern.omega_h_rad_s:g} rad/s)")
     run = BalanceTrainingRun(check_s=check_s)
     start = time.perf_counter()
     for k in range(1, trials + 1):

@@ -27,7 +27,7 @@ from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_prelearn import PrelearnState, prelearn
 from tfs_learning.balance_runner import TARGET_STEPS, measure_target
 from tfs_learning.core.balance_agent import STRATEGIES, BalanceAgent, BalanceAgentConfig
-from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, FrozenCheck, train_balance
+from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, FrozenCheck, target_walk_s, train_balance
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
@@ -141,6 +141,9 @@ def _setup(args: argparse.Namespace) -> tuple[Any, ...]:
 
 def _train(args: argparse.Namespace) -> int:
     robot, pf, config, basic, v0, lateral = _setup(args)
+    if args.check_s is not None and args.check_s < target_walk_s(pf.pattern, args.target_steps):
+        raise ConfigError("--check-s", "value", f"{args.check_s:g} s is shorter than the {args.target_steps} steps "
+                          f"of --target-steps take ({target_walk_s(pf.pattern, args.target_steps):.1f} s)")
     target = measure_target(robot, pf.pattern, basic, v0, lateral, strategy=args.strategy,
                             heading_gain=args.heading_gain)
     print(f"basic pattern's touch-down state (the target): theta_b {target[0]:+.4f} rad, "
