@@ -107,3 +107,31 @@ def test_a_learning_off_agent_keeps_to_what_it_knows() -> None:
     assert frac[chosen] >= 0.5  # a known action (or a neighbour sharing its fields), not an untried one
     far = np.array([5.0, 50.0])  # a state no update has reached: the basic pattern's action
     assert agent.decide(far) == 0.0
+
+
+def _agent_with_rule(off_rule: str) -> BalanceAgent:
+    config = BalanceAgentConfig.for_strategy("phi")
+    return BalanceAgent(BalanceAgentConfig(**{**vars(config), "layers": 8, "table_size": 1 << 12,
+                                              "off_rule": off_rule}), "hoap1", "hoap1_damping", (0.0, 0.9), 0)
+
+
+def _teach(agent: BalanceAgent, state: np.ndarray, action: float, reward_state: tuple[float, float]) -> None:
+    """One learning-on update of Q(state, action) toward the reward of ``reward_state``."""
+    agent.learner.update(state, int(np.argmin(np.abs(agent.actions - action))),
+                         -(reward_state[0] ** 2 + 2.5 * reward_state[1] ** 2), None, failed=True)
+
+
+def test_basic_unless_better_keeps_the_basic_action_until_it_is_known_and_beaten() -> None:
+    s = np.array([0.0, 0.0])
+    best_known, keep_basic = _agent_with_rule("best_known"), _agent_with_rule("basic_unless_better")
+    for agent in (best_known, keep_basic):
+        for _ in range(20):
+            _teach(agent, s, 0.04, (0.0, 0.01))  # phi 0.04 known, paying about -0.00025
+        agent.learning = False
+    assert best_known.decide(s) == pytest.approx(0.04)  # the best it knows
+    assert keep_basic.decide(s) == 0.0  # phi 0 was never tried here: nothing says 0.04 beats it
+    for _ in range(20):
+        _teach(keep_basic, s, 0.0, (0.0, 0.1))  # phi 0 now known, paying about -0.025: 0.04 pays more
+    assert keep_basic.decide(s) == pytest.approx(0.04)
+    with pytest.raises(ValueError, match="off_rule"):
+        BalanceAgentConfig(off_rule="greedy")

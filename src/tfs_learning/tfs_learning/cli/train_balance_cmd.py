@@ -26,7 +26,7 @@ from tfs_controller.cli.walk_cmd import heading_gain_arg
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_prelearn import PrelearnState, prelearn
 from tfs_learning.balance_runner import TARGET_STEPS, measure_target
-from tfs_learning.core.balance_agent import STRATEGIES, BalanceAgent, BalanceAgentConfig
+from tfs_learning.core.balance_agent import OFF_RULES, STRATEGIES, BalanceAgent, BalanceAgentConfig
 from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, FrozenCheck, target_walk_s, train_balance
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
@@ -86,6 +86,8 @@ def agent_config(strategy: str, args: argparse.Namespace) -> BalanceAgentConfig:
     config = BalanceAgentConfig.for_strategy(strategy, args.config)
     if args.q_init is not None:
         config = BalanceAgentConfig(**{**vars(config), "q_init": args.q_init})
+    if getattr(args, "off_rule", None) is not None:
+        config = BalanceAgentConfig(**{**vars(config), "off_rule": args.off_rule})
     return config
 
 
@@ -164,7 +166,8 @@ def _train(args: argparse.Namespace) -> int:
                f"--seed {args.seed}" + ("" if args.v0 is None else f" --v0 {args.v0}")
                + ("" if args.q_init is None else f" --q-init {args.q_init}")
                + ("" if not args.heading_gain else f" --heading-gain {args.heading_gain:g}")
-               + ("" if args.check_s is None else f" --check-s {args.check_s:g}"))
+               + ("" if args.check_s is None else f" --check-s {args.check_s:g}")
+               + ("" if args.off_rule is None else f" --off-rule {args.off_rule}"))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
                           "trials_to_target": run.trials_to_target, "v0_mps": v0,
@@ -241,6 +244,10 @@ def register_balance(agents: argparse._SubParsersAction) -> None:
     b.add_argument("--heading-gain", type=heading_gain_arg, default=0.0, metavar="G",
                    help="the controller's heading hold in every trial (as tfs walk --heading-gain; default 0: "
                         "eq 6.7); kept in the policy file")
+    b.add_argument("--off-rule", choices=OFF_RULES, default=None,
+                   help="the trained policy's choice with learning off (default the config's best_known: the best "
+                        "known action; basic_unless_better: the basic action unless it is known there and another "
+                        "known one pays more); kept in the policy file")
     b.add_argument("--check-s", type=positive_float, default=None, metavar="S",
                    help="beyond the thesis: every trial walks up to S s, and one that walks it through is "
                         "checked with learning off for S s; training stops at the first check without a fall "

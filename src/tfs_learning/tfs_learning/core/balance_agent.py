@@ -22,7 +22,10 @@ sensed quantities at each touch-down; it returns the frontal parameter for the s
   untried actions, exploring with nothing to learn from it. So a learning-off agent picks the
   best action among those experience has reached (at least ``known_fraction`` of their CMAC
   fields trained), and where it knows none, the basic pattern's own action (0: the basic c1, or
-  phi 0).
+  phi 0). With ``off_rule`` "basic_unless_better" it keeps the basic action unless the basic
+  action is itself known there and another known one pays more: where the basic action was never
+  tried, a known action's Q says nothing about whether it beats it (a policy's learning-off falls
+  came from such choices, README).
 """
 
 from __future__ import annotations
@@ -40,6 +43,7 @@ from tfs_learning.core.qlearning import QConfig, QLearner
 
 CONFIG_FILE = Path(__file__).resolve().parent.parent / "config" / "balance_agent.yaml"
 STRATEGIES = ("c1", "phi")
+OFF_RULES = ("best_known", "basic_unless_better")  # learning off: BalanceAgent.decide
 
 
 @dataclass(frozen=True)
@@ -66,13 +70,16 @@ class BalanceAgentConfig:
     # q_init is kept, and untried ones are tried only where every known one pays less.
     q_init: float = 0.0
     table_size: int = 1 << 18
+    off_rule: str = "best_known"  # learning off: the module docstring's two rules (OFF_RULES)
 
     def __post_init__(self) -> None:
         if self.strategy not in STRATEGIES:
             raise ValueError(f"balance agent strategy {self.strategy!r}: must be one of {', '.join(STRATEGIES)}")
+        if self.off_rule not in OFF_RULES:
+            raise ValueError(f"balance agent off_rule {self.off_rule!r}: must be one of {', '.join(OFF_RULES)}")
         for f in fields(self):
             v = getattr(self, f.name)
-            if f.name != "strategy" and not (isinstance(v, int | float) and math.isfinite(v)):
+            if f.name not in ("strategy", "off_rule") and not (isinstance(v, int | float) and math.isfinite(v)):
                 raise ValueError(f"balance agent {f.name} = {v!r}: must be a finite number")
         for name in ("action_step", "action_max", "width_theta_rad", "width_theta_dot_rad_s", "width_action",
                      "bound_theta_rad", "bound_theta_dot_rad_s", "r1"):
@@ -139,11 +146,14 @@ class BalanceAgent:
             index, _ = self.learner.greedy(state)
         else:
             known = self.learner.trained_fraction(state) >= self.config.known_fraction
-            if known.any():
+            basic = int(np.argmin(np.abs(self.actions)))
+            if self.config.off_rule == "basic_unless_better" and not known[basic]:
+                index = basic
+            elif known.any():
                 values = np.where(known, self.learner.q_values(state), -np.inf)
                 index = int(np.argmax(values))
             else:
-                index = int(np.argmin(np.abs(self.actions)))
+                index = basic
         self._pending = (np.asarray(state, dtype=float).copy(), index)
         return float(self.actions[index])
 
