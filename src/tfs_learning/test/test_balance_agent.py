@@ -135,3 +135,14 @@ def test_basic_unless_better_keeps_the_basic_action_until_it_is_known_and_beaten
     assert keep_basic.decide(s) == pytest.approx(0.04)
     with pytest.raises(ValueError, match="off_rule"):
         BalanceAgentConfig(off_rule="greedy")
+
+
+def test_the_basic_action_is_the_basic_patterns_own_phi_and_a_policy_keeps_it(tmp_path: Path) -> None:
+    config = BalanceAgentConfig.for_strategy("phi")
+    agent = BalanceAgent(BalanceAgentConfig(**{**vars(config), "layers": 8, "table_size": 1 << 12}),
+                         "hoap1", "hoap1_damping", (0.0, 0.9), 0, basic_action=0.02)
+    agent.learning = False
+    assert agent.decide(np.array([5.0, 50.0])) == pytest.approx(0.02)  # unknown state: the pattern's phi
+    agent.save(tmp_path / "p.npz", {})
+    loaded = BalanceAgent.load(tmp_path / "p.npz", "hoap1", "phi")
+    assert loaded.decide(np.array([5.0, 50.0])) == pytest.approx(0.02)

@@ -26,7 +26,7 @@ from tfs_controller.cli.walk_cmd import heading_gain_arg
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_prelearn import PrelearnState, prelearn
 from tfs_learning.balance_runner import TARGET_STEPS, measure_target
-from tfs_learning.core.balance_agent import OFF_RULES, STRATEGIES, BalanceAgent, BalanceAgentConfig
+from tfs_learning.core.balance_agent import OFF_RULES, STRATEGIES, BalanceAgent, BalanceAgentConfig, basic_action_of
 from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, FrozenCheck, target_walk_s, train_balance
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
@@ -152,7 +152,8 @@ def _train(args: argparse.Namespace) -> int:
           f"theta_dot_b {target[1]:+.4f} rad/s")
     if args.prelearn:
         return _prelearn(args, robot, pf, config, basic, v0, target, lateral)
-    agent = BalanceAgent(config, robot.name, pf.name, target, seed=args.seed)
+    agent = BalanceAgent(config, robot.name, pf.name, target, seed=args.seed,
+                         basic_action=basic_action_of(args.strategy, basic))
     progress = TrialProgress(args.trials, f"train balance {args.strategy}", "target reached", show_best=True)
     def on_check(c: FrozenCheck) -> None:
         progress.bar.write(f"check after trial {c.trial}, learning off: {c.steps} steps, {c.time_walked_s:.1f} s "

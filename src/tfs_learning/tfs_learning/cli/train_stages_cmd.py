@@ -12,7 +12,7 @@ from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.scenario import load_scenario
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_runner import Stage, load_stages, policy_file, strategy_of
-from tfs_learning.core.balance_agent import BalanceAgent
+from tfs_learning.core.balance_agent import BalanceAgent, basic_action_of
 from tfs_learning.train_stages import stage_targets, train_stages
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
@@ -40,7 +40,8 @@ def train_scenario(args: argparse.Namespace) -> int:
         print(f"{name}: touch-down state (the target) theta_b {th:+.4f} rad, theta_dot_b {thd:+.4f} rad/s")
     stages = [first, *later]
     for i, st in enumerate(stages):
-        st.agent = BalanceAgent(config, robot.name, st.name, targets[st.name], seed=args.seed + i)
+        st.agent = BalanceAgent(config, robot.name, st.name, targets[st.name], seed=args.seed + i,
+                                basic_action=basic_action_of(strategy, st.basic))
     progress = TrialProgress(args.trials, f"train balance {sc.name}", "walked through", show_best=False)
     run = train_stages(robot, first, later, v0, lateral, sc.duration_s, args.trials, heading, strategy, progress)
     progress.close()

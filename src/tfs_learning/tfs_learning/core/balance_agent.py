@@ -21,11 +21,11 @@ sensed quantities at each touch-down; it returns the frontal parameter for the s
 - With learning off (a trained policy walking), optimism would still send the greedy choice to
   untried actions, exploring with nothing to learn from it. So a learning-off agent picks the
   best action among those experience has reached (at least ``known_fraction`` of their CMAC
-  fields trained), and where it knows none, the basic pattern's own action (0: the basic c1, or
-  phi 0). With ``off_rule`` "basic_unless_better" it keeps the basic action unless the basic
-  action is itself known there and another known one pays more: where the basic action was never
-  tried, a known action's Q says nothing about whether it beats it (a policy's learning-off falls
-  came from such choices, README).
+  fields trained), and where it knows none, the basic pattern's own action (d c1 0, or the
+  damping reference's phi: ``basic_action_of``). With ``off_rule`` "basic_unless_better" it keeps
+  the basic action unless the basic action is itself known there and another known one pays more:
+  where the basic action was never tried, a known action's Q says nothing about whether it beats
+  it (a policy's learning-off falls came from such choices, README).
 """
 
 from __future__ import annotations
@@ -106,6 +106,11 @@ class BalanceAgentConfig:
         return np.round(np.arange(-n, n + 1) * self.action_step, 9)
 
 
+def basic_action_of(strategy: str, basic: Any) -> float:
+    """The action that leaves a basic frontal reference as it is: d c1 0, or its damping phi."""
+    return float(basic.damping.phi) if strategy == "phi" and getattr(basic, "damping", None) is not None else 0.0
+
+
 def dynamics_error(c: BalanceAgentConfig, d_theta: float, d_theta_dot: float) -> float:
     """E of eq 6.12."""
     return d_theta * d_theta + c.r1 * d_theta_dot * d_theta_dot
@@ -122,12 +127,14 @@ class BalanceAgent:
     """Decisions at touch-downs; ``learn`` closes the previous one with the next touch-down's state."""
 
     def __init__(self, config: BalanceAgentConfig, robot: str, pattern: str, target: tuple[float, float],
-                 seed: int = 0) -> None:
+                 seed: int = 0, basic_action: float = 0.0) -> None:
         self.config = config
         self.robot = robot
         self.pattern = pattern
         self.target = (float(target[0]), float(target[1]))
         self.actions = config.actions()
+        # The basic pattern's own action: d c1 0, or the damping reference's phi (basic_action_of)
+        self.basic_index = int(np.argmin(np.abs(self.actions - basic_action)))
         self.learner = QLearner(QConfig(
             state_widths=(config.width_theta_rad, config.width_theta_dot_rad_s), action_width=config.width_action,
             actions=tuple(self.actions), gamma=0.0, alpha=config.alpha, layers=config.layers,
@@ -146,7 +153,7 @@ class BalanceAgent:
             index, _ = self.learner.greedy(state)
         else:
             known = self.learner.trained_fraction(state) >= self.config.known_fraction
-            basic = int(np.argmin(np.abs(self.actions)))
+            basic = self.basic_index
             if self.config.off_rule == "basic_unless_better" and not known[basic]:
                 index = basic
             elif known.any():
@@ -177,7 +184,8 @@ class BalanceAgent:
 
     def save(self, path: Path | str, meta: dict[str, Any]) -> None:
         header = {"agent": "balance", "robot": self.robot, "pattern": self.pattern,
-                  "target": list(self.target), "config": asdict(self.config), **meta}
+                  "target": list(self.target), "config": asdict(self.config),
+                  "basic_action": float(self.actions[self.basic_index]), **meta}
         save_policy(path, self.learner.q, header)
 
     @classmethod
@@ -193,7 +201,8 @@ class BalanceAgent:
         config = BalanceAgentConfig(**header["config"])
         if strategy is not None and config.strategy != strategy:
             raise ValueError(f"policy {p}: learnt strategy {config.strategy!r}, not {strategy!r}")
-        agent = cls(config, robot, str(header.get("pattern")), tuple(header["target"]), seed)  # type: ignore[arg-type]
+        agent = cls(config, robot, str(header.get("pattern")), tuple(header["target"]), seed,  # type: ignore[arg-type]
+                    float(header.get("basic_action", 0.0)))  # policies from before it: 0
         agent.learner.q.load_state_dict(state)
         agent.learning = False
         agent.heading_gain = float(header.get("heading_gain", 0.0))  # policies from before it: eq 6.7
