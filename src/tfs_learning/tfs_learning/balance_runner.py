@@ -197,10 +197,11 @@ def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: 
                       lateral: LateralStart | None = None, max_steps: int | None = TARGET_STEPS,
                       max_duration_s: float | None = None, strategy: str = "c1",
                       heading_gain: float = 0.0, stages: tuple[Stage, ...] | list[Stage] = (),
-                      name: str = "") -> BalanceTrial:
+                      name: str = "", gait_log: Any = None) -> BalanceTrial:
     """Walk from the touch-down start until a fall, ``max_steps`` touch-downs (None: no limit) or
     ``max_duration_s`` (``heading_gain``: the controller's heading hold, ``WalkingController3D``;
-    ``stages``: a variable-speed scenario's later basic patterns, ``name`` the first's)."""
+    ``stages``: a variable-speed scenario's later basic patterns, ``name`` the first's;
+    ``gait_log``: a ``gait_summary.GaitLog`` also fed every tick, for the walk's summary)."""
     if max_duration_s is not None:
         duration = max_duration_s
     elif max_steps is not None:
@@ -208,8 +209,13 @@ def run_balance_trial(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: 
     else:
         raise ValueError("run_balance_trial needs max_steps or max_duration_s")
     hook = BalanceAgentHook(agent, basic, robot, strategy, stages, name)
+
+    def both(sim: BipedSim, s: SensorReading, ctrl: WalkingController) -> None:
+        gait_log.on_tick(sim, s, ctrl)  # first, as tfs walk's: the tick's state before the agent acts
+        hook(sim, s, ctrl)
+
     ep = Episode(robot, parse_terrain("flat"), pattern, v0, duration, gains=None, frontal=basic, lateral=lateral,
-                 tick_hook=hook, heading_gain=heading_gain)
+                 tick_hook=hook if gait_log is None else both, heading_gain=heading_gain)
     try:
         while ep.tick():
             if max_steps is not None and ep.ctrl.support.touchdowns >= max_steps:

@@ -9,8 +9,9 @@ of 50 steps of stable walking was achieved") or after ``trials``.
 With ``check_s`` (beyond the thesis: a trained policy, learning off, should walk on), every trial
 walks up to ``check_s`` seconds instead, and one that walks it through is followed by a check: a
 copy of the agent with learning off walks ``check_s`` seconds from the same start. Training then
-stops at the first check without a fall, not at the first trial that reaches the target; a check
-that falls leaves the agent as it was, and training goes on. ``trials_to_target`` is still the
+stops at the first check that passes (no fall; with ``max_spread``, also its lateral motion
+periodic: ``touchdown_lateral_speed_spread`` within it), not at the first trial that reaches the
+target; a check that fails leaves the agent as it was, and training goes on. ``trials_to_target`` is still the
 first trial that walked ``target_steps`` steps (its first steps are those of the shorter trial,
 learning included), the thesis's count.
 
@@ -29,6 +30,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from mujoco_bridge.core.robot import RobotSpec
+from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N
+from tfs_controller.gait_summary import GaitLog, summarize_arrays
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_runner import TARGET_STEPS, BalanceLog, run_balance_trial
 from tfs_learning.core.balance_agent import BalanceAgent
@@ -55,6 +58,8 @@ class FrozenCheck:
     fell: bool
     fall_reason: str | None
     wall_s: float
+    lateral_spread: float | None = None  # the walk's touchdown_lateral_speed_spread (tfs walk's)
+    passed: bool = False  # no fall, and the spread within max_spread when one is asked
 
 
 @dataclass
@@ -63,6 +68,7 @@ class BalanceTrainingRun:
     trials_to_target: int | None = None
     checks: list[FrozenCheck] = field(default_factory=list)
     check_s: float | None = None
+    max_spread: float | None = None
     wall_time_s: float = 0.0
     decisions: list[tuple[float, float, float]] = field(default_factory=list)  # (action, P0 m, v_y m/s)
 
@@ -72,8 +78,8 @@ class BalanceTrainingRun:
 
     @property
     def checked(self) -> FrozenCheck | None:
-        """The check training stopped at (None: none walked ``check_s`` through, or no checks)."""
-        return next((c for c in self.checks if not c.fell), None)
+        """The check training stopped at (None: none passed, or no checks)."""
+        return next((c for c in self.checks if c.passed), None)
 
     @property
     def done(self) -> bool:
@@ -86,7 +92,8 @@ class BalanceTrainingRun:
                "history": [vars(t) for t in self.trials]}
         if self.check_s is not None:
             checked = self.checked
-            out |= {"check_s": self.check_s, "trials_to_check": None if checked is None else checked.trial,
+            out |= {"check_s": self.check_s, "check_max_spread": self.max_spread,
+                    "trials_to_check": None if checked is None else checked.trial,
                     "checks": [vars(c) for c in self.checks]}
         return out
 
@@ -102,28 +109,36 @@ def target_walk_s(pattern: TfsPattern, target_steps: int) -> float:
 
 
 def _frozen_check(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent, v0: float,
-                  lateral: LateralStart | None, check_s: float, heading_gain: float, trial: int) -> FrozenCheck:
-    """The agent as it is now, learning off (as ``tfs walk --agent balance`` loads it), for ``check_s``."""
+                  lateral: LateralStart | None, check_s: float, heading_gain: float, trial: int,
+                  max_spread: float | None) -> FrozenCheck:
+    """The agent as it is now, learning off (as ``tfs walk --agent balance`` loads it), for ``check_s``;
+    its lateral spread from the same per-tick log and summary as ``tfs walk``'s (ground truth, a
+    measure of the walk: the agent never sees it)."""
     frozen = copy.deepcopy(agent)
     frozen.learning = False
     t0 = time.perf_counter()
+    log = GaitLog(CONTACT_THRESHOLD_N)
     walk = run_balance_trial(robot, pattern, basic, frozen, v0, lateral, max_steps=None, max_duration_s=check_s,
-                             heading_gain=heading_gain)
+                             heading_gain=heading_gain, gait_log=log)
+    spread = summarize_arrays(log.arrays(), mass_kg=robot.total_mass_kg(),
+                              duration_s=check_s).get("touchdown_lateral_speed_spread")
+    passed = not walk.fell and (max_spread is None or (spread is not None and spread <= max_spread))
     return FrozenCheck(trial, walk.steps, round(walk.time_walked_s, 3), walk.fell, walk.fall_reason,
-                       round(time.perf_counter() - t0, 2))
+                       round(time.perf_counter() - t0, 2), None if spread is None else round(spread, 4), passed)
 
 
 def train_balance(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent, v0: float,
                   trials: int, lateral: LateralStart | None = None, target_steps: int = TARGET_STEPS,
                   progress: Callable[[BalanceTrialRecord], None] = lambda r: None,
                   heading_gain: float = 0.0, check_s: float | None = None,
-                  on_check: Callable[[FrozenCheck], None] = lambda c: None) -> BalanceTrainingRun:
+                  on_check: Callable[[FrozenCheck], None] = lambda c: None,
+                  max_spread: float | None = None) -> BalanceTrainingRun:
     """The loop of the module docstring; ``progress(record)`` after every trial, ``on_check`` after
     every check."""
     if check_s is not None and check_s < target_walk_s(pattern, target_steps):
         raise ValueError(f"check of {check_s:g} s: shorter than the {target_steps} steps of the target take "
                          f"({target_walk_s(pattern, target_steps):.1f} s at omega_h {pattern.omega_h_rad_s:g} rad/s)")
-    run = BalanceTrainingRun(check_s=check_s)
+    run = BalanceTrainingRun(check_s=check_s, max_spread=max_spread)
     start = time.perf_counter()
     for k in range(1, trials + 1):
         t0 = time.perf_counter()
@@ -141,7 +156,8 @@ def train_balance(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: Bala
             run.decisions = _decisions(trial.log)[:target_steps]
         progress(rec)
         if check_s is not None and not trial.fell:
-            run.checks.append(_frozen_check(robot, pattern, basic, agent, v0, lateral, check_s, heading_gain, k))
+            run.checks.append(_frozen_check(robot, pattern, basic, agent, v0, lateral, check_s, heading_gain, k,
+                                            max_spread))
             on_check(run.checks[-1])
         if run.done:
             break

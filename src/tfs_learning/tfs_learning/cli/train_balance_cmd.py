@@ -143,6 +143,8 @@ def _setup(args: argparse.Namespace) -> tuple[Any, ...]:
 
 def _train(args: argparse.Namespace) -> int:
     robot, pf, config, basic, v0, lateral = _setup(args)
+    if args.check_spread is not None and args.check_s is None:
+        raise ConfigError("--check-spread", "value", "needs --check-s (the learning-off walk it measures)")
     if args.check_s is not None and args.check_s < target_walk_s(pf.pattern, args.target_steps):
         raise ConfigError("--check-s", "value", f"{args.check_s:g} s is shorter than the {args.target_steps} steps "
                           f"of --target-steps take ({target_walk_s(pf.pattern, args.target_steps):.1f} s)")
@@ -156,11 +158,14 @@ def _train(args: argparse.Namespace) -> int:
                          basic_action=basic_action_of(args.strategy, basic))
     progress = TrialProgress(args.trials, f"train balance {args.strategy}", "target reached", show_best=True)
     def on_check(c: FrozenCheck) -> None:
+        spread = "" if c.lateral_spread is None else f", lateral spread {100 * c.lateral_spread:.1f} %"
         progress.bar.write(f"check after trial {c.trial}, learning off: {c.steps} steps, {c.time_walked_s:.1f} s "
-                           f"({c.fall_reason or 'walked through'}; {c.wall_s:.0f} s)", file=sys.stderr)
+                           f"({c.fall_reason or 'walked through'}{spread}; {'passed' if c.passed else 'failed'}; "
+                           f"{c.wall_s:.0f} s)", file=sys.stderr)
 
     run = train_balance(robot, pf.pattern, basic, agent, v0, args.trials, lateral, target_steps=args.target_steps,
-                        progress=progress, heading_gain=args.heading_gain, check_s=args.check_s, on_check=on_check)
+                        progress=progress, heading_gain=args.heading_gain, check_s=args.check_s, on_check=on_check,
+                        max_spread=args.check_spread)
     progress.close()
     command = (f"tfs train balance --robot {shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} "
                f"--strategy {args.strategy} --trials {args.trials} --target-steps {args.target_steps} "
@@ -168,6 +173,7 @@ def _train(args: argparse.Namespace) -> int:
                + ("" if args.q_init is None else f" --q-init {args.q_init}")
                + ("" if not args.heading_gain else f" --heading-gain {args.heading_gain:g}")
                + ("" if args.check_s is None else f" --check-s {args.check_s:g}")
+               + ("" if args.check_spread is None else f" --check-spread {args.check_spread:g}")
                + ("" if args.off_rule is None else f" --off-rule {args.off_rule}"))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
@@ -178,7 +184,8 @@ def _train(args: argparse.Namespace) -> int:
     if args.check_s is not None:
         checked = run.checked
         reached += (f"; learning off it walked {args.check_s:g} s ({checked.steps} steps) after trial {checked.trial}"
-                    if checked else f"; no check of {len(run.checks)} walked {args.check_s:g} s learning off")
+                    if checked else f"; no check of {len(run.checks)} passed ({args.check_s:g} s learning off"
+                    + ("" if args.check_spread is None else f", spread within {args.check_spread:g}") + ")")
     print(f"{reached}, {run.wall_time_s:.0f} s; policy {args.out}")
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
@@ -199,7 +206,9 @@ def _check_meta(run: BalanceTrainingRun) -> dict[str, Any]:
     if run.check_s is None:
         return {}
     checked = run.checked
-    return {"check_s": run.check_s, "trials_to_check": None if checked is None else checked.trial}
+    return {"check_s": run.check_s, "check_max_spread": run.max_spread,
+            "trials_to_check": None if checked is None else checked.trial,
+            "check_lateral_spread": None if checked is None else checked.lateral_spread}
 
 
 def _prelearn(args: argparse.Namespace, robot: Any, pf: Any, config: BalanceAgentConfig, basic: Any, v0: float,
@@ -253,6 +262,9 @@ def register_balance(agents: argparse._SubParsersAction) -> None:
                    help="beyond the thesis: every trial walks up to S s, and one that walks it through is "
                         "checked with learning off for S s; training stops at the first check without a fall "
                         "(trials_to_target stays the first trial of --target-steps steps)")
+    b.add_argument("--check-spread", type=positive_float, default=None, metavar="F",
+                   help="with --check-s: a check passes only when its lateral motion is periodic too, "
+                        "touchdown_lateral_speed_spread (tfs walk's) within F, e.g. 0.1")
     b.add_argument("--out", type=Path, default=None, help="policy file to write (.npz; required unless --prelearn)")
     b.add_argument("--json", type=Path, default=None, help="run record; plots go next to it (.png)")
     b.add_argument("--scenario", default=None, metavar="SCENARIO",

@@ -108,7 +108,7 @@ class BalanceAgentConfig:
 
 def basic_action_of(strategy: str, basic: Any) -> float:
     """The action that leaves a basic frontal reference as it is: d c1 0, or its damping phi."""
-    return float(basic.damping.phi) if strategy == "phi" and getattr(basic, "damping", None) is not None else 0.0
+    return float(basic.damping.phi_m_s) if strategy == "phi" and getattr(basic, "damping", None) is not None else 0.0
 
 
 def dynamics_error(c: BalanceAgentConfig, d_theta: float, d_theta_dot: float) -> float:
