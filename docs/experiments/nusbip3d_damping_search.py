@@ -1,12 +1,18 @@
-"""Run many damping configs sequentially in one process: ry phi kd rr hr v0 hg per line on stdin."""
-import dataclasses, sys, time, json
+"""Run many damping configs of nusbip3d_op2 in one process (README: docs/experiments): one setting
+per stdin line, `R_y phi k_d start_roll_rate start_hip_roll v0 heading_gain`; prints steps and the fall."""
+import dataclasses
+import sys
+import time
+
 import numpy as np
+
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.episode import Episode
 from tfs_controller.initial_state_3d import LateralStart
-from tfs_pattern_gen.core.pattern_file import load_pattern
 from tfs_pattern_gen.core.frontal import DampingPattern
+from tfs_pattern_gen.core.pattern_file import load_pattern
+
 robot = load_robot("nusbip3d"); pf = load_pattern(sys.argv[1] if len(sys.argv) > 1 else "nusbip3d_op2")
 dur = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
 terrain = parse_terrain("flat")
