@@ -113,6 +113,8 @@ def test_check_s_trains_on_until_the_policy_learning_off_walks_the_check(tmp_pat
     for c in checks:  # a check only after a trial that walked the S s
         assert not history[c["trial"] - 1]["fell"] and history[c["trial"] - 1]["time_walked_s"] == 4.0
     assert all(c["fell"] for c in checks[:-1]), "training stops at the first check that walks through"
+    assert all(c["passed"] == (not c["fell"]) for c in checks), "without --check-spread a check passes on no fall"
+    assert all(c["lateral_spread"] is None for c in checks)  # 8 steps: below the 50 a spread needs
     assert doc["trials_to_target"] == next(t["trial"] for t in history if t["steps"] >= 4)
     if doc["trials_to_check"] is None:
         assert done.returncode == 1 and checks[-1]["fell"]
@@ -129,8 +131,12 @@ def test_check_s_trains_on_until_the_policy_learning_off_walks_the_check(tmp_pat
           f"{doc['trials_to_check']}, walked {walked['steps']} steps")
 
 
-def test_a_check_shorter_than_the_target_is_refused_in_one_line() -> None:
+def test_a_check_shorter_than_the_target_or_a_spread_without_a_check_is_refused_in_one_line() -> None:
     done = tfs("train", "balance", "--pattern", "hoap1_damping", "--strategy", "phi", "--check-s", "8",
                "--out", "/nonexistent/p.npz", timeout_s=120)
     assert done.returncode == 2 and "--check-s" in done.stderr and "shorter than the 50 steps" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1, done.stderr
+    alone = tfs("train", "balance", "--pattern", "hoap1_damping", "--strategy", "phi", "--check-spread", "0.1",
+                "--out", "/nonexistent/p.npz", timeout_s=120)
+    assert alone.returncode == 2 and "--check-spread" in alone.stderr and "needs --check-s" in alone.stderr
+    assert len(alone.stderr.strip().splitlines()) == 1, alone.stderr
