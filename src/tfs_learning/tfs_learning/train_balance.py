@@ -49,15 +49,9 @@ class BalanceTrialRecord:
 
 
 @dataclass
-class FrozenCheck:
+class FrozenCheck(BalanceTrialRecord):
     """A check of the agent with learning off after ``trial`` (module docstring)."""
 
-    trial: int
-    steps: int
-    time_walked_s: float
-    fell: bool
-    fall_reason: str | None
-    wall_s: float
     lateral_spread: float | None = None  # the walk's touchdown_lateral_speed_spread (tfs walk's)
     passed: bool = False  # no fall, and the spread within max_spread when one is asked
 

@@ -260,7 +260,7 @@ def register_balance(agents: argparse._SubParsersAction) -> None:
                         "known one pays more); kept in the policy file")
     b.add_argument("--check-s", type=positive_float, default=None, metavar="S",
                    help="beyond the thesis: every trial walks up to S s, and one that walks it through is "
-                        "checked with learning off for S s; training stops at the first check without a fall "
+                        "checked with learning off for S s; training stops at the first check that passes (no fall) "
                         "(trials_to_target stays the first trial of --target-steps steps)")
     b.add_argument("--check-spread", type=positive_float, default=None, metavar="F",
                    help="with --check-s: a check passes only when its lateral motion is periodic too, "
