@@ -85,11 +85,17 @@ class BalanceTrainingRun:
                "best_steps": self.best_steps, "wall_time_s": round(self.wall_time_s, 1),
                "history": [vars(t) for t in self.trials]}
         if self.check_s is not None:
-            checked = self.checked
-            out |= {"check_s": self.check_s, "check_max_spread": self.max_spread,
-                    "trials_to_check": None if checked is None else checked.trial,
-                    "checks": [vars(c) for c in self.checks]}
+            out |= self.check_summary() | {"checks": [vars(c) for c in self.checks]}
         return out
+
+    def check_summary(self) -> dict[str, Any]:
+        """The learning-off check training stopped at (``check_s``; empty without checks)."""
+        if self.check_s is None:
+            return {}
+        checked = self.checked
+        return {"check_s": self.check_s, "check_max_spread": self.max_spread,
+                "trials_to_check": None if checked is None else checked.trial,
+                "check_lateral_spread": None if checked is None else checked.lateral_spread}
 
 
 def _decisions(log: BalanceLog) -> list[tuple[float, float, float]]:
@@ -97,9 +103,13 @@ def _decisions(log: BalanceLog) -> list[tuple[float, float, float]]:
     return list(zip(log.action, log.lateral_offset_m, log.lateral_velocity_m_s, strict=True))
 
 
-def target_walk_s(pattern: TfsPattern, target_steps: int) -> float:
-    """How long ``target_steps`` steps take (a step lasts Ts = pi / omega_h)."""
-    return target_steps * math.pi / pattern.omega_h_rad_s
+def check_too_short(pattern: TfsPattern, target_steps: int, check_s: float | None) -> str | None:
+    """Why a check of ``check_s`` cannot follow a trial of the target (None: it can): shorter than
+    the ``target_steps`` steps take (a step lasts Ts = pi / omega_h)."""
+    needed = target_steps * math.pi / pattern.omega_h_rad_s
+    if check_s is None or check_s >= needed:
+        return None
+    return f"{check_s:g} s is shorter than the {target_steps} steps of the target take ({needed:.1f} s)"
 
 
 def _frozen_check(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: BalanceAgent, v0: float,
@@ -129,19 +139,16 @@ def train_balance(robot: RobotSpec, pattern: TfsPattern, basic: Any, agent: Bala
                   max_spread: float | None = None) -> BalanceTrainingRun:
     """The loop of the module docstring; ``progress(record)`` after every trial, ``on_check`` after
     every check."""
-    if check_s is not None and check_s < target_walk_s(pattern, target_steps):
-        raise ValueError(f"check of {check_s:g} s: shorter than the {target_steps} steps of the target take "
-                         f"({target_walk_s(pattern, target_steps):.1f} s at omega_h {pattern.omega_h_rad_s:g} rad/s)")
+    too_short = check_too_short(pattern, target_steps, check_s)
+    if too_short:
+        raise ValueError(f"check: {too_short}")
     run = BalanceTrainingRun(check_s=check_s, max_spread=max_spread)
     start = time.perf_counter()
     for k in range(1, trials + 1):
         t0 = time.perf_counter()
-        if check_s is None:
-            trial = run_balance_trial(robot, pattern, basic, agent, v0, lateral, max_steps=target_steps,
-                                      heading_gain=heading_gain)
-        else:
-            trial = run_balance_trial(robot, pattern, basic, agent, v0, lateral, max_steps=None,
-                                      max_duration_s=check_s, heading_gain=heading_gain)
+        trial = run_balance_trial(robot, pattern, basic, agent, v0, lateral,
+                                  max_steps=target_steps if check_s is None else None, max_duration_s=check_s,
+                                  heading_gain=heading_gain)
         rec = BalanceTrialRecord(k, trial.steps, round(trial.time_walked_s, 3), trial.fell, trial.fall_reason,
                                  round(time.perf_counter() - t0, 2))
         run.trials.append(rec)

@@ -27,7 +27,13 @@ from tfs_controller.initial_state_3d import LateralStart
 from tfs_learning.balance_prelearn import PrelearnState, prelearn
 from tfs_learning.balance_runner import TARGET_STEPS, measure_target
 from tfs_learning.core.balance_agent import OFF_RULES, STRATEGIES, BalanceAgent, BalanceAgentConfig, basic_action_of
-from tfs_learning.train_balance import BalanceTrainingRun, BalanceTrialRecord, FrozenCheck, target_walk_s, train_balance
+from tfs_learning.train_balance import (
+    BalanceTrainingRun,
+    BalanceTrialRecord,
+    FrozenCheck,
+    check_too_short,
+    train_balance,
+)
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
@@ -86,7 +92,7 @@ def agent_config(strategy: str, args: argparse.Namespace) -> BalanceAgentConfig:
     config = BalanceAgentConfig.for_strategy(strategy, args.config)
     if args.q_init is not None:
         config = BalanceAgentConfig(**{**vars(config), "q_init": args.q_init})
-    if getattr(args, "off_rule", None) is not None:
+    if args.off_rule is not None:
         config = BalanceAgentConfig(**{**vars(config), "off_rule": args.off_rule})
     return config
 
@@ -145,9 +151,9 @@ def _train(args: argparse.Namespace) -> int:
     robot, pf, config, basic, v0, lateral = _setup(args)
     if args.check_spread is not None and args.check_s is None:
         raise ConfigError("--check-spread", "value", "needs --check-s (the learning-off walk it measures)")
-    if args.check_s is not None and args.check_s < target_walk_s(pf.pattern, args.target_steps):
-        raise ConfigError("--check-s", "value", f"{args.check_s:g} s is shorter than the {args.target_steps} steps "
-                          f"of --target-steps take ({target_walk_s(pf.pattern, args.target_steps):.1f} s)")
+    too_short = check_too_short(pf.pattern, args.target_steps, args.check_s)
+    if too_short:  # before the target's walk, which train_balance would refuse after it
+        raise ConfigError("--check-s", "value", too_short)
     target = measure_target(robot, pf.pattern, basic, v0, lateral, strategy=args.strategy,
                             heading_gain=args.heading_gain)
     print(f"basic pattern's touch-down state (the target): theta_b {target[0]:+.4f} rad, "
@@ -157,6 +163,7 @@ def _train(args: argparse.Namespace) -> int:
     agent = BalanceAgent(config, robot.name, pf.name, target, seed=args.seed,
                          basic_action=basic_action_of(args.strategy, basic))
     progress = TrialProgress(args.trials, f"train balance {args.strategy}", "target reached", show_best=True)
+
     def on_check(c: FrozenCheck) -> None:
         spread = "" if c.lateral_spread is None else f", lateral spread {100 * c.lateral_spread:.1f} %"
         progress.bar.write(f"check after trial {c.trial}, learning off: {c.steps} steps, {c.time_walked_s:.1f} s "
@@ -178,7 +185,7 @@ def _train(args: argparse.Namespace) -> int:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
                           "trials_to_target": run.trials_to_target, "v0_mps": v0,
-                          "heading_gain": args.heading_gain} | _check_meta(run))
+                          "heading_gain": args.heading_gain} | run.check_summary())
     reached = (f"reached {args.target_steps} steps at trial {run.trials_to_target}" if run.trials_to_target
                else f"did not reach {args.target_steps} steps in {len(run.trials)} trials (best {run.best_steps})")
     if args.check_s is not None:
@@ -199,16 +206,6 @@ def _train(args: argparse.Namespace) -> int:
         for p in plot_run(run, args.strategy, args.json.with_suffix(".png")):
             print(f"plot: {p}")
     return 0 if run.done else 1
-
-
-def _check_meta(run: BalanceTrainingRun) -> dict[str, Any]:
-    """The policy file's record of the learning-off check training stopped at (``--check-s``)."""
-    if run.check_s is None:
-        return {}
-    checked = run.checked
-    return {"check_s": run.check_s, "check_max_spread": run.max_spread,
-            "trials_to_check": None if checked is None else checked.trial,
-            "check_lateral_spread": None if checked is None else checked.lateral_spread}
 
 
 def _prelearn(args: argparse.Namespace, robot: Any, pf: Any, config: BalanceAgentConfig, basic: Any, v0: float,
