@@ -140,3 +140,8 @@ def test_a_check_shorter_than_the_target_or_a_spread_without_a_check_is_refused_
                 "--out", "/nonexistent/p.npz", timeout_s=120)
     assert alone.returncode == 2 and "--check-spread" in alone.stderr and "needs --check-s" in alone.stderr
     assert len(alone.stderr.strip().splitlines()) == 1, alone.stderr
+    for flag in (["--check-s", "300"], ["--check-spread", "0.1"], ["--prelearn"]):
+        scenario = tfs("train", "balance", "--scenario", "vspeed_phi_frequency", *flag, "--out", "/nonexistent/d",
+                       timeout_s=120)
+        assert scenario.returncode == 2 and flag[0] in scenario.stderr and "not with --scenario" in scenario.stderr
+        assert len(scenario.stderr.strip().splitlines()) == 1, scenario.stderr

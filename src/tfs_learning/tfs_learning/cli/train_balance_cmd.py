@@ -280,6 +280,12 @@ def _balance(args: argparse.Namespace) -> int:
         if args.scenario is not None:
             from tfs_learning.cli.train_stages_cmd import train_scenario
 
+            for flag, value in (("--check-s", args.check_s), ("--check-spread", args.check_spread),
+                                ("--prelearn", args.prelearn or None)):
+                if value is not None:  # the scenario's training walks each trial through, unchecked
+                    raise ConfigError(flag, "value", "not with --scenario (its trials walk the scenario through, "
+                                                     "with no learning-off check or pre-learning)")
+
             return train_scenario(args)
         return _train(args)
     except RefusedError as err:

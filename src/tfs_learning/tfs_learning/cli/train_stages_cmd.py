@@ -46,7 +46,8 @@ def train_scenario(args: argparse.Namespace) -> int:
     run = train_stages(robot, first, later, v0, lateral, sc.duration_s, args.trials, heading, strategy, progress)
     progress.close()
     command = (f"tfs train balance --scenario {sc.name} --trials {args.trials} --seed {args.seed}"
-               + ("" if args.q_init is None else f" --q-init {args.q_init}"))
+               + ("" if args.q_init is None else f" --q-init {args.q_init}")
+               + ("" if args.off_rule is None else f" --off-rule {args.off_rule}"))
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     written = []
