@@ -56,3 +56,31 @@ def test_the_estimate_follows_the_pushes_of_a_walk() -> None:
     for t0, t1, force in ((2.3, 5.0, 20.0), (6.2, 6.8, 40.0), (11.3, 11.6, -20.0)):
         window = (t >= t0) & (t < t1)
         assert est[window].mean() == pytest.approx(force, rel=0.35)
+
+
+def test_the_touchdown_speed_is_the_centre_of_mass_speed() -> None:
+    """V_P at a touch-down (the stride agent's state) is taken from the foot at rest, not the one
+    landing: within 0.03 m/s of MuJoCo's centre-of-mass speed (it read 0.12 for 0.55 before)."""
+    from tfs_controller.core.stride_sensing import StrideSensing
+
+    robot = load_robot("nusbip")
+    sensing = StrideSensing(robot)
+    pairs: list[tuple[float, float]] = []
+    last: dict[str, object] = {"com": None, "touchdowns": 0}
+
+    def hook(sim, s, ctrl) -> None:  # type: ignore[no-untyped-def]
+        closed = s.contact_normal_force_n > CONTACT_THRESHOLD_N
+        loaded = [bool(closed[list(FOOT_SWITCHES[leg])].any()) for leg in (0, 1)]
+        rate = float(s.imu_angular_velocity_rad_s[1])
+        sensing.update(s.joint_position_rad, s.joint_velocity_rad_s, ctrl.pitch_rad, rate, s.ankle_force_n,
+                       loaded, ctrl.stance, ctrl.q_ref, 0.0, 0.001)
+        com = sim.ground_truth().com_position_m.copy()
+        if ctrl.support.touchdowns != last["touchdowns"] and last["com"] is not None:
+            state = sensing.touchdown(s.joint_position_rad, s.joint_velocity_rad_s, ctrl.pitch_rad, rate, ctrl.stance)
+            pairs.append((state.v_p_mps, (com[0] - last["com"][0]) / 0.001))  # type: ignore[index]
+        last["com"], last["touchdowns"] = com, ctrl.support.touchdowns
+
+    run_episode(robot, parse_terrain("flat"), load_pattern("x_sym").pattern, 0.8, 6.0, tick_hook=hook)
+    sensed, true = np.array(pairs[2:]).T  # from the third touch-down: the gait has settled
+    assert len(sensed) >= 4
+    assert np.max(np.abs(sensed - true)) < 0.03, list(zip(sensed, true, strict=True))

@@ -80,7 +80,9 @@ class StrideSensing:
         """The state at the touch-down of ``stance`` (after this tick's ``update``); a new step begins."""
         x = self.detector.com_x(q, stance, pitch)
         _, z = ankle_from_hip(q[3 * stance], q[3 * stance + 1], self.geo, pitch)
-        v_p = self.observer.momentum(q, qd, pitch, pitch_rate, stance) / self.observer.body.mass_kg
+        # V_P from the foot at rest: at the touch-down tick that is the old stance foot, which carries
+        # the weight, not the one landing (still moving, it read 0.12 m/s for a true 0.55).
+        v_p = self.observer.momentum(q, qd, pitch, pitch_rate, 1 - stance) / self.observer.body.mass_kg
         state = StrideState(math.atan2(x, -float(z)), v_p, self.observer.force_n, self.record.summary())
         self.record = StepRecord()
         return state
