@@ -1,6 +1,7 @@
 """Strategy 2's frontal balance (thesis 7.1): the stance ankle roll as a damping force generator.
 
-The stance ankle roll torque is ``tau' = k_d (y_dot_hat - y_dot)`` (eq 7.3, the spring k_p = 0),
+The stance ankle roll torque is ``tau' = k_d (y_dot_hat - y_dot)`` (eq 7.3, the spring k_p = 0;
+beyond the thesis a pattern may name a ``k_p``: ``+ k_p (y_hat - y)``, ``DampingPattern``),
 with ``y_dot_hat = R_y w cos(w t) + phi`` (eq 7.2, the rate of eq 7.1's ``R_y sin(w t) + phi t``),
 ``w`` the stride frequency (``omega_h``, so ``w t`` runs 0 .. pi over a step: the lateral speed is
 largest at the touch-downs and zero at mid-step, figs 7.5-7.6), ``t`` the time since the step's

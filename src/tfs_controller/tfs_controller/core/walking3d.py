@@ -16,7 +16,9 @@ leg, as the planar controller), then per leg hip yaw, hip roll, ankle roll.
   roll swings the foot to +y).
 - Or, with a ``DampingPattern`` (strategy 2, thesis 7.1, ``core.lateral_damping``): the stance
   ankle roll is the damping force generator of eq 7.3, ``tau' = k_d (y_dot_hat - y_dot)`` with
-  eq 7.2's reference velocity and the CoM's lateral velocity from the encoders and the IMU.
+  eq 7.2's reference velocity and the CoM's lateral velocity from the encoders and the IMU
+  (beyond the thesis, plus ``k_p (y_hat - y)`` when the pattern's ``k_p`` is not 0: eq 7.1's
+  position from the symmetric touch-down, ``DampingPattern.position_reference``).
   Everything else (6.1-6.4, 6.6, 6.7) is unchanged.
 - Swing hip roll and ankle roll, eq 6.6: PD, the swing leg parallel to the stance leg (its
   hip roll follows the stance hip roll as sensed) and its sole level (ankle roll = minus the
@@ -295,13 +297,17 @@ class WalkingController3D(WalkingController):
 
     def _damping_torque(self, qs: list[float], qds: list[float], roll: float,
                         gyro: tuple[float, float, float], stance: int) -> float:
-        """Strategy 2 (thesis 7.1): eq 7.3's ``tau' = k_d (y_dot_hat - y_dot)`` as a joint torque."""
+        """Strategy 2 (thesis 7.1): eq 7.3's ``tau' = k_p (y_hat - y) + k_d (y_dot_hat - y_dot)``
+        as a joint torque (the thesis's k_p = 0 unless the pattern names one, ``DampingPattern``)."""
         assert self.damping is not None and self.com_model is not None  # set_frontal checked
         y, y_dot = self.com_model.lateral(qs, qds, roll, gyro, stance)
         t = self.step_time_s()
         omega = self.pattern.omega_h_rad_s  # the stride frequency (eq 7.1): w t runs 0 .. pi over a step
         y_dot_ref = self.damping.velocity_at(t, omega)  # eq 7.2
-        tau_prime = self.damping.torque(y_dot_ref, y_dot)  # eq 7.3, k_p = 0
+        # eq 7.1 from the symmetric touch-down, the ankles the hip spacing apart (legs parallel, eq 6.6)
+        y_ref = (self.damping.position_reference(t, omega, self.com_model.hip_spacing_m)
+                 if self.damping.k_p_nm_m else 0.0)
+        tau_prime = self.damping.torque(y_dot_ref, y_dot, y_ref, y)  # eq 7.3
         self.lateral_y_m, self.lateral_y_dot_m_s = y, y_dot
         self.lateral_y_dot_ref_m_s, self.damping_torque_nm = y_dot_ref, tau_prime
         return ankle_roll_joint_torque(tau_prime, stance)

@@ -98,6 +98,7 @@ N_FRONTAL_GENES = 5  # D1..D5 of eq 6.9
 MAX_R_Y_M = 0.5
 MAX_PHI_M_S = 1.0
 MAX_K_D_NM_S_M = 1e4
+MAX_K_P_NM_M = 1e5
 
 
 @dataclass(frozen=True)
@@ -113,11 +114,17 @@ class DampingPattern:
     step (m), ``phi_m_s`` a constant lateral velocity added to the whole step (m/s; positive:
     toward the stance foot), ``k_d_nm_s_m`` the ankle roll torque per m/s of velocity error.
     A balance learner changes ``phi`` once a step (``with_phi``).
+
+    Beyond the thesis, ``k_p_nm_m`` (default 0: the thesis's eq 7.3 exactly) adds the spring eq 7.3
+    sets to zero, ``tau' = k_p (y_hat - y) + k_d (y_dot_hat - y_dot)``, its ``y_hat`` eq 7.1 from
+    the symmetric gait's touch-down position (``position_reference``): with k_p = 0 a sideways
+    offset of the hips over the feet carries over from step to step (legs parallel, eq 6.6).
     """
 
     r_y_m: float
     phi_m_s: float = 0.0
     k_d_nm_s_m: float = 1.0
+    k_p_nm_m: float = 0.0
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.r_y_m) and 0.0 <= self.r_y_m <= MAX_R_Y_M):
@@ -126,6 +133,8 @@ class DampingPattern:
             raise ValueError(f"damping phi must be within +-{MAX_PHI_M_S} m/s, got {self.phi_m_s}")
         if not (math.isfinite(self.k_d_nm_s_m) and 0.0 < self.k_d_nm_s_m <= MAX_K_D_NM_S_M):
             raise ValueError(f"damping k_d must be > 0 and at most {MAX_K_D_NM_S_M:g} N m s/m, got {self.k_d_nm_s_m}")
+        if not (math.isfinite(self.k_p_nm_m) and 0.0 <= self.k_p_nm_m <= MAX_K_P_NM_M):
+            raise ValueError(f"damping k_p must be within [0, {MAX_K_P_NM_M:g}] N m/m, got {self.k_p_nm_m}")
 
     def with_phi(self, phi_m_s: float) -> DampingPattern:
         """The same pattern with another phi (the balance learner's action, thesis 7.1)."""
@@ -139,11 +148,24 @@ class DampingPattern:
         """``y_dot_hat = R_y w cos(w t) + phi`` (eq 7.2), m/s toward the stance foot."""
         return self.r_y_m * omega_rad_s * math.cos(omega_rad_s * t_s) + self.phi_m_s
 
-    def torque(self, y_dot_hat_m_s: float, y_dot_m_s: float) -> float:
-        """``tau' = k_d (y_dot_hat - y_dot)`` (eq 7.3; ``y_dot_hat`` from ``velocity_at``): the torque
-        on the stance leg about its ankle that pushes the CoM toward the stance foot (N m; the
-        joint torque is its reaction)."""
-        return self.k_d_nm_s_m * (y_dot_hat_m_s - y_dot_m_s)
+    def position_reference(self, t_s: float, omega_rad_s: float, foot_spacing_m: float) -> float:
+        """Eq 7.1's ``y_hat`` as a position from the stance ankle (m, stance sense), for ``k_p``:
+        ``y_hat = y_0 + R_y sin(w t) + phi t`` with ``y_0 = -(s + phi T) / 2``, ``s`` the lateral
+        distance of the two ankles (the legs parallel, eq 6.6: the hip spacing), ``T = pi / w``
+        the step period. ``y_0`` is where the symmetric gait of this reference touches down: it
+        ends the step at ``y_0 + phi T`` from the old ankle, which is ``-(s + y_0 + phi T) = y_0``
+        from the new one (the other side, the sense reversed). So ``y_hat`` is the same at every
+        touch-down, and a CoM offset from it (the hips leaning over the feet) is pushed back."""
+        y_0 = -0.5 * (foot_spacing_m + self.phi_m_s * math.pi / omega_rad_s)
+        return y_0 + self.position_at(t_s, omega_rad_s)
+
+    def torque(self, y_dot_hat_m_s: float, y_dot_m_s: float, y_hat_m: float = 0.0, y_m: float = 0.0) -> float:
+        """``tau' = k_p (y_hat - y) + k_d (y_dot_hat - y_dot)`` (eq 7.3; the thesis's k_p = 0 is
+        the default; ``y_dot_hat`` from ``velocity_at``, ``y_hat`` from ``position_reference``):
+        the torque on the stance leg about its ankle that pushes the CoM toward the stance foot
+        (N m; the joint torque is its reaction)."""
+        spring = self.k_p_nm_m * (y_hat_m - y_m) if self.k_p_nm_m else 0.0
+        return spring + self.k_d_nm_s_m * (y_dot_hat_m_s - y_dot_m_s)
 
 
 @dataclass(frozen=True)

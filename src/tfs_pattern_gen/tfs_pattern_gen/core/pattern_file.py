@@ -8,9 +8,9 @@ metadata, ``source`` (the thesis equation it comes from).
 A 3D pattern (for a ``model: 3d`` robot) has 24 genes, ``[D1..D5, A1..A5, B1..B5,
 C1..C5, c_h, c_k, t1, t2]`` as eq 6.9 prints them: D the hip-roll TFS of eq 6.8. Its
 optional ``frontal`` mapping sets eq 6.8's ``R`` and ``c``, or eq 6.11's ``c1``, ``R1``,
-``c2`` (all three), and/or ``damping: {R_y, phi, k_d}``: strategy 2's damping force generator
-(eqs 7.1-7.3, ``core.frontal.DampingPattern``; R_y in m, phi in m/s, k_d in N m s/m; phi
-defaults to 0, R_y and k_d are required).
+``c2`` (all three), and/or ``damping: {R_y, phi, k_d, k_p}``: strategy 2's damping force generator
+(eqs 7.1-7.3, ``core.frontal.DampingPattern``; R_y in m, phi in m/s, k_d in N m s/m, k_p in
+N m/m; phi defaults to 0, k_p to 0 (eq 7.3 as the thesis runs it), R_y and k_d are required).
 """
 
 from __future__ import annotations
@@ -27,6 +27,7 @@ from mujoco_bridge.core.data_file import read_named_yaml
 from mujoco_bridge.core.errors import ConfigError
 from tfs_pattern_gen.core.frontal import (
     MAX_K_D_NM_S_M,
+    MAX_K_P_NM_M,
     MAX_PHI_M_S,
     MAX_R_Y_M,
     N_FRONTAL_GENES,
@@ -138,21 +139,25 @@ _DAMPING_FIELDS = {
     "R_y": ("r_y_m", 0.0, MAX_R_Y_M, True),
     "phi": ("phi_m_s", -MAX_PHI_M_S, MAX_PHI_M_S, True),
     "k_d": ("k_d_nm_s_m", 0.0, MAX_K_D_NM_S_M, False),
+    # beyond the thesis: eq 7.3's spring, tau' = k_p (y_hat - y) + k_d (y_dot_hat - y_dot); 0 as printed
+    "k_p": ("k_p_nm_m", 0.0, MAX_K_P_NM_M, True),
 }
+_DAMPING_OPTIONAL = ("phi", "k_p")
 
 
 def _damping(value: Any, source: str) -> DampingPattern:
-    """``frontal.damping: {R_y (m), phi (m/s, default 0), k_d (N m s/m)}`` (eqs 7.1-7.3)."""
+    """``frontal.damping: {R_y (m), phi (m/s, default 0), k_d (N m s/m), k_p (N m/m, default 0)}``
+    (eqs 7.1-7.3)."""
     if not isinstance(value, dict):
-        raise ConfigError(source, "frontal.damping", "must be a mapping (R_y, phi, k_d)")
+        raise ConfigError(source, "frontal.damping", "must be a mapping (R_y, phi, k_d, k_p)")
     unknown = sorted(set(value) - set(_DAMPING_FIELDS), key=str)
     if unknown:
-        raise ConfigError(source, f"frontal.damping.{unknown[0]}", "unknown field (expected R_y, phi, k_d)")
+        raise ConfigError(source, f"frontal.damping.{unknown[0]}", "unknown field (expected R_y, phi, k_d, k_p)")
     kw: dict[str, float] = {}
     for key, (name, lo, hi, closed) in _DAMPING_FIELDS.items():
         where = f"frontal.damping.{key}"
         if key not in value:
-            if key == "phi":
+            if key in _DAMPING_OPTIONAL:
                 continue
             raise ConfigError(source, where, "missing")
         v = _number(value[key], source, where)

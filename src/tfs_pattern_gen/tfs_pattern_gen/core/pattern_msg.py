@@ -27,11 +27,12 @@ HEADER_FIELDS: tuple[str, ...] = (
 FIELDS: tuple[str, ...] = (*HEADER_FIELDS, *(f"x{i}" for i in range(N_GENES)))
 # A 3D pattern appends its hip-roll reference (core.frontal.FrontalPattern): D1..D5, eq 6.8's R
 # and c, then eq 6.11's (c1, R1, c2) behind a flag (1: the two-half form), then strategy 2's
-# damping reference (eqs 7.1-7.3: R_y m, phi m/s, k_d N m s/m) behind a flag (1: damping).
-LAYOUT_LABEL_3D = "tfs_pattern_3d_v2"
+# damping reference (eqs 7.1-7.3: R_y m, phi m/s, k_d N m s/m, and beyond the thesis eq 7.3's
+# spring k_p N m/m, 0 as printed) behind a flag (1: damping).
+LAYOUT_LABEL_3D = "tfs_pattern_3d_v3"
 FRONTAL_FIELDS: tuple[str, ...] = (*(f"D{i + 1}" for i in range(N_FRONTAL_GENES)), "frontal_r", "frontal_c_rad",
                                    "two_half", "c1_rad", "R1", "c2_rad",
-                                   "damping", "r_y_m", "phi_m_s", "k_d_nm_s_m")
+                                   "damping", "r_y_m", "phi_m_s", "k_d_nm_s_m", "k_p_nm_m")
 FIELDS_3D: tuple[str, ...] = (*FIELDS, *FRONTAL_FIELDS)
 
 
@@ -49,7 +50,7 @@ def pattern_to_array(pattern: TfsPattern, slope_rad: float = 0.0,
         halves = frontal.halves or (0.0, 0.0, 0.0)
         out += [*map(float, d), frontal.r, frontal.c, 1.0 if frontal.halves else 0.0, *map(float, halves)]
         dp = frontal.damping
-        out += [0.0] * 4 if dp is None else [1.0, dp.r_y_m, dp.phi_m_s, dp.k_d_nm_s_m]
+        out += [0.0] * 5 if dp is None else [1.0, dp.r_y_m, dp.phi_m_s, dp.k_d_nm_s_m, dp.k_p_nm_m]
     return out
 
 
@@ -63,12 +64,12 @@ def frontal_from_array(data: Sequence[float]) -> FrontalPattern | None:
     f = [float(v) for v in data[len(FIELDS):]]
     if not all(math.isfinite(v) for v in f):
         raise ValueError("frontal pattern values must be finite")
-    d, (r, c, flag, c1, r1, c2, damped, r_y, phi, k_d) = tuple(f[:N_FRONTAL_GENES]), f[N_FRONTAL_GENES:]
+    d, (r, c, flag, c1, r1, c2, damped, r_y, phi, k_d, k_p) = tuple(f[:N_FRONTAL_GENES]), f[N_FRONTAL_GENES:]
     if flag not in (0.0, 1.0):
         raise ValueError(f"two_half must be 0 or 1, got {flag}")
     if damped not in (0.0, 1.0):
         raise ValueError(f"damping must be 0 or 1, got {damped}")
-    damping = DampingPattern(r_y, phi, k_d) if damped else None  # ValueError beyond its bounds
+    damping = DampingPattern(r_y, phi, k_d, k_p) if damped else None  # ValueError beyond its bounds
     return FrontalPattern(d, r, c, (c1, r1, c2) if flag else None, damping)
 
 

@@ -1,0 +1,57 @@
+"""Run many damping configs (with eq 7.3's spring k_p, beyond the thesis) of a nusbip3d pattern in
+one process (README: docs/experiments): one setting per stdin line,
+`R_y phi k_d k_p start_roll_rate [v0]`; prints steps, the fall, the touch-down asymmetry and how
+often the ankle roll hit its budget. argv: pattern (default nusbip3d_damping), duration s (60)."""
+import dataclasses
+import sys
+import time
+
+import numpy as np
+
+from mujoco_bridge.core.robot import load_robot
+from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.episode import Episode
+from tfs_controller.initial_state_3d import LateralStart
+from tfs_pattern_gen.core.frontal import DampingPattern
+from tfs_pattern_gen.core.pattern_file import load_pattern
+
+robot = load_robot("nusbip3d")
+pf = load_pattern(sys.argv[1] if len(sys.argv) > 1 else "nusbip3d_damping")
+dur = float(sys.argv[2]) if len(sys.argv) > 2 else 60.0
+terrain = parse_terrain("flat")
+for line in sys.stdin:
+    if not line.strip() or line.startswith("#"):
+        continue
+    vals = [float(v) for v in line.split()]
+    ry, phi, kd, kp, rr = vals[:5]
+    v0 = vals[5] if len(vals) > 5 else 0.8
+    fr = dataclasses.replace(pf.frontal, damping=DampingPattern(ry, phi, kd, kp))
+    t0 = time.time()
+    ys: list[tuple[int, float]] = []
+    clip = [0, 0]
+    last = [-1]
+
+    def hook(sim, s, ctrl):
+        if ctrl.mode != "walk":
+            return
+        n = ctrl.support.touchdowns
+        if n != last[0] and n >= 2:
+            ys.append((ctrl.stance, ctrl.lateral_y_m))
+        last[0] = n
+        b = ctrl.ankle_roll_budget_nm
+        if b is not None:
+            clip[1] += 1
+            clip[0] += abs(ctrl.damping_torque_nm) >= b
+    ep = Episode(robot, terrain, pf.pattern, v0, dur, gains=None, frontal=fr, lateral=LateralStart(0.0, rr),
+                 tick_hook=hook)
+    while ep.tick():
+        pass
+    ep.close()
+    r = ep.result
+    R = [y for s, y in ys if s == 1]
+    L = [y for s, y in ys if s == 0]
+    asym = (np.mean(R) - np.mean(L)) if R and L else float("nan")
+    sd = np.std([y for _, y in ys]) if ys else float("nan")
+    print(f"ry {ry:.4f} phi {phi:+.3f} kd {kd:6.0f} kp {kp:6.0f} rr {rr:.3f} v0 {v0:.2f} -> "
+          f"steps {ep.ctrl.support.touchdowns:3d} fall {r.fall_time_s if r.fell else 'none'} {r.fall_reason or ''} "
+          f"asym {asym:+.4f} sd_y0 {sd:.4f} clip {clip[0] / max(clip[1], 1):.2f} ({time.time() - t0:.1f}s)", flush=True)
