@@ -52,6 +52,6 @@ for line in sys.stdin:
     L = [y for s, y in ys if s == 0]
     asym = (np.mean(R) - np.mean(L)) if R and L else float("nan")
     sd = np.std([y for _, y in ys]) if ys else float("nan")
-    print(f"ry {ry:.4f} phi {phi:+.3f} kd {kd:6.0f} kp {kp:6.0f} rr {rr:.3f} v0 {v0:.2f} -> "
+    print(f"{line.strip()} | v0 {v0:.2f} -> "
           f"steps {ep.ctrl.support.touchdowns:3d} fall {r.fall_time_s if r.fell else 'none'} {r.fall_reason or ''} "
           f"asym {asym:+.4f} sd_y0 {sd:.4f} clip {clip[0] / max(clip[1], 1):.2f} ({time.time() - t0:.1f}s)", flush=True)
