@@ -141,6 +141,13 @@ def test_set_frontal_takes_a_damping_pattern_from_the_next_tick() -> None:
     assert budget is not None
     assert math.isclose(tau[ar], max(-budget, min(budget, ankle_roll_joint_torque(ctrl.damping_torque_nm,
                                                                                    ctrl.stance))))
+    # beyond the thesis, eq 7.3's spring: + k_p (y_hat - y), y_hat from the symmetric touch-down
+    ctrl.set_frontal(DampingPattern(0.03, 0.0, 20.0, 500.0))
+    ctrl.torques(q, qd, quat, gyro, switches, 0.001)
+    t = ctrl.step_time_s()
+    assert ctrl.com_model is not None
+    y_hat = -0.5 * ctrl.com_model.hip_spacing_m + 0.03 * math.sin(w * t)  # phi 0
+    assert math.isclose(ctrl.damping_torque_nm, 500.0 * (y_hat - ctrl.lateral_y_m) + 20.0 * 0.03 * w * math.cos(w * t))
     ctrl.set_frontal(damping.with_phi(-0.03 * w))  # a learner's phi: y_dot_hat(0) = 0
     assert ctrl.damping is not None and ctrl.damping.phi_m_s == -0.03 * w
     ctrl.set_frontal(load_pattern("hoap1_basic").frontal)  # type: ignore[arg-type]

@@ -31,7 +31,9 @@ def test_the_basic_frontal_pattern_is_continuous_and_ends_at_c2() -> None:
 @pytest.mark.parametrize("frontal", [FrontalPattern((0.2, 0.01, 0.0, 0.0, -0.001), 0.9, 0.02),
                                      FrontalPattern((0.22, 0, 0, 0, 0), 1.0, 0.0, (0.15, 0.675, 0.003)),
                                      FrontalPattern((0.22, 0, 0, 0, 0), 1.0, 0.0, None,
-                                                    DampingPattern(0.012, -0.013, 20.0))])
+                                                    DampingPattern(0.012, -0.013, 20.0)),
+                                     FrontalPattern((0.22, 0, 0, 0, 0), 1.0, 0.0, None,
+                                                    DampingPattern(0.04, -0.005, 160.0, 650.0))])
 def test_a_3d_pattern_survives_the_message(frontal: FrontalPattern) -> None:
     pf = load_pattern("x_hoap")
     data = pattern_to_array(pf.pattern, 0.0, frontal)
@@ -65,6 +67,10 @@ def test_a_damping_flag_or_phi_out_of_bounds_in_the_message_is_refused() -> None
         frontal_from_array(bad_flag)
     with pytest.raises(ValueError, match="phi"):
         frontal_from_array(bad_phi)
+    bad_kp = list(data)
+    bad_kp[len(FIELDS) + 15] = -1.0  # eq 7.3's spring k_p (beyond the thesis): never negative
+    with pytest.raises(ValueError, match="k_p"):
+        frontal_from_array(bad_kp)
 
 
 def test_with_c1_moves_the_first_half_only_and_keeps_it_continuous() -> None:
