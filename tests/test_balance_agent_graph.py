@@ -66,6 +66,28 @@ def test_the_agent_node_walks_the_graph_step_for_step_as_in_process(tmp_path: Pa
 
 
 @pytest.mark.timeout(900)
+def test_the_shipped_nusbip3d_phi_policy_walks_50_steps_and_the_graph_as_in_process(tmp_path: Path) -> None:
+    """Issue 14, fig. 7.8: NUSBIP-I with the phi agent on the damping pattern with eq 7.3's spring
+    (k_p, beyond the thesis; it reaches the graph's controller on /tfs_pattern)."""
+    common = ("--robot", "nusbip3d", "--pattern", "nusbip3d_damping_kp", "--agent", "balance", "--v0", "0.8",
+              "--no-supervisor")
+    runs = {}
+    for name, args in (("long", ("--duration", "40")), ("i", ("--duration", "10")),
+                       ("g", ("--duration", "10", "--mode", "graph"))):
+        done = tfs("walk", *common, *args, "--bag", str(tmp_path / name), "--json", str(tmp_path / f"{name}.json"),
+                   timeout_s=400)
+        assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr[-2000:]
+        runs[name] = json.loads((tmp_path / f"{name}.json").read_text())
+    print(f"FIGURE nusbip3d phi agent: 40 s {runs['long']['steps']} steps; 10 s in process {runs['i']['steps']}, "
+          f"graph {runs['g']['steps']} steps")
+    assert not runs["long"]["fell"] and runs["long"]["steps"] >= 50
+    assert (runs["g"]["steps"], runs["g"]["fell"]) == (runs["i"]["steps"], runs["i"]["fell"])
+    assert runs["i"]["steps"] >= 12
+    k_p = _pattern_values(tmp_path / "g", FIELDS_3D.index("k_p_nm_m"))
+    assert k_p and set(k_p) == {650.0}
+
+
+@pytest.mark.timeout(900)
 def test_a_damping_pattern_walks_the_graph_as_in_process(tmp_path: Path) -> None:
     common = ("--pattern", "hoap1_damping", "--duration", "4")
     inproc = _walk(tmp_path, "i", *common)
