@@ -55,8 +55,11 @@ def test_the_agent_node_walks_the_graph_decision_for_decision_as_in_process(tmp_
     assert "stride_agent_decisions" in graph["stdout"]
     why = (controller, agent, omegas, inproc["stride_agent_omega_h_rad_s"])
     assert omegas == inproc["stride_agent_omega_h_rad_s"] and len(set(omegas)) > 1, why
-    assert (graph["steps"], graph["fell"], graph["fall_time_s"], graph["distance_m"]) == (
-        inproc["steps"], inproc["fell"], inproc["fall_time_s"], inproc["distance_m"]), why
+    assert (graph["steps"], graph["fell"], graph["fall_time_s"]) == (
+        inproc["steps"], inproc["fell"], inproc["fall_time_s"]), why
+    # A walk that runs to its end is summed over one tick more in the graph (sim_time_s 8.001
+    # against 8.0, with or without an agent): the distances may differ by that tick's travel.
+    assert abs(graph["distance_m"] - inproc["distance_m"]) <= 1e-3, why
     assert len(omegas) == graph["steps"] >= 8  # one decision a touch-down
     # (diagnostics come once a wall second: the last ones may predate the final touch-downs)
     assert controller["decision_timeouts"] == "0" and 0 < int(controller["decisions_awaited"]) <= graph["steps"]
