@@ -164,8 +164,7 @@ class DampingPattern:
         the default; ``y_dot_hat`` from ``velocity_at``, ``y_hat`` from ``position_reference``):
         the torque on the stance leg about its ankle that pushes the CoM toward the stance foot
         (N m; the joint torque is its reaction)."""
-        spring = self.k_p_nm_m * (y_hat_m - y_m) if self.k_p_nm_m else 0.0
-        return spring + self.k_d_nm_s_m * (y_dot_hat_m_s - y_dot_m_s)
+        return self.k_p_nm_m * (y_hat_m - y_m) + self.k_d_nm_s_m * (y_dot_hat_m_s - y_dot_m_s)
 
 
 @dataclass(frozen=True)
