@@ -102,3 +102,14 @@ def test_the_stride_agent_takes_part_with_its_policy(tmp_path: Path) -> None:
 def test_a_stride_policy_that_cannot_be_used_is_refused(tmp_path: Path, args: tuple[str, ...], why: str) -> None:
     run = tfs("sweep", "push", "--from", "10", "--to", "10", "--step", "10", *args, "--json", str(tmp_path / "p.json"))
     assert run.returncode == 2 and "Traceback" not in run.stderr and why in run.stderr, run.stderr
+
+
+def test_a_range_runs_either_way() -> None:
+    """--from -10 --to -30 --step 10 sweeps -10, -20, -30 (it used to run nothing and say so as a result)."""
+    import argparse
+
+    from tfs_controller.cli.sweep_cmd import _values
+
+    assert _values(argparse.Namespace(from_=-10.0, to=-30.0, step=10.0)) == [-10.0, -20.0, -30.0]
+    assert _values(argparse.Namespace(from_=10.0, to=30.0, step=10.0)) == [10.0, 20.0, 30.0]
+    assert _values(argparse.Namespace(from_=5.0, to=5.0, step=1.0)) == [5.0]

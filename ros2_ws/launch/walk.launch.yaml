@@ -22,6 +22,8 @@ launch:
   # planar: the controller's stride sensing (the push-force estimate and the step's constraints on
   # each touch-down's /gait_events, for /tfs_stride_agent; tfs walk --agent stride sets it)
   - arg: {name: stride_sensing, default: "false"}
+  # planar, with stride_sensing: the push stiffness reflex (beyond the thesis; tfs walk --push-stiffness)
+  - arg: {name: push_stiffness, default: "false"}
   # 3D: the controller's heading hold (swing hip yaw per rad of heading error; 0: eq 6.7)
   - arg: {name: heading_gain, default: "0.0"}
   # topics the bridge waits for a publisher of before tick 0, and then for the recorder to
@@ -62,6 +64,7 @@ launch:
         - {name: mode, value: walk}
         - {name: decision_wait_s, value: "$(var decision_wait_s)"}
         - {name: stride_sensing, value: "$(var stride_sensing)"}
+        - {name: push_stiffness, value: "$(var push_stiffness)"}
         - {name: supervisor_wait_s, value: "$(var supervisor_wait_s)"}
         - {name: heading_gain, value: "$(var heading_gain)"}
 

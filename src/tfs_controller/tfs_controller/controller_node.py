@@ -59,6 +59,7 @@ from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
 from tfs_controller.core.decision_gate import DecisionGate
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
 from tfs_controller.core.imu import roll_from_quaternion
+from tfs_controller.core.push_stiffness import PushStiffness
 from tfs_controller.core.sensor_check import SensorValidator
 from tfs_controller.core.step_length import LegGeometry
 from tfs_controller.core.stride_sensing import StrideSensing
@@ -95,6 +96,9 @@ class ControllerNode(Node):
         if p["stride_sensing"] and self.robot.is_3d:
             raise ValueError(f"stride_sensing: robot {self.robot.name} is 3D; the stride agent's sensing is planar")
         self.stride = StrideSensing(self.robot) if p["stride_sensing"] else None
+        if p["push_stiffness"] and self.stride is None:
+            raise ValueError("push_stiffness: needs stride_sensing (the push-force observer runs there)")
+        self.stiffness = PushStiffness() if p["push_stiffness"] else None
         # After a gait event: the next tick held for its decisions (a learner's, the supervisor's).
         self.gate = DecisionGate(float(p["decision_wait_s"]), float(p["supervisor_wait_s"]))
         self._held_tick: tuple[Any, ...] | None = None
@@ -215,7 +219,7 @@ class ControllerNode(Node):
 
     def _on_gains(self, changes: dict[str, Any]) -> None:
         self.gains = WalkingGains.from_mapping(changes, self.gains)
-        self.controller.set_gains(self.gains)
+        self.controller.set_gains(self.gains if self.stiffness is None else self.stiffness.applied(self.gains))
 
     def _on_pattern(self, msg: Float64MultiArray) -> None:
         try:
@@ -384,8 +388,10 @@ class ControllerNode(Node):
                 q, qd = np.asarray(position, dtype=np.float64), np.asarray(velocity, dtype=np.float64)
                 closed = np.asarray(switches, dtype=bool)
                 loaded = [bool(closed[list(FOOT_SWITCHES[leg])].any()) for leg in range(len(FEET))]
-                self.stride.update(q, qd, c.pitch_rad, float(gyro[1]), ankle_force, loaded, c.stance, c.q_ref,
-                                   float(np.abs(effort).sum()), self.dt)
+                force = self.stride.update(q, qd, c.pitch_rad, float(gyro[1]), ankle_force, loaded, c.stance,
+                                           c.q_ref, float(np.abs(effort).sum()), self.dt)
+                if self.stiffness is not None and self.stiffness.update(force, self.dt):
+                    c.set_gains(self.stiffness.applied(self.gains))  # from the next tick, as in process
             event = self.detector.update(stamp * 1e-9, c.stance, np.asarray(position)[:6], c.pitch_rad,
                                          c.landing_sole_rad)
             if event is not None:
@@ -452,6 +458,7 @@ class ControllerNode(Node):
                 "decision_timeouts": self.gate.counts.learner_timeouts,
                 "supervisor_timeouts": self.gate.counts.supervisor_timeouts,
                 "longest_decision_hold_ms": f"{self.gate.counts.longest_hold_s * 1e3:.1f}",
+                **({} if self.stiffness is None else {"push_stiffness_activations": self.stiffness.activations}),
             }.items()],
         )
         msg = DiagnosticArray(status=[status])

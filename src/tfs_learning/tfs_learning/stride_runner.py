@@ -20,6 +20,7 @@ from mujoco_bridge.core.pushes import Push
 from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SensorReading
 from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.core.push_stiffness import PushStiffness
 from tfs_controller.core.slope_adaptation import load_slope_model
 from tfs_controller.core.stride_sensing import StepSummary, StrideSensing, StrideState
 from tfs_controller.core.supervisor import apply_params
@@ -70,11 +71,14 @@ class StrideAgentHook:
     """Per-tick hook of ``run_episode`` driving a ``StrideAgent`` (module docstring)."""
 
     def __init__(self, agent: StrideAgent | None, robot: RobotSpec, dt_s: float = 0.001,
-                 posture: PushPosture | None = None) -> None:
-        """``posture``: also walk each sensed push as its equivalent slope (``push_posture``)."""
+                 posture: PushPosture | None = None, stiffness: PushStiffness | None = None) -> None:
+        """``posture``: also walk each sensed push as its equivalent slope (``push_posture``);
+        ``stiffness``: and with a stiffer stance knee (``tfs_controller.core.push_stiffness``)."""
         self.agent = agent
         self.dt = dt_s
         self.posture = posture
+        self.stiffness = stiffness
+        self._gains: Any = None  # the controller's own gains while the stiffness reflex is on
         self.sensing = StrideSensing(robot)
         self.log = AgentLog()
         self._touchdowns = 0
@@ -89,6 +93,10 @@ class StrideAgentHook:
         pitch_rate = float(s.imu_angular_velocity_rad_s[1])
         f = self.sensing.update(q, s.joint_velocity_rad_s, ctrl.pitch_rad, pitch_rate, s.ankle_force_n, loaded, st,
                                 ctrl.q_ref, float(np.abs(s.joint_effort_nm).sum()), self.dt)
+        if self.stiffness is not None and self.stiffness.update(f, self.dt):
+            if self.stiffness.active:
+                self._gains = ctrl.gains  # the gains the reflex gives back when it lets go
+            ctrl.set_gains(self.stiffness.applied(self._gains))
         if self.posture is not None:
             offsets = self.posture.update(f, sim.episode_time_s)
             if offsets is not None:
@@ -145,9 +153,9 @@ def push_posture_for(robot: RobotSpec, pattern_name: str, config: PushPostureCon
 
 def run_with_agent(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent | None, v0: float,
                    duration_s: float, pushes: list[Push], posture: PushPosture | None = None,
-                   **episode: Any) -> tuple[EpisodeResult, AgentLog]:
+                   stiffness: PushStiffness | None = None, **episode: Any) -> tuple[EpisodeResult, AgentLog]:
     """One in-process episode on flat ground with the agent (None: the baseline, still logged)."""
-    hook = StrideAgentHook(agent, robot, posture=posture)
+    hook = StrideAgentHook(agent, robot, posture=posture, stiffness=stiffness)
     res = run_episode(robot, parse_terrain("flat"), pattern, v0, duration_s, pushes, tick_hook=hook, **episode)
     hook.finish(res.fell)
     return res, hook.log

@@ -68,13 +68,16 @@ def _one(job: dict[str, Any]) -> dict[str, Any]:
     changes = [ParameterChange(job.get("change_at", 0.0), PATTERN_NODE, k, v)
                for k, v in job.get("changes", {}).items()]
     tick_hook = None
-    if job.get("push_posture") or job.get("policy"):
-        # tfs_learning's stride agent and push posture (issue 13); imported only when asked for.
+    if job.get("push_posture") or job.get("policy") or job.get("push_stiffness"):
+        # tfs_learning's stride agent, push posture and the push stiffness reflex (issue 13), which
+        # run on its stride sensing; imported only when asked for.
+        from tfs_controller.core.push_stiffness import PushStiffness
         from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy, push_posture_for
 
         agent = load_stride_policy(job["policy"], robot, job["pattern"])[0] if job.get("policy") else None
         posture = push_posture_for(robot, job["pattern"]) if job.get("push_posture") else None
-        tick_hook = StrideAgentHook(agent, robot, posture=posture)
+        stiffness = PushStiffness() if job.get("push_stiffness") else None
+        tick_hook = StrideAgentHook(agent, robot, posture=posture, stiffness=stiffness)
     res = run_episode(robot, parse_terrain(job["terrain"]), pf.pattern, job["v0"], job["duration"],
                       [parse_push(s) for s in job["push"]], job["seed"], None, slope_rad=pf.slope_rad,
                       parameter_changes=changes, tick_hook=tick_hook)
@@ -166,8 +169,10 @@ def _run(args: argparse.Namespace, jobs: list[dict[str, Any]], desc: str,
 
 
 def _values(args: argparse.Namespace) -> list[float]:
-    n = round((args.to - args.from_) / args.step) + 1
-    return [round(args.from_ + i * args.step, 6) for i in range(n)]
+    """--from to --to in steps of --step, either way (--from -10 --to -60: -10, -20, ...)."""
+    step = args.step if args.to >= args.from_ else -args.step
+    n = round((args.to - args.from_) / step) + 1
+    return [round(args.from_ + i * step, 6) for i in range(n)]
 
 
 def _sweep_adjustment(args: argparse.Namespace) -> int:
@@ -240,7 +245,8 @@ def _sweep_push(args: argparse.Namespace) -> int:
     """push: one push of each force (N, the sign its direction) for ``--push-duration-s`` from
     ``--change-at``; each episode walks on ``--duration`` s after the push ends. ``--agent stride``:
     with the stride agent of a policy (learning off, as ``tfs walk --agent stride``);
-    ``--push-posture`` adds the push posture of ``tfs_learning.core.push_posture``."""
+    ``--push-posture`` adds the push posture of ``tfs_learning.core.push_posture``, ``--push-stiffness``
+    the stance knee reflex of ``tfs_controller.core.push_stiffness``."""
     if not args.push_duration_s > 0:
         raise ConfigError("--push-duration-s", "value", f"must be > 0, got {args.push_duration_s}")
     t0 = args.change_at if args.at_phase is None else push_start_at_phase(args)
@@ -263,9 +269,11 @@ def _sweep_push(args: argparse.Namespace) -> int:
             push_posture_for(load_robot(args.robot), args.pattern)
         except ValueError as err:
             raise ConfigError("--push-posture", "pattern", str(err)) from None
+    if args.push_stiffness and load_robot(args.robot).is_3d:
+        raise ConfigError("--push-stiffness", "robot", f"{args.robot} is 3D; the push-force observer is planar")
     jobs = [dict(robot=args.robot, terrain=args.terrain, pattern=args.pattern, v0=args.v0, duration=t1 + args.duration,
                  push=[*args.push, f"{t0}:{t1}:{f}"], seed=args.seed, value=f, push_posture=args.push_posture,
-                 policy=policy)
+                 push_stiffness=args.push_stiffness, policy=policy)
             for f in forces]
     rows = _run(args, jobs, "sweep push", lambda done: f"largest walked through {largest_survived(done)} N"
                if largest_survived(done) is not None else "none walked through yet")
@@ -279,7 +287,8 @@ def _sweep_push(args: argparse.Namespace) -> int:
     print(f"largest push walked through: {best} N ({impulse} N s)")
     out = {"sweep": "push", "robot": args.robot, "pattern": args.pattern, "v0_mps": args.v0, "agent": args.agent,
            "policy": policy,
-           "push_posture": args.push_posture, "at_phase": args.at_phase, "push_start_s": t0,
+           "push_posture": args.push_posture, "push_stiffness": args.push_stiffness,
+           "at_phase": args.at_phase, "push_start_s": t0,
            "push_duration_s": args.push_duration_s,
            "walk_after_s": args.duration,
            "largest_force_n": best, "largest_impulse_n_s": impulse,
@@ -428,6 +437,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--push-posture", action="store_true",
                    help="push: walk each sensed push as its equivalent slope (the pattern's slope regressions, "
                         "tfs_learning.core.push_posture; force from the push-force observer)")
+    p.add_argument("--push-stiffness", action="store_true",
+                   help="push: the stance knee's gains 1.75 times while the push-force observer senses a push "
+                        "(beyond the thesis; tfs_controller/config/push_stiffness.yaml)")
     p.add_argument("--agent", choices=("none", "stride"), default="none",
                    help="push: stride, the stride-frequency agent chooses omega_h at each touch-down (thesis 5.1, "
                         "learning off); none (default): the basic pattern")

@@ -72,7 +72,7 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                supervisor: bool = True, changes: tuple[ParameterChange, ...] = (),
                lateral: LateralStart | None = None, composed: bool = False,
                extra_nodes: tuple[Any, ...] = (), heading_gain: float = 0.0,
-               recorder_process: bool = False) -> tuple[str | None, float | None]:
+               recorder_process: bool = False, push_stiffness: bool = False) -> tuple[str | None, float | None]:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
     Returns (None, or why the graph failed: the bridge's own error line when it has one, a
@@ -92,6 +92,8 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
 
     launch_args = start_args(sc)
     launch_args["heading_gain"] = repr(float(heading_gain))
+    if push_stiffness:  # the reflex runs on the controller's push-force observer (its stride sensing)
+        launch_args["stride_sensing"] = launch_args["push_stiffness"] = "true"
     if extra_nodes:  # a learner deciding at touch-downs: the controller holds the next tick for its pattern,
         launch_args["decision_wait_s"] = str(DECISION_WAIT_S)  # and tick 0 waits for it to be connected
         topics = [agent_action_topic(n.name) for n in extra_nodes]  # advertised once it reaches /tfs_pattern_gen
@@ -195,13 +197,14 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
               pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None,
               lateral: LateralStart | None = None, composed: bool = False,
               agent_hook: Any = None, agent_node: Any = None, heading_gain: float = 0.0,
-              recorder_process: bool = False) -> dict[str, Any]:
+              recorder_process: bool = False, push_stiffness: bool = False) -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
 
     ``lateral`` None: the pattern file's lateral start when it names one (3D).
     ``agent_hook``: a learner's per-tick hook (in process only), e.g. the balance agent's;
     ``agent_node``: its node (a NodeLaunch) in a graph run. ``heading_gain``: the 3D controller's
-    heading hold (``WalkingController3D``; 0: eq 6.7).
+    heading hold (``WalkingController3D``; 0: eq 6.7). ``push_stiffness``: in the graph, the
+    controller's push stiffness reflex (in process the caller puts it in ``agent_hook``).
 
     ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
     values taken live (gait_summary.GaitLog), with ``bag`` None and no ``message_counts``."""
@@ -224,7 +227,8 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
                              [*push_specs, *(f"{p.start_s}:{p.end_s}:{p.force_n}" for p in pushes_extra)], bag,
                              timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral,
                              composed=composed, extra_nodes=() if agent_node is None else (agent_node,),
-                             heading_gain=heading_gain, recorder_process=recorder_process)
+                             heading_gain=heading_gain, recorder_process=recorder_process,
+                             push_stiffness=push_stiffness)
         fall_reason = None
         try:  # a failed graph run (a node died) is still summarised up to where its bag ends
             extra = {"failure": failure, "recording": recording_losses(bag, ran_s), "run_sim_time_s": ran_s}
@@ -342,6 +346,16 @@ def _walk(args: argparse.Namespace) -> int:
     agent_hook: Any = None  # a learner's in-process hook (balance_runner, stride_runner)
     agent_node: Any = None  # or its node in a graph run
     agent = "none" if args.no_agent else args.agent or (sc.agent if sc is not None else "none")
+    if args.push_stiffness and (load_robot(robot).is_3d or agent == "balance"):
+        print(f"tfs walk: --push-stiffness: the push-force observer is planar (robot {robot}"
+              f"{', agent balance' if agent == 'balance' else ''})", file=sys.stderr)
+        return 2
+
+    def push_stiffness() -> Any:  # the reflex of an in-process walk (the graph's controller runs its own)
+        from tfs_controller.core.push_stiffness import PushStiffness
+
+        return PushStiffness() if args.push_stiffness else None
+
     if agent == "stride":
         from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy
 
@@ -353,8 +367,12 @@ def _walk(args: argparse.Namespace) -> int:
         if args.mode == "graph":
             agent_node = stride_agent_launch(robot, pattern, policy_path.resolve())
         else:
-            agent_hook = StrideAgentHook(stride_agent, load_robot(robot))
+            agent_hook = StrideAgentHook(stride_agent, load_robot(robot), stiffness=push_stiffness())
             agent_hook.policy = str(policy_path)
+    elif args.push_stiffness and args.mode != "graph":
+        from tfs_learning.stride_runner import StrideAgentHook
+
+        agent_hook = StrideAgentHook(None, load_robot(robot), stiffness=push_stiffness())
     stages = sc.speed_stages if sc is not None else ()
     if stages and args.mode == "graph" and agent != "balance":
         print("tfs walk: a variable-speed scenario (speed_stages) without its agent walks in process only: in the "
@@ -398,7 +416,7 @@ def _walk(args: argparse.Namespace) -> int:
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
                             timeout_s=args.timeout, lateral=lateral, composed=args.compose, agent_hook=agent_hook,
                             agent_node=agent_node, heading_gain=heading_gain,
-                            recorder_process=args.recorder_process)
+                            recorder_process=args.recorder_process, push_stiffness=args.push_stiffness)
     except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
         if isinstance(err, ConfigError):
             raise  # tfs's own one-line "tfs: error: FILE: FIELD: ..." (cli.main)
@@ -473,6 +491,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "(thesis 6.3, 7.2; --mode graph: the /tfs_balance_agent node); stride: the stride-"
                         "frequency agent chooses omega_h at each touch-down (5.1; --mode graph: "
                         "/tfs_stride_agent); learning off; default the scenario's agent, else none")
+    p.add_argument("--push-stiffness", action="store_true",
+                   help="planar: the stance knee's gains 1.75 times while the push-force observer senses a push "
+                        "(beyond the thesis; tfs_controller/config/push_stiffness.yaml; in the graph the controller's)")
     p.add_argument("--no-agent", action="store_true", help="no learner, whatever the scenario names (the baseline)")
     p.add_argument("--policy", default=None, metavar="FILE",
                    help="--agent balance|stride: its policy (default the shipped one for the robot and pattern)")

@@ -18,6 +18,7 @@ from mujoco_bridge.cli.argtypes import positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.runner import add_runner_options, check_runner_args
+from tfs_controller.core.push_stiffness import PushStiffnessConfig
 from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
 from tfs_learning.train_stride import TASKS, TrainingRun, TrialRecord, train
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -86,13 +87,15 @@ def _train(args: argparse.Namespace) -> int:
               f"{rec.steps} steps; tasks met {met}/{len(numbers)}", file=sys.stderr, flush=True)
 
     run = train(robot, pattern, agent, args.trials, args.seed, tuple(TASKS[n - 1] for n in numbers), progress,
-                batch=args.batch, backend=args.backend, workers=args.workers, address=args.address)
+                batch=args.batch, backend=args.backend, workers=args.workers, address=args.address,
+                stiffness=PushStiffnessConfig.from_yaml() if args.push_stiffness else None)
     bar.close()
     command = (f"tfs train stride --tasks {args.tasks} --trials {args.trials} --seed {args.seed} --robot "
-               f"{shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} --step-length {args.step_length}")
+               f"{shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} --step-length {args.step_length}"
+               + (" --push-stiffness" if args.push_stiffness else ""))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
-                          "tasks_met": run.tasks_met, "pattern": args.pattern})
+                          "tasks_met": run.tasks_met, "pattern": args.pattern, "push_stiffness": args.push_stiffness})
     doc = run.to_dict() | {"policy": str(args.out), "tasks": list(numbers), "seed": args.seed}
     print(f"tasks met: {run.tasks_met or 'none'} of {list(numbers)} after {len(run.trials)} trials, "
           f"{run.wall_time_s:.0f} s; policy {args.out}")
@@ -114,6 +117,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--pattern", default="x_sym")
     s.add_argument("--step-length", type=positive_float, default=0.3, help="S of eq 5.5 (m, default 0.3)")
     s.add_argument("--config", type=Path, default=None, help="stride agent YAML (default the package's)")
+    s.add_argument("--push-stiffness", action="store_true",
+                   help="every trial walks with the push stiffness reflex (beyond the thesis; "
+                        "tfs_controller/config/push_stiffness.yaml)")
     s.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
     s.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")
     s.add_argument("--batch", type=int, default=1,
