@@ -79,3 +79,15 @@ def node_pids(launcher_pid: int) -> dict[str, int]:
         elif exe:
             pids[exe] = int(pid)
     return pids
+
+
+def last_diagnostics(bag: Path, prefix: str) -> dict[str, str]:
+    """The key-values of the last /diagnostics status in ``bag`` whose name starts with ``prefix``."""
+    from mujoco_bridge.bag.reader import open_messages
+
+    last: dict[str, str] = {}
+    for *_, msg in open_messages(bag, ["/diagnostics"]):
+        for status in msg.status:  # type: ignore[attr-defined]
+            if status.name.startswith(prefix):
+                last = {kv.key: kv.value for kv in status.values}
+    return last

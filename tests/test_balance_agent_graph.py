@@ -8,7 +8,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from graph_harness import BIN, REPO, node_process, stop, tfs, wait_for_text
+from graph_harness import BIN, REPO, last_diagnostics, node_process, stop, tfs, wait_for_text
 
 from mujoco_bridge.bag.reader import open_messages
 from tfs_learning.balance_runner import POLICIES_DIR
@@ -30,15 +30,6 @@ def _pattern_values(bag: Path, index: int) -> list[float]:
     return [float(m.data[index]) for *_, m in open_messages(bag, ["/tfs_pattern"])]  # type: ignore[attr-defined]
 
 
-def _controller_diag(bag: Path) -> dict[str, str]:
-    last: dict[str, str] = {}
-    for *_, msg in open_messages(bag, ["/diagnostics"]):
-        for status in msg.status:  # type: ignore[attr-defined]
-            if status.name.startswith("tfs_controller"):
-                last = {kv.key: kv.value for kv in status.values}
-    return last
-
-
 @pytest.mark.timeout(900)
 @pytest.mark.parametrize("pattern, duration_s, index", [("hoap1_c1_shifted", "32", C1), ("hoap1_damping", "8", PHI)])
 def test_the_agent_node_walks_the_graph_step_for_step_as_in_process(tmp_path: Path, pattern: str, duration_s: str,
@@ -51,7 +42,7 @@ def test_the_agent_node_walks_the_graph_step_for_step_as_in_process(tmp_path: Pa
     graph = _walk(tmp_path, "g", *common, "--mode", "graph")
     actions = [float(m.data) for *_, m in open_messages(tmp_path / "g", ["/tfs_balance_agent/action"])]  # type: ignore[attr-defined]
     values = _pattern_values(tmp_path / "g", index)
-    diag = _controller_diag(tmp_path / "g")
+    diag = last_diagnostics(tmp_path / "g", "tfs_controller")
     print(f"FIGURE {pattern} agent, {duration_s} s: in process {inproc['steps']} steps (fall {inproc['fall_time_s']}), "
           f"graph {graph['steps']} steps (fall {graph['fall_time_s']}), {len(actions)} decisions, "
           f"{len(values)} /tfs_pattern, {diag.get('decision_timeouts')} decision timeouts")

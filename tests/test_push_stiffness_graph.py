@@ -8,9 +8,7 @@ import json
 from pathlib import Path
 
 import pytest
-from graph_harness import tfs
-
-from mujoco_bridge.bag.reader import open_messages
+from graph_harness import last_diagnostics, tfs
 
 WALK = ("pushes_513", "--no-agent", "--duration", "15")
 
@@ -20,15 +18,6 @@ def _walk(tmp: Path, name: str, *args: str) -> dict:
     assert done.returncode in (0, 1), done.stderr[-2000:]
     assert "Traceback" not in done.stderr, done.stderr[-2000:]
     return json.loads((tmp / f"{name}.json").read_text())
-
-
-def _controller_diagnostics(bag: Path) -> dict[str, str]:
-    last: dict[str, str] = {}
-    for *_, msg in open_messages(bag, ["/diagnostics"]):
-        for status in msg.status:  # type: ignore[attr-defined]
-            if status.name.startswith("tfs_controller: walking"):
-                last = {kv.key: kv.value for kv in status.values}
-    return last
 
 
 @pytest.mark.timeout(900)
@@ -42,7 +31,7 @@ def test_the_reflex_walks_the_push_the_basic_gait_falls_in_and_the_graph_the_sam
     assert graph["touchdown_times_s"] == pytest.approx(inproc["touchdown_times_s"], abs=1e-9)
     # A walk that runs to its end is summed over one tick more in the graph (its last state).
     assert graph["distance_m"] == pytest.approx(inproc["distance_m"], abs=1e-3)
-    diag = _controller_diagnostics(tmp_path / "graph")
+    diag = last_diagnostics(tmp_path / "graph", "tfs_controller: walking")
     assert int(diag["push_stiffness_activations"]) >= 4  # the five pushes of the first 15 s, sensed
 
 

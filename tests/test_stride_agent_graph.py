@@ -9,9 +9,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from graph_harness import BIN, REPO, node_process, stop, tfs, wait_for_text
+from graph_harness import BIN, REPO, last_diagnostics, node_process, stop, tfs, wait_for_text
 
-from mujoco_bridge.bag.reader import open_messages
 from tfs_learning.balance_runner import POLICIES_DIR as BALANCE_POLICIES
 
 WALK = ("pushes_513", "--agent", "stride", "--duration", "8", "--no-supervisor")
@@ -32,15 +31,6 @@ def _walk(tmp: Path, name: str, *args: str) -> dict:
     return json.loads((tmp / f"{name}.json").read_text()) | {"stdout": done.stdout}
 
 
-def _diagnostics(bag: Path, prefix: str) -> dict[str, str]:
-    last: dict[str, str] = {}
-    for *_, msg in open_messages(bag, ["/diagnostics"]):
-        for status in msg.status:  # type: ignore[attr-defined]
-            if status.name.startswith(prefix):
-                last = {kv.key: kv.value for kv in status.values}
-    return last
-
-
 @pytest.mark.timeout(900)
 def test_the_agent_node_walks_the_graph_decision_for_decision_as_in_process(tmp_path: Path, policy: Path) -> None:
     # The controller holds the tick after a touch-down for the agent's pattern, as the in-process
@@ -48,8 +38,8 @@ def test_the_agent_node_walks_the_graph_decision_for_decision_as_in_process(tmp_
     inproc = _walk(tmp_path, "i", "--policy", str(policy))
     graph = _walk(tmp_path, "g", "--policy", str(policy), "--mode", "graph")
     omegas = graph["stride_agent_omega_h_rad_s"]
-    controller = _diagnostics(tmp_path / "g", "tfs_controller")
-    agent = _diagnostics(tmp_path / "g", "tfs_stride_agent")
+    controller = last_diagnostics(tmp_path / "g", "tfs_controller")
+    agent = last_diagnostics(tmp_path / "g", "tfs_stride_agent")
     print(f"FIGURE stride agent, 8 s: in process {inproc['steps']} steps (fall {inproc['fall_time_s']}), graph "
           f"{graph['steps']} steps (fall {graph['fall_time_s']}), {len(omegas)} decisions")
     assert "stride_agent_decisions" in graph["stdout"]

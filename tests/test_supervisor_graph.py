@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
 
 import pytest
-from graph_harness import tfs
+from graph_harness import last_diagnostics, tfs
 
 from mujoco_bridge.bag.reader import open_messages
 from mujoco_bridge.state_msgs import stamp_ns
@@ -25,15 +24,6 @@ def _joint_positions(bag: Path) -> dict[int, tuple[float, ...]]:
     return {stamp_ns(m.header.stamp): tuple(m.position) for *_, m in open_messages(bag, ["/joint_states"])}
 
 
-def _controller_diag(bag: Path) -> dict[str, Any]:
-    last: dict[str, Any] = {}
-    for _t, _ty, _ns, msg in open_messages(bag, ["/diagnostics"]):
-        for status in msg.status:
-            if status.name.startswith("tfs_controller"):
-                last = {kv.key: kv.value for kv in status.values}
-    return last
-
-
 def test_graph_supervisor_slope_and_phase_shift_reach_the_controller(tmp_path: Path) -> None:
     # Level, then 5 degrees down from x = 1 m: x_sym's supervisor adapts at about 2.6 s (in-process
     # and graph alike), with c_h, c_k, the swing sole's slope and the phase shift.
@@ -45,7 +35,7 @@ def test_graph_supervisor_slope_and_phase_shift_reach_the_controller(tmp_path: P
     assert slopes[0] == 0.0 and any(s < -0.01 for s in slopes), slopes  # the sensed slope, downhill
     shifts = [m.data for *_, m in open_messages(bag, [PHASE_SHIFT_TOPIC])]
     assert shifts and all(0.0 <= s < 1.0 for s in shifts), shifts
-    diag = _controller_diag(bag)
+    diag = last_diagnostics(bag, "tfs_controller")
     assert int(diag["phase_shifts"]) >= 1 and diag["dropped_phase_shifts"] == "0", diag  # applied, none dropped
 
 
@@ -62,7 +52,7 @@ def test_undulating_terrain_3_walks_the_graph_with_each_change_at_the_tick_after
     graph = json.loads((tmp_path / "g.json").read_text())
     events = [stamp_ns(m.header.stamp) for *_, m in open_messages(bag, ["/gait_events"])]
     patterns = [ns for _t, _ty, ns, _m in open_messages(bag, ["/tfs_pattern"])][1:]  # after the start's
-    diag = _controller_diag(bag)
+    diag = last_diagnostics(bag, "tfs_controller")
     print(f"FIGURE undulating 3 graph: {graph['steps']} steps, {graph['distance_m']} m, {len(patterns)} changes "
           f"after {len(events)} events, {diag.get('supervisor_timeouts')} timeouts, "
           f"longest hold {diag.get('longest_decision_hold_ms')} ms of wall time")

@@ -20,9 +20,8 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from tfs_controller.core.gains import WalkingGains
+from tfs_controller.core.settings_file import check_non_negative, settings_from_yaml
 
 CONFIG_FILE = Path(__file__).resolve().parent.parent / "config" / "push_stiffness.yaml"
 SCALED = ("stance_knee_kp_nm_rad", "stance_knee_kd_nm_s_rad")
@@ -37,11 +36,7 @@ class PushStiffnessConfig:
     hold_s: float = 0.5  # the stiff knee is kept this long after the push is no longer sensed (s)
 
     def __post_init__(self) -> None:
-        for name in ("stance_knee_scale", "filter_s", "threshold_n", "hold_s"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | float) or not (
-                    math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"push stiffness {name} must be a finite number >= 0, got {value!r}")
+        check_non_negative(self, ("stance_knee_scale", "filter_s", "threshold_n", "hold_s"), "push stiffness")
         if not 0.0 < self.stance_knee_scale <= SCALE_MAX:
             raise ValueError(f"push stiffness stance_knee_scale must be in (0, {SCALE_MAX:g}], "
                              f"got {self.stance_knee_scale!r}")
@@ -50,16 +45,7 @@ class PushStiffnessConfig:
     def from_yaml(cls, path: Path | str = CONFIG_FILE) -> PushStiffnessConfig:
         """The settings of a YAML file (the shipped config/push_stiffness.yaml by default); ValueError
         naming the file for an unknown or bad setting."""
-        data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
-        if not isinstance(data, dict):
-            raise ValueError(f"{path}: expected a mapping of push stiffness settings")
-        unknown = set(data) - {f.name for f in dataclasses.fields(cls)}
-        if unknown:
-            raise ValueError(f"{path}: unknown push stiffness settings {sorted(unknown)}")
-        try:
-            return cls(**data)
-        except (TypeError, ValueError) as err:
-            raise ValueError(f"{path}: {err}") from None
+        return settings_from_yaml(cls, path, "push stiffness")
 
 
 class PushStiffness:

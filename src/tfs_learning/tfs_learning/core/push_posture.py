@@ -19,8 +19,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
+from tfs_controller.core.settings_file import check_non_negative, settings_from_yaml
 from tfs_controller.core.slope_adaptation import SlopeModel
 
 G = 9.81
@@ -36,11 +35,7 @@ class PushPostureConfig:
     backward_only: bool = True  # forward pushes the basic pattern walks through by itself (README)
 
     def __post_init__(self) -> None:
-        for name in ("gain", "filter_s", "threshold_n", "hold_s"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | float) or not (
-                    math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"push posture {name} must be a finite number >= 0, got {value!r}")
+        check_non_negative(self, ("gain", "filter_s", "threshold_n", "hold_s"), "push posture")
         if not isinstance(self.backward_only, bool):
             raise ValueError(f"push posture backward_only must be true or false, got {self.backward_only!r}")
 
@@ -48,16 +43,7 @@ class PushPostureConfig:
     def from_yaml(cls, path: Path | str = CONFIG_FILE) -> PushPostureConfig:
         """The settings of a YAML file (the shipped config/push_posture.yaml by default); ValueError
         naming the file for an unknown or bad setting."""
-        data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
-        if not isinstance(data, dict):
-            raise ValueError(f"{path}: expected a mapping of push posture settings")
-        unknown = set(data) - set(cls.__dataclass_fields__)
-        if unknown:
-            raise ValueError(f"{path}: unknown push posture settings {sorted(unknown)}")
-        try:
-            return cls(**data)
-        except ValueError as err:
-            raise ValueError(f"{path}: {err}") from None
+        return settings_from_yaml(cls, path, "push posture")
 
 
 def equivalent_slope_rad(force_n: float, mass_kg: float, gain: float = 1.0) -> float:
