@@ -113,3 +113,18 @@ def test_a_range_runs_either_way() -> None:
     assert _values(argparse.Namespace(from_=-10.0, to=-30.0, step=10.0)) == [-10.0, -20.0, -30.0]
     assert _values(argparse.Namespace(from_=10.0, to=30.0, step=10.0)) == [10.0, 20.0, 30.0]
     assert _values(argparse.Namespace(from_=5.0, to=5.0, step=1.0)) == [5.0]
+
+
+def test_the_push_stiffness_walks_a_backward_push_the_basic_gains_fall_under(tmp_path: Path) -> None:
+    """-60 N for 0.3 s from 5.30 s: x_sym falls 2 s later; with the stance knee stiffened while the push
+    is sensed (--push-stiffness, the observer's estimate) it walks 5 s on."""
+    falls = {}
+    for flag in ((), ("--push-stiffness",)):
+        out = tmp_path / f"push{len(flag)}.json"
+        run = tfs("sweep", "push", "--from", "-60", "--to", "-60", "--step", "10", "--push-duration-s", "0.3",
+                  "--change-at", "5.3", "--duration", "5", *flag, "--json", str(out), timeout_s=300)
+        assert run.returncode == 0, run.stderr[-2000:]
+        doc = json.loads(out.read_text())
+        assert doc["push_stiffness"] is bool(flag)
+        falls[bool(flag)] = doc["results"][0]["fell"]
+    assert falls == {False: True, True: False}
