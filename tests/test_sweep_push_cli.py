@@ -33,18 +33,25 @@ def test_sweep_push_refuses_a_non_positive_duration(tmp_path: Path) -> None:
     assert run.returncode == 2 and "Traceback" not in run.stderr and "--push-duration-s" in run.stderr
 
 
-def test_the_push_posture_walks_a_backward_push_the_basic_pattern_falls_under(tmp_path: Path) -> None:
-    """-40 N for 0.4 s early in a stance (5.06 s): x_sym falls 1.4 s later; walked as its equivalent
-    up-slope (--push-posture, the force sensed by the observer) it walks 5 s on."""
+@pytest.mark.parametrize(("flag", "key", "force", "duration", "start"), [
+    # -40 N for 0.4 s early in a stance (5.06 s): x_sym falls 1.4 s later; walked as its equivalent
+    # up-slope (the force sensed by the observer) it walks 5 s on.
+    ("--push-posture", "push_posture", "-40", "0.4", "5.06"),
+    # -60 N for 0.3 s from 5.30 s: x_sym falls 2 s later; with the stance knee stiffened while the
+    # push is sensed (the observer's estimate) it walks 5 s on.
+    ("--push-stiffness", "push_stiffness", "-60", "0.3", "5.3"),
+])
+def test_a_push_response_walks_a_backward_push_the_basic_pattern_falls_under(
+        tmp_path: Path, flag: str, key: str, force: str, duration: str, start: str) -> None:
     falls = {}
-    for flag in ((), ("--push-posture",)):
-        out = tmp_path / f"push{len(flag)}.json"
-        run = tfs("sweep", "push", "--from", "-40", "--to", "-40", "--step", "10", "--push-duration-s", "0.4",
-                  "--change-at", "5.06", "--duration", "5", *flag, "--json", str(out), timeout_s=300)
+    for flags in ((), (flag,)):
+        out = tmp_path / f"push{len(flags)}.json"
+        run = tfs("sweep", "push", "--from", force, "--to", force, "--step", "10", "--push-duration-s", duration,
+                  "--change-at", start, "--duration", "5", *flags, "--json", str(out), timeout_s=300)
         assert run.returncode == 0, run.stderr[-2000:]
         doc = json.loads(out.read_text())
-        assert doc["push_posture"] is bool(flag)
-        falls[bool(flag)] = doc["results"][0]["fell"]
+        assert doc[key] is bool(flags)
+        falls[bool(flags)] = doc["results"][0]["fell"]
     assert falls == {False: True, True: False}
 
 
@@ -113,18 +120,3 @@ def test_a_range_runs_either_way() -> None:
     assert _values(argparse.Namespace(from_=-10.0, to=-30.0, step=10.0)) == [-10.0, -20.0, -30.0]
     assert _values(argparse.Namespace(from_=10.0, to=30.0, step=10.0)) == [10.0, 20.0, 30.0]
     assert _values(argparse.Namespace(from_=5.0, to=5.0, step=1.0)) == [5.0]
-
-
-def test_the_push_stiffness_walks_a_backward_push_the_basic_gains_fall_under(tmp_path: Path) -> None:
-    """-60 N for 0.3 s from 5.30 s: x_sym falls 2 s later; with the stance knee stiffened while the push
-    is sensed (--push-stiffness, the observer's estimate) it walks 5 s on."""
-    falls = {}
-    for flag in ((), ("--push-stiffness",)):
-        out = tmp_path / f"push{len(flag)}.json"
-        run = tfs("sweep", "push", "--from", "-60", "--to", "-60", "--step", "10", "--push-duration-s", "0.3",
-                  "--change-at", "5.3", "--duration", "5", *flag, "--json", str(out), timeout_s=300)
-        assert run.returncode == 0, run.stderr[-2000:]
-        doc = json.loads(out.read_text())
-        assert doc["push_stiffness"] is bool(flag)
-        falls[bool(flag)] = doc["results"][0]["fell"]
-    assert falls == {False: True, True: False}

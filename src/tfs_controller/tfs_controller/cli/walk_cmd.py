@@ -350,12 +350,11 @@ def _walk(args: argparse.Namespace) -> int:
         print(f"tfs walk: --push-stiffness: the push-force observer is planar (robot {robot}"
               f"{', agent balance' if agent == 'balance' else ''})", file=sys.stderr)
         return 2
-
-    def push_stiffness() -> Any:  # the reflex of an in-process walk (the graph's controller runs its own)
+    stiffness: Any = None  # the reflex of an in-process walk (the graph's controller runs its own)
+    if args.push_stiffness and args.mode != "graph":
         from tfs_controller.core.push_stiffness import PushStiffness
 
-        return PushStiffness() if args.push_stiffness else None
-
+        stiffness = PushStiffness()
     if agent == "stride":
         from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy
 
@@ -367,12 +366,12 @@ def _walk(args: argparse.Namespace) -> int:
         if args.mode == "graph":
             agent_node = stride_agent_launch(robot, pattern, policy_path.resolve())
         else:
-            agent_hook = StrideAgentHook(stride_agent, load_robot(robot), stiffness=push_stiffness())
+            agent_hook = StrideAgentHook(stride_agent, load_robot(robot), stiffness=stiffness)
             agent_hook.policy = str(policy_path)
-    elif args.push_stiffness and args.mode != "graph":
+    elif stiffness is not None:
         from tfs_learning.stride_runner import StrideAgentHook
 
-        agent_hook = StrideAgentHook(None, load_robot(robot), stiffness=push_stiffness())
+        agent_hook = StrideAgentHook(None, load_robot(robot), stiffness=stiffness)
     stages = sc.speed_stages if sc is not None else ()
     if stages and args.mode == "graph" and agent != "balance":
         print("tfs walk: a variable-speed scenario (speed_stages) without its agent walks in process only: in the "

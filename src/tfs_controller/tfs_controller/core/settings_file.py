@@ -7,15 +7,16 @@ import math
 from pathlib import Path
 from typing import Any, TypeVar
 
-import yaml
+from mujoco_bridge.core.data_file import read_yaml
 
 T = TypeVar("T")
 
 
 def settings_from_yaml(cls: type[T], path: Path | str, what: str) -> T:
     """``cls(**mapping)`` from the YAML file ``path``; ValueError naming the file for a file that is
-    not a mapping, an unknown key or a value ``cls`` refuses (``what``: "push posture", ...)."""
-    data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
+    unreadable or not a mapping, an unknown key or a value ``cls`` refuses (``what``: "push
+    posture", ...)."""
+    data = read_yaml(Path(path)) or {}
     if not isinstance(data, dict):
         raise ValueError(f"{path}: expected a mapping of {what} settings")
     unknown = set(data) - {f.name for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
