@@ -30,3 +30,15 @@ def test_bad_tasks_and_trials_are_one_line_errors(tmp_path: Path) -> None:
         done = tfs("train", "stride", *args, "--out", str(tmp_path / "p.npz"))
         assert done.returncode == 2
         assert "Traceback" not in done.stderr and done.stderr.count("\n") == 1, done.stderr
+
+
+def test_the_push_aids_are_in_the_trials_and_the_policy_header(tmp_path: Path) -> None:
+    from tfs_learning.core.policy_file import read_policy
+
+    policy, run = tmp_path / "aided.npz", tmp_path / "aided.json"
+    done = tfs("train", "stride", "--tasks", "4", "--trials", "1", "--seed", "2", "--push-stiffness",
+               "--push-posture", "--out", str(policy), "--json", str(run), timeout_s=300)
+    assert done.returncode in (0, 1), done.stderr
+    header, _ = read_policy(policy)
+    assert header["push_posture"] is True and header["push_stiffness"] is True
+    assert "--push-stiffness --push-posture" in header["command"]

@@ -38,6 +38,7 @@ from mujoco_bridge.core.pushes import Push
 from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.runner import WORKERS, Runner
 from tfs_controller.core.push_stiffness import PushStiffness, PushStiffnessConfig
+from tfs_learning.core.push_posture import PushPosture
 from tfs_learning.core.stride_agent import StrideAgent
 from tfs_learning.stride_runner import run_with_agent
 from tfs_pattern_gen.core.tfs import TfsPattern
@@ -97,7 +98,7 @@ def _trial_job(job: dict[str, Any]) -> dict[str, Any]:
     t_wall = time.perf_counter()
     stiffness = PushStiffness(job["stiffness"]) if job.get("stiffness") is not None else None
     res, _ = run_with_agent(job["robot"], job["pattern"], agent, V0_MPS, job["duration_s"], job["pushes"],
-                            stiffness=stiffness)
+                            posture=job.get("posture"), stiffness=stiffness)
     return {"fell": res.fell, "fall_time_s": res.fall_time_s, "touchdowns": res.touchdowns,
             "wall_s": time.perf_counter() - t_wall, "journal": agent.learner.journal}
 
@@ -105,9 +106,10 @@ def _trial_job(job: dict[str, Any]) -> dict[str, Any]:
 def train(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent, trials: int, seed: int,
           tasks: tuple[Task, ...] = TASKS, progress: Callable[[TrialRecord, int], None] = lambda r, n: None,
           batch: int = 1, backend: str = "local", workers: int = WORKERS, address: str | None = None,
-          stiffness: PushStiffnessConfig | None = None) -> TrainingRun:
+          stiffness: PushStiffnessConfig | None = None, posture: PushPosture | None = None) -> TrainingRun:
     """The loop of the module docstring; ``progress(record, tasks_met)`` after every trial.
-    ``stiffness``: every trial walks with the push stiffness reflex of these settings."""
+    ``stiffness``: every trial walks with the push stiffness reflex of these settings; ``posture``:
+    and with (a fresh copy of) this push posture."""
     rng = np.random.default_rng(seed)
     run = TrainingRun()
     streak = {t.number: 0 for t in tasks}
@@ -122,7 +124,8 @@ def train(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent, trials: int
             for task in chosen:
                 pushes, t0 = trial_pushes(task, rng, pattern.step_period_s)
                 jobs.append({"robot": robot, "pattern": pattern, "agent": copy.deepcopy(agent), "pushes": pushes,
-                             "duration_s": t0 + task.duration_s + AFTER_S, "t0": t0, "stiffness": stiffness})
+                             "duration_s": t0 + task.duration_s + AFTER_S, "t0": t0, "stiffness": stiffness,
+                             "posture": copy.deepcopy(posture)})
             for task, job, out in zip(chosen, jobs, runner.map(_trial_job, jobs), strict=True):
                 agent.learner.replay(out["journal"])
                 rec = TrialRecord(len(run.trials) + 1, task.number, job["pushes"][0].force_n, job["t0"],

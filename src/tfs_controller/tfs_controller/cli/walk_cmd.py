@@ -346,15 +346,28 @@ def _walk(args: argparse.Namespace) -> int:
     agent_hook: Any = None  # a learner's in-process hook (balance_runner, stride_runner)
     agent_node: Any = None  # or its node in a graph run
     agent = "none" if args.no_agent else args.agent or (sc.agent if sc is not None else "none")
-    if args.push_stiffness and (load_robot(robot).is_3d or agent == "balance"):
-        print(f"tfs walk: --push-stiffness: the push-force observer is planar (robot {robot}"
-              f"{', agent balance' if agent == 'balance' else ''})", file=sys.stderr)
+    for flag, on in (("--push-stiffness", args.push_stiffness), ("--push-posture", args.push_posture)):
+        if on and (load_robot(robot).is_3d or agent == "balance"):
+            print(f"tfs walk: {flag}: the push-force observer is planar (robot {robot}"
+                  f"{', agent balance' if agent == 'balance' else ''})", file=sys.stderr)
+            return 2
+    if args.push_posture and args.mode == "graph":
+        print("tfs walk: --push-posture walks in process only (no node runs it yet)", file=sys.stderr)
         return 2
     stiffness: Any = None  # the reflex of an in-process walk (the graph's controller runs its own)
     if args.push_stiffness and args.mode != "graph":
         from tfs_controller.core.push_stiffness import PushStiffness
 
         stiffness = PushStiffness()
+    posture: Any = None
+    if args.push_posture:
+        from tfs_learning.stride_runner import push_posture_for
+
+        try:
+            posture = push_posture_for(load_robot(robot), pattern)
+        except ValueError as err:
+            print(f"tfs walk: --push-posture: {err}", file=sys.stderr)
+            return 2
     if agent == "stride":
         from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy
 
@@ -366,12 +379,12 @@ def _walk(args: argparse.Namespace) -> int:
         if args.mode == "graph":
             agent_node = stride_agent_launch(robot, pattern, policy_path.resolve())
         else:
-            agent_hook = StrideAgentHook(stride_agent, load_robot(robot), stiffness=stiffness)
+            agent_hook = StrideAgentHook(stride_agent, load_robot(robot), posture=posture, stiffness=stiffness)
             agent_hook.policy = str(policy_path)
-    elif stiffness is not None:
+    elif stiffness is not None or posture is not None:
         from tfs_learning.stride_runner import StrideAgentHook
 
-        agent_hook = StrideAgentHook(None, load_robot(robot), stiffness=stiffness)
+        agent_hook = StrideAgentHook(None, load_robot(robot), posture=posture, stiffness=stiffness)
     stages = sc.speed_stages if sc is not None else ()
     if stages and args.mode == "graph" and agent != "balance":
         print("tfs walk: a variable-speed scenario (speed_stages) without its agent walks in process only: in the "
@@ -493,6 +506,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--push-stiffness", action="store_true",
                    help="planar: the stance knee's gains 1.75 times while the push-force observer senses a push "
                         "(beyond the thesis; tfs_controller/config/push_stiffness.yaml; in the graph the controller's)")
+    p.add_argument("--push-posture", action="store_true",
+                   help="planar, in process: walk each sensed push as its equivalent slope's posture (beyond the "
+                        "thesis; tfs_learning/config/push_posture.yaml)")
     p.add_argument("--no-agent", action="store_true", help="no learner, whatever the scenario names (the baseline)")
     p.add_argument("--policy", default=None, metavar="FILE",
                    help="--agent balance|stride: its policy (default the shipped one for the robot and pattern)")

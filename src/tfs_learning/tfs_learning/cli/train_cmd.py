@@ -20,6 +20,7 @@ from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.runner import add_runner_options, check_runner_args
 from tfs_controller.core.push_stiffness import PushStiffnessConfig
 from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
+from tfs_learning.stride_runner import push_posture_for
 from tfs_learning.train_stride import TASKS, TrainingRun, TrialRecord, train
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
@@ -68,6 +69,12 @@ def _train(args: argparse.Namespace) -> int:
     numbers = parse_tasks(args.tasks)
     robot = load_robot(args.robot)
     pattern = load_pattern(args.pattern).pattern
+    posture = None
+    if args.push_posture:
+        try:
+            posture = push_posture_for(robot, args.pattern)
+        except ValueError as err:
+            raise ConfigError("--push-posture", "pattern", str(err)) from None
     agent = StrideAgent(StrideAgentConfig.from_yaml(args.config) if args.config else StrideAgentConfig.from_yaml(),
                         robot, pattern.omega_h_rad_s, args.step_length, seed=args.seed)
     from tqdm import tqdm
@@ -88,14 +95,17 @@ def _train(args: argparse.Namespace) -> int:
 
     run = train(robot, pattern, agent, args.trials, args.seed, tuple(TASKS[n - 1] for n in numbers), progress,
                 batch=args.batch, backend=args.backend, workers=args.workers, address=args.address,
-                stiffness=PushStiffnessConfig.from_yaml() if args.push_stiffness else None)
+                stiffness=PushStiffnessConfig.from_yaml() if args.push_stiffness else None, posture=posture)
     bar.close()
     command = (f"tfs train stride --tasks {args.tasks} --trials {args.trials} --seed {args.seed} --robot "
                f"{shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} --step-length {args.step_length}"
-               + (" --push-stiffness" if args.push_stiffness else ""))
+               + (" --push-stiffness" if args.push_stiffness else "")
+               + (" --push-posture" if args.push_posture else "")
+               + (f" --config {shlex.quote(str(args.config))}" if args.config else ""))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
-                          "tasks_met": run.tasks_met, "pattern": args.pattern, "push_stiffness": args.push_stiffness})
+                          "tasks_met": run.tasks_met, "pattern": args.pattern, "push_stiffness": args.push_stiffness,
+                          "push_posture": args.push_posture})
     doc = run.to_dict() | {"policy": str(args.out), "tasks": list(numbers), "seed": args.seed}
     print(f"tasks met: {run.tasks_met or 'none'} of {list(numbers)} after {len(run.trials)} trials, "
           f"{run.wall_time_s:.0f} s; policy {args.out}")
@@ -120,6 +130,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--push-stiffness", action="store_true",
                    help="every trial walks with the push stiffness reflex (beyond the thesis; "
                         "tfs_controller/config/push_stiffness.yaml)")
+    s.add_argument("--push-posture", action="store_true",
+                   help="every trial walks each sensed push as its equivalent slope (beyond the thesis; "
+                        "tfs_learning/config/push_posture.yaml)")
     s.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
     s.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")
     s.add_argument("--batch", type=int, default=1,
