@@ -1,4 +1,4 @@
-"""``tfs walk --push-posture`` (tfs_learning.core.push_posture, #13) through the entry point: with the
+"""``tfs walk --push-posture`` (tfs_controller.core.push_posture, #13) through the entry point: with the
 push stiffness reflex as well it walks the whole 5.1.3 schedule, which the reflex alone falls in
 4.5 s after the last push; the graph and 3D robots are refused in one line."""
 

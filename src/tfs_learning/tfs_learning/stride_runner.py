@@ -20,14 +20,13 @@ from mujoco_bridge.core.pushes import Push
 from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.core.sim import CONTACT_THRESHOLD_N, BipedSim, SensorReading
 from mujoco_bridge.core.terrain import parse_terrain
+from tfs_controller.core.push_posture import PushPosture
 from tfs_controller.core.push_stiffness import PushStiffness
-from tfs_controller.core.slope_adaptation import load_slope_model
 from tfs_controller.core.stride_sensing import StepSummary, StrideSensing, StrideState
 from tfs_controller.core.supervisor import apply_params
 from tfs_controller.core.support import FOOT_SWITCHES
 from tfs_controller.core.walking import WalkingController
 from tfs_controller.episode import EpisodeResult, run_episode
-from tfs_learning.core.push_posture import PushPosture, PushPostureConfig
 from tfs_learning.core.stride_agent import StrideAgent
 from tfs_pattern_gen.core.tfs import TfsPattern
 
@@ -139,16 +138,6 @@ def decide_at_touchdown(agent: StrideAgent, state: StrideState, omega_now_rad_s:
     ok = not agent.step_failed(state.step) if state.step.ticks else True
     agent.learn(state.step, vector, fell=False)
     return agent.decide(vector, omega_now_rad_s, ok)
-
-
-def push_posture_for(robot: RobotSpec, pattern_name: str, config: PushPostureConfig | None = None) -> PushPosture:
-    """The push posture of a basic pattern (its slope regressions; ``config`` None: the shipped
-    config/push_posture.yaml); ValueError when it has none."""
-    model = load_slope_model(pattern=pattern_name)
-    if model is None or model.up is None:
-        raise ValueError(f"pattern {pattern_name!r} has no up-slope regression in config/slope_regression.yaml "
-                         "(tfs sweep slope fits one): no push posture")
-    return PushPosture(model, robot.total_mass_kg(), config)
 
 
 def run_with_agent(robot: RobotSpec, pattern: TfsPattern, agent: StrideAgent | None, v0: float,

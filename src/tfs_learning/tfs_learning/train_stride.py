@@ -37,8 +37,8 @@ import numpy as np
 from mujoco_bridge.core.pushes import Push
 from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.runner import WORKERS, Runner
+from tfs_controller.core.push_posture import PushPosture
 from tfs_controller.core.push_stiffness import PushStiffness, PushStiffnessConfig
-from tfs_learning.core.push_posture import PushPosture
 from tfs_learning.core.stride_agent import StrideAgent
 from tfs_learning.stride_runner import run_with_agent
 from tfs_pattern_gen.core.tfs import TfsPattern

@@ -71,8 +71,9 @@ def _one(job: dict[str, Any]) -> dict[str, Any]:
     if job.get("push_posture") or job.get("policy") or job.get("push_stiffness"):
         # tfs_learning's stride agent, push posture and the push stiffness reflex (issue 13), which
         # run on its stride sensing; imported only when asked for.
+        from tfs_controller.core.push_posture import push_posture_for
         from tfs_controller.core.push_stiffness import PushStiffness
-        from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy, push_posture_for
+        from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy
 
         agent = load_stride_policy(job["policy"], robot, job["pattern"])[0] if job.get("policy") else None
         posture = push_posture_for(robot, job["pattern"]) if job.get("push_posture") else None
@@ -245,7 +246,7 @@ def _sweep_push(args: argparse.Namespace) -> int:
     """push: one push of each force (N, the sign its direction) for ``--push-duration-s`` from
     ``--change-at``; each episode walks on ``--duration`` s after the push ends. ``--agent stride``:
     with the stride agent of a policy (learning off, as ``tfs walk --agent stride``);
-    ``--push-posture`` adds the push posture of ``tfs_learning.core.push_posture``, ``--push-stiffness``
+    ``--push-posture`` adds the push posture of ``tfs_controller.core.push_posture``, ``--push-stiffness``
     the stance knee reflex of ``tfs_controller.core.push_stiffness``."""
     if not args.push_duration_s > 0:
         raise ConfigError("--push-duration-s", "value", f"must be > 0, got {args.push_duration_s}")
@@ -263,7 +264,7 @@ def _sweep_push(args: argparse.Namespace) -> int:
     elif args.policy is not None:
         raise ConfigError("--policy", "value", "a policy needs --agent stride")
     if args.push_posture:
-        from tfs_learning.stride_runner import push_posture_for
+        from tfs_controller.core.push_posture import push_posture_for
 
         try:
             push_posture_for(load_robot(args.robot), args.pattern)
@@ -436,7 +437,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "(its touch-down plus P periods, from the unpushed walk)")
     p.add_argument("--push-posture", action="store_true",
                    help="push: walk each sensed push as its equivalent slope (the pattern's slope regressions, "
-                        "tfs_learning.core.push_posture; force from the push-force observer)")
+                        "tfs_controller.core.push_posture; force from the push-force observer)")
     p.add_argument("--push-stiffness", action="store_true",
                    help="push: the stance knee's gains 1.75 times while the push-force observer senses a push "
                         "(beyond the thesis; tfs_controller/config/push_stiffness.yaml)")

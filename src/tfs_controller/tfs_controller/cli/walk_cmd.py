@@ -361,7 +361,7 @@ def _walk(args: argparse.Namespace) -> int:
         stiffness = PushStiffness()
     posture: Any = None
     if args.push_posture:
-        from tfs_learning.stride_runner import push_posture_for
+        from tfs_controller.core.push_posture import push_posture_for
 
         try:
             posture = push_posture_for(load_robot(robot), pattern)
@@ -508,7 +508,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "(beyond the thesis; tfs_controller/config/push_stiffness.yaml; in the graph the controller's)")
     p.add_argument("--push-posture", action="store_true",
                    help="planar, in process: walk each sensed push as its equivalent slope's posture (beyond the "
-                        "thesis; tfs_learning/config/push_posture.yaml)")
+                        "thesis; tfs_controller/config/push_posture.yaml)")
     p.add_argument("--no-agent", action="store_true", help="no learner, whatever the scenario names (the baseline)")
     p.add_argument("--policy", default=None, metavar="FILE",
                    help="--agent balance|stride: its policy (default the shipped one for the robot and pattern)")

@@ -18,9 +18,9 @@ from mujoco_bridge.cli.argtypes import positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.runner import add_runner_options, check_runner_args
+from tfs_controller.core.push_posture import push_posture_for
 from tfs_controller.core.push_stiffness import PushStiffnessConfig
 from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
-from tfs_learning.stride_runner import push_posture_for
 from tfs_learning.train_stride import TASKS, TrainingRun, TrialRecord, train
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
@@ -132,7 +132,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "tfs_controller/config/push_stiffness.yaml)")
     s.add_argument("--push-posture", action="store_true",
                    help="every trial walks each sensed push as its equivalent slope (beyond the thesis; "
-                        "tfs_learning/config/push_posture.yaml)")
+                        "tfs_controller/config/push_posture.yaml)")
     s.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
     s.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")
     s.add_argument("--batch", type=int, default=1,

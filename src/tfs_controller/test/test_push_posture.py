@@ -1,4 +1,4 @@
-"""The push posture: a sensed push walked as its equivalent slope (tfs_learning.core.push_posture)."""
+"""The push posture: a sensed push walked as its equivalent slope (tfs_controller.core.push_posture)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from tfs_controller.core.push_posture import PushPosture, PushPostureConfig, equivalent_slope_rad
 from tfs_controller.core.slope_adaptation import load_slope_model
-from tfs_learning.core.push_posture import PushPosture, PushPostureConfig, equivalent_slope_rad
 
 MASS_KG = 36.0
 

@@ -19,8 +19,9 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from mujoco_bridge.core.robot import RobotSpec
 from tfs_controller.core.settings_file import check_non_negative, settings_from_yaml
-from tfs_controller.core.slope_adaptation import SlopeModel
+from tfs_controller.core.slope_adaptation import SlopeModel, load_slope_model
 
 G = 9.81
 CONFIG_FILE = Path(__file__).resolve().parent.parent / "config" / "push_posture.yaml"
@@ -88,3 +89,13 @@ class PushPosture:
     def active(self) -> bool:
         """The push posture is in force."""
         return self._offsets is not None
+
+
+def push_posture_for(robot: RobotSpec, pattern_name: str, config: PushPostureConfig | None = None) -> PushPosture:
+    """The push posture of a basic pattern (its slope regressions; ``config`` None: the shipped
+    config/push_posture.yaml); ValueError when it has none."""
+    model = load_slope_model(pattern=pattern_name)
+    if model is None or model.up is None:
+        raise ValueError(f"pattern {pattern_name!r} has no up-slope regression in config/slope_regression.yaml "
+                         "(tfs sweep slope fits one): no push posture")
+    return PushPosture(model, robot.total_mass_kg(), config)
