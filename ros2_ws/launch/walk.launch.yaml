@@ -24,6 +24,8 @@ launch:
   - arg: {name: stride_sensing, default: "false"}
   # planar, with stride_sensing: the push stiffness reflex (beyond the thesis; tfs walk --push-stiffness)
   - arg: {name: push_stiffness, default: "false"}
+  # planar, with stride_sensing: the push posture from this basic pattern's regressions ("" off; tfs walk --push-posture)
+  - arg: {name: push_posture, default: ""}
   # 3D: the controller's heading hold (swing hip yaw per rad of heading error; 0: eq 6.7)
   - arg: {name: heading_gain, default: "0.0"}
   # topics the bridge waits for a publisher of before tick 0, and then for the recorder to
@@ -65,6 +67,7 @@ launch:
         - {name: decision_wait_s, value: "$(var decision_wait_s)"}
         - {name: stride_sensing, value: "$(var stride_sensing)"}
         - {name: push_stiffness, value: "$(var push_stiffness)"}
+        - {name: push_posture, value: "$(var push_posture)"}
         - {name: supervisor_wait_s, value: "$(var supervisor_wait_s)"}
         - {name: heading_gain, value: "$(var heading_gain)"}
 

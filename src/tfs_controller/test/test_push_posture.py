@@ -44,6 +44,19 @@ def test_a_backward_push_gets_the_up_slope_posture_then_the_basic_one_after_the_
     assert posture.update(0.0, 0.302) == (None, None) and not posture.active
 
 
+def test_offsets_are_the_posture_in_force_and_each_push_counts_once() -> None:
+    posture = _posture(filter_s=0.0, threshold_n=8.0, hold_s=0.3, gain=1.0)
+    assert posture.offsets is None and posture.activations == 0
+    first = posture.update(-40.0, 0.0)
+    assert posture.offsets == first and posture.activations == 1
+    posture.update(-50.0, 0.1)  # a stronger push: another posture, the same activation
+    assert posture.offsets != first and posture.activations == 1
+    posture.update(0.0, 0.5)
+    assert posture.offsets is None
+    posture.update(-40.0, 1.0)
+    assert posture.activations == 2
+
+
 def test_forward_pushes_and_small_forces_leave_the_pattern() -> None:
     posture = _posture(filter_s=0.0)
     assert posture.update(60.0, 0.0) is None  # backward_only

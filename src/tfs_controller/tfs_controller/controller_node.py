@@ -59,6 +59,7 @@ from tfs_controller.controller_params import CONTROLLER_PARAMS, GAIN_PARAMS
 from tfs_controller.core.decision_gate import DecisionGate
 from tfs_controller.core.gains import WalkingGains, gains_for_robot
 from tfs_controller.core.imu import roll_from_quaternion
+from tfs_controller.core.push_posture import push_posture_for
 from tfs_controller.core.push_stiffness import PushStiffness
 from tfs_controller.core.sensor_check import SensorValidator
 from tfs_controller.core.step_length import LegGeometry
@@ -99,6 +100,9 @@ class ControllerNode(Node):
         if p["push_stiffness"] and self.stride is None:
             raise ValueError("push_stiffness: needs stride_sensing (the push-force observer runs there)")
         self.stiffness = PushStiffness() if p["push_stiffness"] else None
+        if p["push_posture"] and self.stride is None:
+            raise ValueError("push_posture: needs stride_sensing (the push-force observer runs there)")
+        self.posture = push_posture_for(self.robot, p["push_posture"]) if p["push_posture"] else None
         # After a gait event: the next tick held for its decisions (a learner's, the supervisor's).
         self.gate = DecisionGate(float(p["decision_wait_s"]), float(p["supervisor_wait_s"]))
         self._held_tick: tuple[Any, ...] | None = None
@@ -234,6 +238,8 @@ class ControllerNode(Node):
             self.get_logger().error(f"/tfs_pattern dropped: {err}")
             return
         first = not self.have_pattern
+        if self.posture is not None and self.posture.offsets is not None:  # the reflex stays on top
+            pattern = pattern.with_changes(c_h=self.posture.offsets[0], c_k=self.posture.offsets[1])
         self.controller.set_pattern(pattern, slope)
         if isinstance(self.controller, WalkingController3D) and frontal is not None:
             self.controller.set_frontal(frontal)
@@ -392,6 +398,10 @@ class ControllerNode(Node):
                                            c.q_ref, float(np.abs(effort).sum()), self.dt)
                 if self.stiffness is not None and self.stiffness.update(force, self.dt):
                     c.set_gains(self.stiffness.applied(self.gains))  # from the next tick, as in process
+                if self.posture is not None:
+                    offsets = self.posture.update(force, stamp * 1e-9)
+                    if offsets is not None:
+                        c.set_pattern(c.pattern.with_changes(c_h=offsets[0], c_k=offsets[1]))
             event = self.detector.update(stamp * 1e-9, c.stance, np.asarray(position)[:6], c.pitch_rad,
                                          c.landing_sole_rad)
             if event is not None:
@@ -459,6 +469,7 @@ class ControllerNode(Node):
                 "supervisor_timeouts": self.gate.counts.supervisor_timeouts,
                 "longest_decision_hold_ms": f"{self.gate.counts.longest_hold_s * 1e3:.1f}",
                 **({} if self.stiffness is None else {"push_stiffness_activations": self.stiffness.activations}),
+                **({} if self.posture is None else {"push_posture_activations": self.posture.activations}),
             }.items()],
         )
         msg = DiagnosticArray(status=[status])

@@ -25,6 +25,9 @@ CONTROLLER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("push_stiffness", False, "planar, with stride_sensing: the stance knee's kp and kd raised while the "
               "push-force observer senses a push (core.push_stiffness, config/push_stiffness.yaml; beyond the thesis)",
               read_only=True),
+    ParamSpec("push_posture", "", "planar, with stride_sensing: each sensed push walked as its equivalent slope's "
+              "posture, from this basic pattern's slope regressions (core.push_posture, config/push_posture.yaml; "
+              "beyond the thesis); empty: off", read_only=True),
     ParamSpec("heading_gain", 0.0, "3D: swing hip yaw per rad of heading error (IMU yaw against the first walking "
               "tick's), so steps turn back to the start heading (0: eq 6.7, hip yaws held at 0; planar robots: 0 only)",
               "rad/rad", 0.0, HEADING_GAIN_MAX),

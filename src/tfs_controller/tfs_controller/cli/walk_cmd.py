@@ -72,7 +72,8 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
                supervisor: bool = True, changes: tuple[ParameterChange, ...] = (),
                lateral: LateralStart | None = None, composed: bool = False,
                extra_nodes: tuple[Any, ...] = (), heading_gain: float = 0.0,
-               recorder_process: bool = False, push_stiffness: bool = False) -> tuple[str | None, float | None]:
+               recorder_process: bool = False, push_stiffness: bool = False,
+               push_posture: str = "") -> tuple[str | None, float | None]:
     """The same episode as separate ROS 2 nodes in lockstep (ros2_ws/launch/walk.launch.yaml).
 
     Returns (None, or why the graph failed: the bridge's own error line when it has one, a
@@ -94,6 +95,8 @@ def walk_graph(robot_name: str, terrain_spec: str, pattern_name: str, v0: float,
     launch_args["heading_gain"] = repr(float(heading_gain))
     if push_stiffness:  # the reflex runs on the controller's push-force observer (its stride sensing)
         launch_args["stride_sensing"] = launch_args["push_stiffness"] = "true"
+    if push_posture:  # so does the push posture, from this basic pattern's slope regressions
+        launch_args["stride_sensing"], launch_args["push_posture"] = "true", push_posture
     if extra_nodes:  # a learner deciding at touch-downs: the controller holds the next tick for its pattern,
         launch_args["decision_wait_s"] = str(DECISION_WAIT_S)  # and tick 0 waits for it to be connected
         topics = [agent_action_topic(n.name) for n in extra_nodes]  # advertised once it reaches /tfs_pattern_gen
@@ -197,14 +200,16 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
               pushes_extra: tuple[Any, ...] = (), timeout_s: float | None = None,
               lateral: LateralStart | None = None, composed: bool = False,
               agent_hook: Any = None, agent_node: Any = None, heading_gain: float = 0.0,
-              recorder_process: bool = False, push_stiffness: bool = False) -> dict[str, Any]:
+              recorder_process: bool = False, push_stiffness: bool = False,
+              push_posture: str = "") -> dict[str, Any]:
     """Run one episode into ``bag`` and return the summary computed from the bag.
 
     ``lateral`` None: the pattern file's lateral start when it names one (3D).
     ``agent_hook``: a learner's per-tick hook (in process only), e.g. the balance agent's;
     ``agent_node``: its node (a NodeLaunch) in a graph run. ``heading_gain``: the 3D controller's
     heading hold (``WalkingController3D``; 0: eq 6.7). ``push_stiffness``: in the graph, the
-    controller's push stiffness reflex (in process the caller puts it in ``agent_hook``).
+    controller's push stiffness reflex, ``push_posture`` (a basic pattern's name, "" off) its push
+    posture (in process the caller puts both in ``agent_hook``).
 
     ``bag`` None (in-process only): nothing is written; the summary comes from the same per-tick
     values taken live (gait_summary.GaitLog), with ``bag`` None and no ``message_counts``."""
@@ -228,7 +233,7 @@ def walk_once(robot_name: str, terrain_spec: str, pattern_name: str, v0: float, 
                              timeout_s, supervisor=supervisor, changes=tuple(changes), lateral=lateral,
                              composed=composed, extra_nodes=() if agent_node is None else (agent_node,),
                              heading_gain=heading_gain, recorder_process=recorder_process,
-                             push_stiffness=push_stiffness)
+                             push_stiffness=push_stiffness, push_posture=push_posture)
         fall_reason = None
         try:  # a failed graph run (a node died) is still summarised up to where its bag ends
             extra = {"failure": failure, "recording": recording_losses(bag, ran_s), "run_sim_time_s": ran_s}
@@ -351,9 +356,6 @@ def _walk(args: argparse.Namespace) -> int:
             print(f"tfs walk: {flag}: the push-force observer is planar (robot {robot}"
                   f"{', agent balance' if agent == 'balance' else ''})", file=sys.stderr)
             return 2
-    if args.push_posture and args.mode == "graph":
-        print("tfs walk: --push-posture walks in process only (no node runs it yet)", file=sys.stderr)
-        return 2
     stiffness: Any = None  # the reflex of an in-process walk (the graph's controller runs its own)
     if args.push_stiffness and args.mode != "graph":
         from tfs_controller.core.push_stiffness import PushStiffness
@@ -364,10 +366,12 @@ def _walk(args: argparse.Namespace) -> int:
         from tfs_controller.core.push_posture import push_posture_for
 
         try:
-            posture = push_posture_for(load_robot(robot), pattern)
+            posture = push_posture_for(load_robot(robot), pattern)  # refused here, before any process starts
         except ValueError as err:
             print(f"tfs walk: --push-posture: {err}", file=sys.stderr)
             return 2
+        if args.mode == "graph":
+            posture = None  # the graph's controller runs its own
     if agent == "stride":
         from tfs_learning.stride_runner import StrideAgentHook, load_stride_policy
 
@@ -428,7 +432,8 @@ def _walk(args: argparse.Namespace) -> int:
                             sc.parameter_changes if sc else (), supervisor, sc.pushes if sc else (),
                             timeout_s=args.timeout, lateral=lateral, composed=args.compose, agent_hook=agent_hook,
                             agent_node=agent_node, heading_gain=heading_gain,
-                            recorder_process=args.recorder_process, push_stiffness=args.push_stiffness)
+                            recorder_process=args.recorder_process, push_stiffness=args.push_stiffness,
+                            push_posture=pattern if args.push_posture else "")
     except ValueError as err:  # a pattern that does not fit the robot (3D / planar)
         if isinstance(err, ConfigError):
             raise  # tfs's own one-line "tfs: error: FILE: FIELD: ..." (cli.main)
@@ -507,8 +512,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="planar: the stance knee's gains 1.75 times while the push-force observer senses a push "
                         "(beyond the thesis; tfs_controller/config/push_stiffness.yaml; in the graph the controller's)")
     p.add_argument("--push-posture", action="store_true",
-                   help="planar, in process: walk each sensed push as its equivalent slope's posture (beyond the "
-                        "thesis; tfs_controller/config/push_posture.yaml)")
+                   help="planar: walk each sensed push as its equivalent slope's posture (beyond the thesis; "
+                        "tfs_controller/config/push_posture.yaml; in the graph the controller's)")
     p.add_argument("--no-agent", action="store_true", help="no learner, whatever the scenario names (the baseline)")
     p.add_argument("--policy", default=None, metavar="FILE",
                    help="--agent balance|stride: its policy (default the shipped one for the robot and pattern)")

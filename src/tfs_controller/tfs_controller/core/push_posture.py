@@ -66,6 +66,7 @@ class PushPosture:
         self.filtered_n = 0.0
         self._last_sensed_s = -math.inf
         self._offsets: tuple[float, float] | None = None
+        self.activations = 0  # times the posture was taken from the basic pattern's (for reports)
 
     def update(self, force_n: float, t_s: float) -> tuple[float | None, float | None] | None:
         c = self.config
@@ -82,6 +83,8 @@ class PushPosture:
         key = None if offsets is None else (round(offsets[0], 3), round(offsets[1], 3))
         if key == self._offsets:
             return None
+        if self._offsets is None:
+            self.activations += 1
         self._offsets = key
         return (None, None) if key is None else key
 
@@ -89,6 +92,11 @@ class PushPosture:
     def active(self) -> bool:
         """The push posture is in force."""
         return self._offsets is not None
+
+    @property
+    def offsets(self) -> tuple[float, float] | None:
+        """The (c_h, c_k) in force; None: the basic pattern's."""
+        return self._offsets
 
 
 def push_posture_for(robot: RobotSpec, pattern_name: str, config: PushPostureConfig | None = None) -> PushPosture:
