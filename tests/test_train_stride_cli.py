@@ -42,3 +42,28 @@ def test_the_push_aids_are_in_the_trials_and_the_policy_header(tmp_path: Path) -
     header, _ = read_policy(policy)
     assert header["push_posture"] is True and header["push_stiffness"] is True
     assert "--push-stiffness --push-posture" in header["command"]
+
+
+def test_the_held_omega_search_counts_every_draw_at_every_omega(tmp_path: Path) -> None:
+    """`--hold`: each draw's push at each held omega_h, the same pushes for every omega; no policy."""
+    run = tmp_path / "hold.json"
+    done = tfs("train", "stride", "--tasks", "6", "--hold", "4.36,6", "--draws", "2", "--seed", "3",
+               "--hold-from", "push", "--json", str(run), timeout_s=300)
+    assert done.returncode == 0, done.stderr
+    doc = json.loads(run.read_text())
+    assert doc["tasks"] == [6] and doc["omegas_rad_s"] == [4.36, 6.0] and doc["hold_from"] == "push"
+    assert [(o["draw"], o["omega_rad_s"]) for o in doc["outcomes"]] == [(0, 4.36), (0, 6.0), (1, 4.36), (1, 6.0)]
+    by_draw = {o["draw"]: o["force_n"] for o in doc["outcomes"] if o["omega_rad_s"] == 4.36}
+    assert all(o["force_n"] == by_draw[o["draw"]] and o["force_n"] <= -50.0 for o in doc["outcomes"])
+    for o in doc["outcomes"]:  # sensed by the observer, after the push began
+        assert o["held_at_s"] is not None and o["held_at_s"] > o["push_start_s"]
+    assert doc["walked"]["6"] == {w: sum(o["walked"] for o in doc["outcomes"] if o["omega_rad_s"] == float(w))
+                                  for w in ("4.36", "6")}
+    assert done.stdout.splitlines()[-1].split()[0] == "6"  # the table's row of task 6
+
+
+def test_held_omega_and_policy_mistakes_are_one_line_errors(tmp_path: Path) -> None:
+    for args in (["--hold", "9.5"], ["--hold", "fast"], ["--hold", "4.36", "--draws", "0"], []):
+        done = tfs("train", "stride", "--tasks", "6", *args)
+        assert done.returncode == 2, (args, done.stderr)
+        assert "Traceback" not in done.stderr and done.stderr.count("\n") == 1, done.stderr

@@ -83,6 +83,7 @@ class StrideAgentHook:
         self._touchdowns = 0
         self._tick = 0
         self.last_state: StrideState | None = None  # at the last touch-down
+        self.push_force_n = 0.0  # the push-force observer's estimate at the last tick
         self.policy = ""  # the policy file the agent came from, for reports
 
     def __call__(self, sim: BipedSim, s: SensorReading, ctrl: WalkingController) -> None:
@@ -92,6 +93,7 @@ class StrideAgentHook:
         pitch_rate = float(s.imu_angular_velocity_rad_s[1])
         f = self.sensing.update(q, s.joint_velocity_rad_s, ctrl.pitch_rad, pitch_rate, s.ankle_force_n, loaded, st,
                                 ctrl.q_ref, float(np.abs(s.joint_effort_nm).sum()), self.dt)
+        self.push_force_n = f
         if self.stiffness is not None and self.stiffness.update(f, self.dt):
             if self.stiffness.active:
                 self._gains = ctrl.gains  # the gains the reflex gives back when it lets go

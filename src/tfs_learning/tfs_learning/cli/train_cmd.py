@@ -20,6 +20,7 @@ from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.runner import add_runner_options, check_runner_args
 from tfs_controller.core.push_posture import push_posture_for
 from tfs_controller.core.push_stiffness import PushStiffnessConfig
+from tfs_learning.cli.stride_hold_cmd import add_hold_options, run_hold
 from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
 from tfs_learning.train_stride import TASKS, TrainingRun, TrialRecord, train
 from tfs_pattern_gen.core.pattern_file import load_pattern
@@ -75,8 +76,12 @@ def _train(args: argparse.Namespace) -> int:
             posture = push_posture_for(robot, args.pattern)
         except ValueError as err:
             raise ConfigError("--push-posture", "pattern", str(err)) from None
-    agent = StrideAgent(StrideAgentConfig.from_yaml(args.config) if args.config else StrideAgentConfig.from_yaml(),
-                        robot, pattern.omega_h_rad_s, args.step_length, seed=args.seed)
+    config = StrideAgentConfig.from_yaml(args.config) if args.config else StrideAgentConfig.from_yaml()
+    if args.hold is not None:
+        return run_hold(args, robot, pattern, posture, numbers, config)
+    if args.out is None:
+        raise ConfigError("--out", "value", "a policy file is required (or --hold)")
+    agent = StrideAgent(config, robot, pattern.omega_h_rad_s, args.step_length, seed=args.seed)
     from tqdm import tqdm
 
     bar = tqdm(total=args.trials, desc="train stride", unit="trial", file=sys.stderr, dynamic_ncols=True,
@@ -133,11 +138,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--push-posture", action="store_true",
                    help="every trial walks each sensed push as its equivalent slope (beyond the thesis; "
                         "tfs_controller/config/push_posture.yaml)")
-    s.add_argument("--out", type=Path, required=True, help="policy file to write (.npz)")
+    s.add_argument("--out", type=Path, default=None, help="policy file to write (.npz; required unless --hold)")
     s.add_argument("--json", type=Path, default=None, help="run record; learning curves go next to it (.png)")
     s.add_argument("--batch", type=int, default=1,
                    help="trials run at once on copies of the agent, their updates replayed in order "
                         "(default 1: one at a time, as the thesis)")
+    add_hold_options(s)
     add_runner_options(s, workers=True)
     s.set_defaults(func=_train)
     from tfs_learning.cli.train_balance_cmd import register_balance
