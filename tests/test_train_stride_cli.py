@@ -67,3 +67,15 @@ def test_held_omega_and_policy_mistakes_are_one_line_errors(tmp_path: Path) -> N
         done = tfs("train", "stride", "--tasks", "6", *args)
         assert done.returncode == 2, (args, done.stderr)
         assert "Traceback" not in done.stderr and done.stderr.count("\n") == 1, done.stderr
+
+
+def test_durations_set_the_tasks_push_lengths(tmp_path: Path) -> None:
+    run = tmp_path / "limits.json"
+    done = tfs("train", "stride", "--tasks", "4", "--hold", "4.36", "--draws", "1", "--durations",
+               "1,1,1,0.3,1,1", "--json", str(run), timeout_s=300)
+    assert done.returncode == 0, done.stderr
+    doc = json.loads(run.read_text())
+    assert doc["durations_s"] == {"4": 0.3}
+    for bad in ("1,2,3", "1,1,1,1,1,0", "1,1,1,1,1,x"):
+        refused = tfs("train", "stride", "--hold", "4.36", "--durations", bad)
+        assert refused.returncode == 2 and refused.stderr.count("\n") == 1, refused.stderr

@@ -48,5 +48,5 @@ def test_the_thesis_start_is_5_1_2_s_classes() -> None:
 
 
 def test_a_search_is_deterministic_for_its_seed() -> None:
-    runs = [hold_search(ROBOT, PATTERN, (6,), (4.36, 5.0), 1, seed=4, workers=1).to_dict() for _ in range(2)]
+    runs = [hold_search(ROBOT, PATTERN, (TASKS[5],), (4.36, 5.0), 1, seed=4, workers=1).to_dict() for _ in range(2)]
     assert runs[0] == runs[1] and len(runs[0]["outcomes"]) == 2

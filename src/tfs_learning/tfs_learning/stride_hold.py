@@ -42,7 +42,7 @@ from tfs_controller.core.supervisor import apply_params
 from tfs_controller.core.walking import WalkingController
 from tfs_controller.episode import run_episode
 from tfs_learning.stride_runner import FORCE_CLASSES_N, StrideAgentHook, agent_state
-from tfs_learning.train_stride import AFTER_S, SETTLE_S, TASKS, V0_MPS, Task, trial_pushes
+from tfs_learning.train_stride import AFTER_S, SETTLE_S, V0_MPS, Task, trial_pushes
 from tfs_pattern_gen.core.tfs import TfsPattern
 
 HOLD_FROM = ("touchdown", "push")
@@ -124,7 +124,7 @@ def _hold_job(job: dict[str, Any]) -> dict[str, Any]:
     return {"fell": res.fell, "fall_time_s": res.fall_time_s, "held_at_s": hook.held_at_s}
 
 
-def hold_search(robot: RobotSpec, pattern: TfsPattern, tasks: tuple[int, ...], omegas_rad_s: tuple[float, ...],
+def hold_search(robot: RobotSpec, pattern: TfsPattern, tasks: tuple[Task, ...], omegas_rad_s: tuple[float, ...],
                 draws: int, seed: int, hold_from: str = "touchdown", start: str = "nominal",
                 stiffness: PushStiffnessConfig | None = None, posture: PushPosture | None = None,
                 progress: Callable[[HoldOutcome], None] = lambda o: None, backend: str = "local",
@@ -138,8 +138,8 @@ def hold_search(robot: RobotSpec, pattern: TfsPattern, tasks: tuple[int, ...], o
     rng = np.random.default_rng(seed)
     jobs: list[dict[str, Any]] = []
     keys: list[tuple[int, int, float, float, float]] = []
-    for number in tasks:
-        task = TASKS[number - 1]
+    for task in tasks:
+        number = task.number
         first = start_pattern(pattern, task, start)
         for draw in range(draws):
             pushes, t0 = trial_pushes(task, rng, first.step_period_s)
@@ -148,7 +148,7 @@ def hold_search(robot: RobotSpec, pattern: TfsPattern, tasks: tuple[int, ...], o
                              "duration_s": t0 + task.duration_s + AFTER_S, "hold_from": hold_from,
                              "stiffness": stiffness, "posture": copy.deepcopy(posture)})
                 keys.append((number, draw, pushes[0].force_n, t0, omega))
-    search = HoldSearch(list(tasks), list(omegas_rad_s), draws)
+    search = HoldSearch([t.number for t in tasks], list(omegas_rad_s), draws)
 
     def collect(i: int, out: dict[str, Any]) -> None:
         number, draw, force, t0, omega = keys[i]

@@ -17,6 +17,7 @@ from tfs_controller.core.push_posture import PushPosture
 from tfs_controller.core.push_stiffness import PushStiffnessConfig
 from tfs_learning.core.stride_agent import StrideAgentConfig
 from tfs_learning.stride_hold import HoldOutcome, hold_search
+from tfs_learning.train_stride import Task
 from tfs_pattern_gen.core.tfs import TfsPattern
 
 
@@ -34,7 +35,7 @@ def parse_omegas(text: str, config: StrideAgentConfig) -> tuple[float, ...]:
 
 
 def run_hold(args: argparse.Namespace, robot: RobotSpec, pattern: TfsPattern, posture: PushPosture | None,
-             tasks: tuple[int, ...], config: StrideAgentConfig) -> int:
+             tasks: tuple[Task, ...], config: StrideAgentConfig) -> int:
     if args.draws < 1:
         raise ConfigError("--draws", "value", f"must be >= 1, got {args.draws}")
     omegas = parse_omegas(args.hold, config)
@@ -56,11 +57,12 @@ def run_hold(args: argparse.Namespace, robot: RobotSpec, pattern: TfsPattern, po
           f"(start {args.start}; aids: {', '.join(aids) or 'none'})")
     print("task  " + "  ".join(f"{w:>5g}" for w in omegas))
     for t in tasks:
-        print(f"{t:>4}  " + "  ".join(f"{search.walked(t, w):>5d}" for w in omegas))
+        print(f"{t.number:>4}  " + "  ".join(f"{search.walked(t.number, w):>5d}" for w in omegas))
     if args.json is not None:
         doc: dict[str, Any] = {"hold_from": args.hold_from, "start": args.start, "seed": args.seed,
                                "push_stiffness": args.push_stiffness, "push_posture": args.push_posture,
-                               "pattern": args.pattern, "robot": args.robot} | search.to_dict()
+                               "pattern": args.pattern, "robot": args.robot,
+                               "durations_s": {str(t.number): t.duration_s for t in tasks}} | search.to_dict()
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(doc, indent=2), encoding="utf-8")
     return 0

@@ -9,7 +9,9 @@ steps and success rate; deterministic for ``--seed``.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
+import math
 import shlex
 import sys
 from pathlib import Path
@@ -22,7 +24,7 @@ from tfs_controller.core.push_posture import push_posture_for
 from tfs_controller.core.push_stiffness import PushStiffnessConfig
 from tfs_learning.cli.stride_hold_cmd import add_hold_options, run_hold
 from tfs_learning.core.stride_agent import StrideAgent, StrideAgentConfig
-from tfs_learning.train_stride import TASKS, TrainingRun, TrialRecord, train
+from tfs_learning.train_stride import TASKS, Task, TrainingRun, TrialRecord, train
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
@@ -38,6 +40,19 @@ def parse_tasks(text: str) -> tuple[int, ...]:
     if not out or any(not 1 <= n <= len(TASKS) for n in out):
         raise ConfigError("--tasks", "value", f"{text!r}: task numbers are 1-{len(TASKS)}")
     return tuple(sorted(set(out)))
+
+
+def parse_durations(text: str | None) -> tuple[Task, ...]:
+    """``--durations T1,...,T6`` (s): the six tasks with these push durations (default 5.1.2's)."""
+    if text is None:
+        return TASKS
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError as err:
+        raise ConfigError("--durations", "value", f"{text!r}: expected durations (s), e.g. 4,3,1.2,1.5,1,0.7") from err
+    if len(values) != len(TASKS) or not all(math.isfinite(v) and v > 0.0 for v in values):
+        raise ConfigError("--durations", "value", f"{text!r}: expected {len(TASKS)} positive durations (s), one a task")
+    return tuple(dataclasses.replace(t, duration_s=v) for t, v in zip(TASKS, values, strict=True))
 
 
 def plot_curves(run: TrainingRun, path: Path) -> None:
@@ -68,6 +83,8 @@ def _train(args: argparse.Namespace) -> int:
         raise ConfigError("--batch", "value", f"must be >= 1, got {args.batch}")
     check_runner_args(args.backend, args.workers, args.address)
     numbers = parse_tasks(args.tasks)
+    all_tasks = parse_durations(args.durations)
+    chosen = tuple(all_tasks[n - 1] for n in numbers)
     robot = load_robot(args.robot)
     pattern = load_pattern(args.pattern).pattern
     posture = None
@@ -78,7 +95,7 @@ def _train(args: argparse.Namespace) -> int:
             raise ConfigError("--push-posture", "pattern", str(err)) from None
     config = StrideAgentConfig.from_yaml(args.config) if args.config else StrideAgentConfig.from_yaml()
     if args.hold is not None:
-        return run_hold(args, robot, pattern, posture, numbers, config)
+        return run_hold(args, robot, pattern, posture, chosen, config)
     if args.out is None:
         raise ConfigError("--out", "value", "a policy file is required (or --hold)")
     agent = StrideAgent(config, robot, pattern.omega_h_rad_s, args.step_length, seed=args.seed)
@@ -98,7 +115,7 @@ def _train(args: argparse.Namespace) -> int:
         print(f"trial {rec.trial}: task {rec.task}, {rec.force_n:+.1f} N, {'walked' if rec.success else 'fell'}, "
               f"{rec.steps} steps; tasks met {met}/{len(numbers)}", file=sys.stderr, flush=True)
 
-    run = train(robot, pattern, agent, args.trials, args.seed, tuple(TASKS[n - 1] for n in numbers), progress,
+    run = train(robot, pattern, agent, args.trials, args.seed, chosen, progress,
                 batch=args.batch, backend=args.backend, workers=args.workers, address=args.address,
                 stiffness=PushStiffnessConfig.from_yaml() if args.push_stiffness else None, posture=posture)
     bar.close()
@@ -106,12 +123,14 @@ def _train(args: argparse.Namespace) -> int:
                f"{shlex.quote(args.robot)} --pattern {shlex.quote(args.pattern)} --step-length {args.step_length}"
                + (" --push-stiffness" if args.push_stiffness else "")
                + (" --push-posture" if args.push_posture else "")
-               + (f" --config {shlex.quote(str(args.config))}" if args.config else ""))
+               + (f" --config {shlex.quote(str(args.config))}" if args.config else "")
+               + (f" --durations {args.durations}" if args.durations else ""))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     agent.save(args.out, {"command": command, "seed": args.seed, "trials": len(run.trials),
                           "tasks_met": run.tasks_met, "pattern": args.pattern, "push_stiffness": args.push_stiffness,
                           "push_posture": args.push_posture})
-    doc = run.to_dict() | {"policy": str(args.out), "tasks": list(numbers), "seed": args.seed}
+    doc = run.to_dict() | {"policy": str(args.out), "tasks": list(numbers), "seed": args.seed,
+                           "durations_s": [t.duration_s for t in all_tasks]}
     print(f"tasks met: {run.tasks_met or 'none'} of {list(numbers)} after {len(run.trials)} trials, "
           f"{run.wall_time_s:.0f} s; policy {args.out}")
     if args.json is not None:
@@ -131,6 +150,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--robot", default="nusbip")
     s.add_argument("--pattern", default="x_sym")
     s.add_argument("--step-length", type=positive_float, default=0.3, help="S of eq 5.5 (m, default 0.3)")
+    s.add_argument("--durations", default=None, metavar="T1,...,T6",
+                   help="the six tasks' push durations (s; default 5.1.2's 4.0,3.0,1.2,1.5,1.0,0.7)")
     s.add_argument("--config", type=Path, default=None, help="stride agent YAML (default the package's)")
     s.add_argument("--push-stiffness", action="store_true",
                    help="every trial walks with the push stiffness reflex (beyond the thesis; "
