@@ -15,13 +15,8 @@ from tfs_controller.initial_state_3d import LateralStart
 from tfs_pattern_gen.core.frontal import DampingPattern
 from tfs_pattern_gen.core.pattern_file import load_pattern
 
-robot = load_robot("nusbip3d")
-pf = load_pattern(sys.argv[1] if len(sys.argv) > 1 else "nusbip3d_damping")
-dur = float(sys.argv[2]) if len(sys.argv) > 2 else 60.0
-terrain = parse_terrain("flat")
-for line in sys.stdin:
-    if not line.strip() or line.startswith("#"):
-        continue
+
+def run_setting(robot, terrain, pf, dur: float, line: str) -> str:
     vals = [float(v) for v in line.split()]
     ry, phi, kd, kp, rr = vals[:5]
     v0 = vals[5] if len(vals) > 5 else 0.8
@@ -42,16 +37,31 @@ for line in sys.stdin:
         if b is not None:
             clip[1] += 1
             clip[0] += abs(ctrl.damping_torque_nm) >= b
+
     ep = Episode(robot, terrain, pf.pattern, v0, dur, gains=None, frontal=fr, lateral=LateralStart(0.0, rr),
                  tick_hook=hook)
     while ep.tick():
         pass
     ep.close()
     r = ep.result
-    R = [y for s, y in ys if s == 1]
-    L = [y for s, y in ys if s == 0]
-    asym = (np.mean(R) - np.mean(L)) if R and L else float("nan")
+    right = [y for s, y in ys if s == 1]
+    left = [y for s, y in ys if s == 0]
+    asym = (np.mean(right) - np.mean(left)) if right and left else float("nan")
     sd = np.std([y for _, y in ys]) if ys else float("nan")
-    print(f"{line.strip()} | v0 {v0:.2f} -> "
-          f"steps {ep.ctrl.support.touchdowns:3d} fall {r.fall_time_s if r.fell else 'none'} {r.fall_reason or ''} "
-          f"asym {asym:+.4f} sd_y0 {sd:.4f} clip {clip[0] / max(clip[1], 1):.2f} ({time.time() - t0:.1f}s)", flush=True)
+    return (f"{line.strip()} | v0 {v0:.2f} -> "
+            f"steps {ep.ctrl.support.touchdowns:3d} fall {r.fall_time_s if r.fell else 'none'} {r.fall_reason or ''} "
+            f"asym {asym:+.4f} sd_y0 {sd:.4f} clip {clip[0] / max(clip[1], 1):.2f} ({time.time() - t0:.1f}s)")
+
+
+def main() -> None:
+    robot = load_robot("nusbip3d")
+    pf = load_pattern(sys.argv[1] if len(sys.argv) > 1 else "nusbip3d_damping")
+    dur = float(sys.argv[2]) if len(sys.argv) > 2 else 60.0
+    terrain = parse_terrain("flat")
+    for line in sys.stdin:
+        if line.strip() and not line.startswith("#"):
+            print(run_setting(robot, terrain, pf, dur, line), flush=True)
+
+
+if __name__ == "__main__":
+    main()
