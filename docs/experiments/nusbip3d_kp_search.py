@@ -3,17 +3,14 @@ one process (README: docs/experiments): one setting per stdin line,
 `R_y phi k_d k_p start_roll_rate [v0]`; prints steps, the fall, the touch-down asymmetry and how
 often the ankle roll hit its budget. argv: pattern (default nusbip3d_damping), duration s (60)."""
 import dataclasses
-import sys
 import time
 
 import numpy as np
+from nusbip3d_probe import asymmetry, settings, setup, walk
 
-from mujoco_bridge.core.robot import load_robot
-from mujoco_bridge.core.terrain import parse_terrain
 from tfs_controller.episode import Episode
 from tfs_controller.initial_state_3d import LateralStart
 from tfs_pattern_gen.core.frontal import DampingPattern
-from tfs_pattern_gen.core.pattern_file import load_pattern
 
 
 def run_setting(robot, terrain, pf, dur: float, line: str) -> str:
@@ -40,27 +37,16 @@ def run_setting(robot, terrain, pf, dur: float, line: str) -> str:
 
     ep = Episode(robot, terrain, pf.pattern, v0, dur, gains=None, frontal=fr, lateral=LateralStart(0.0, rr),
                  tick_hook=hook)
-    while ep.tick():
-        pass
-    ep.close()
-    r = ep.result
-    right = [y for s, y in ys if s == 1]
-    left = [y for s, y in ys if s == 0]
-    asym = (np.mean(right) - np.mean(left)) if right and left else float("nan")
+    outcome = walk(ep)
     sd = np.std([y for _, y in ys]) if ys else float("nan")
-    return (f"{line.strip()} | v0 {v0:.2f} -> "
-            f"steps {ep.ctrl.support.touchdowns:3d} fall {r.fall_time_s if r.fell else 'none'} {r.fall_reason or ''} "
-            f"asym {asym:+.4f} sd_y0 {sd:.4f} clip {clip[0] / max(clip[1], 1):.2f} ({time.time() - t0:.1f}s)")
+    return (f"{line.strip()} | v0 {v0:.2f} -> {outcome} "
+            f"asym {asymmetry(ys):+.4f} sd_y0 {sd:.4f} clip {clip[0] / max(clip[1], 1):.2f} ({time.time() - t0:.1f}s)")
 
 
 def main() -> None:
-    robot = load_robot("nusbip3d")
-    pf = load_pattern(sys.argv[1] if len(sys.argv) > 1 else "nusbip3d_damping")
-    dur = float(sys.argv[2]) if len(sys.argv) > 2 else 60.0
-    terrain = parse_terrain("flat")
-    for line in sys.stdin:
-        if line.strip() and not line.startswith("#"):
-            print(run_setting(robot, terrain, pf, dur, line), flush=True)
+    robot, terrain, pf, dur = setup("nusbip3d_damping", 60.0)
+    for line in settings():
+        print(run_setting(robot, terrain, pf, dur, line), flush=True)
 
 
 if __name__ == "__main__":

@@ -36,6 +36,7 @@ from mujoco_bridge.core.robot import RobotSpec
 from mujoco_bridge.core.sim import BipedSim, SensorReading
 from mujoco_bridge.core.terrain import parse_terrain
 from mujoco_bridge.runner import WORKERS, Runner
+from tfs_controller.core.low_pass import LowPass
 from tfs_controller.core.push_posture import PushPosture
 from tfs_controller.core.push_stiffness import PushStiffness, PushStiffnessConfig
 from tfs_controller.core.supervisor import apply_params
@@ -60,19 +61,20 @@ class HeldOmegaHook:
         self.hold_from = hold_from
         self.sensing = StrideAgentHook(None, robot, posture=posture, stiffness=stiffness)
         self._touchdowns = 0
-        self._filter_s = PushStiffnessConfig().filter_s
-        self.filtered_n = 0.0
+        self._force_filter = LowPass(PushStiffnessConfig().filter_s)
         self.held_at_s: float | None = None
 
     def __call__(self, sim: BipedSim, s: SensorReading, ctrl: WalkingController) -> None:
         self.sensing(sim, s, ctrl)
-        self.filtered_n += min(self.sensing.dt / self._filter_s, 1.0) * (self.sensing.push_force_n - self.filtered_n)
-        if self.held_at_s is not None or sim.episode_time_s < self.armed_from_s:
+        if self.held_at_s is not None:
             return
         if self.hold_from == "push":
-            sensed = abs(self.filtered_n) >= FORCE_CLASSES_N[0][0]
+            filtered_n = self._force_filter.update(self.sensing.push_force_n, self.sensing.dt)
+            if sim.episode_time_s < self.armed_from_s:
+                return
+            sensed = abs(filtered_n) >= FORCE_CLASSES_N[0][0]
         else:
-            if ctrl.support.touchdowns == self._touchdowns:
+            if sim.episode_time_s < self.armed_from_s or ctrl.support.touchdowns == self._touchdowns:
                 return
             self._touchdowns = ctrl.support.touchdowns
             sensed = agent_state(self.sensing.last_state)[2] != 0.0 if self.sensing.last_state else False

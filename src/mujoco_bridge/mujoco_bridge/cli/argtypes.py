@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 import math
 
+from mujoco_bridge.core.errors import ConfigError
+
 
 def finite_float(text: str) -> float:
     try:
@@ -32,3 +34,12 @@ def nonnegative_float(text: str) -> float:
     if value < 0.0:
         raise argparse.ArgumentTypeError(f"{text!r}: must be 0 or more")
     return value
+
+
+def float_list(text: str, option: str, expected: str) -> tuple[float, ...]:
+    """``A,B,C`` as floats; a ConfigError naming ``option`` (one line, exit 2) when one is not a
+    number, ``expected`` saying what was asked for."""
+    try:
+        return tuple(float(v) for v in text.split(","))
+    except ValueError as err:
+        raise ConfigError(option, "value", f"{text!r}: expected {expected}") from err

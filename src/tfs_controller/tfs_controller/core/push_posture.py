@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from mujoco_bridge.core.robot import RobotSpec
+from tfs_controller.core.low_pass import LowPass
 from tfs_controller.core.settings_file import check_non_negative, settings_from_yaml
 from tfs_controller.core.slope_adaptation import SlopeModel, load_slope_model
 
@@ -62,16 +63,15 @@ class PushPosture:
         self.model, self.mass_kg = model, mass_kg
         self.config = config or PushPostureConfig.from_yaml()
         c = self.config
-        self._alpha = 1.0 if c.filter_s <= 0.0 else min(1.0, dt_s / c.filter_s)
-        self.filtered_n = 0.0
+        self._dt_s = dt_s
+        self.force_filter = LowPass(c.filter_s)
         self._last_sensed_s = -math.inf
         self._offsets: tuple[float, float] | None = None
         self.activations = 0  # times the posture was taken from the basic pattern's (for reports)
 
     def update(self, force_n: float, t_s: float) -> tuple[float | None, float | None] | None:
         c = self.config
-        self.filtered_n += self._alpha * (force_n - self.filtered_n)
-        f = self.filtered_n
+        f = self.force_filter.update(force_n, self._dt_s)
         pushed = abs(f) > c.threshold_n and (f < 0.0 or not c.backward_only)
         if pushed:
             self._last_sensed_s = t_s

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tfs_controller.core.gains import WalkingGains
+from tfs_controller.core.low_pass import LowPass
 from tfs_controller.core.settings_file import check_non_negative, settings_from_yaml
 
 CONFIG_FILE = Path(__file__).resolve().parent.parent / "config" / "push_stiffness.yaml"
@@ -54,7 +55,7 @@ class PushStiffness:
 
     def __init__(self, config: PushStiffnessConfig | None = None) -> None:
         self.config = config or PushStiffnessConfig.from_yaml()
-        self.filtered_n = 0.0
+        self.force_filter = LowPass(self.config.filter_s)
         self.active = False
         self.activations = 0  # times the stiff knee was switched on (for reports)
         self._since_sensed_s = math.inf
@@ -62,9 +63,8 @@ class PushStiffness:
     def update(self, force_n: float, dt_s: float) -> bool:
         """One tick with the observer's estimate (N): whether the reflex switched on or off."""
         c = self.config
-        a = 1.0 if c.filter_s <= 0.0 else min(dt_s / c.filter_s, 1.0)
-        self.filtered_n += a * (float(force_n) - self.filtered_n)
-        self._since_sensed_s = 0.0 if abs(self.filtered_n) >= c.threshold_n else self._since_sensed_s + dt_s
+        filtered_n = self.force_filter.update(float(force_n), dt_s)
+        self._since_sensed_s = 0.0 if abs(filtered_n) >= c.threshold_n else self._since_sensed_s + dt_s
         on = self._since_sensed_s <= c.hold_s
         if on == self.active:
             return False

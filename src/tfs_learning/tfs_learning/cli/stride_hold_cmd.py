@@ -11,6 +11,7 @@ import json
 import sys
 from typing import Any
 
+from mujoco_bridge.cli.argtypes import float_list
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import RobotSpec
 from tfs_controller.core.push_posture import PushPosture
@@ -23,10 +24,7 @@ from tfs_pattern_gen.core.tfs import TfsPattern
 
 def parse_omegas(text: str, config: StrideAgentConfig) -> tuple[float, ...]:
     """``3.5,4.36,6`` within the agent's action range (table 5.2)."""
-    try:
-        values = tuple(float(v) for v in text.split(","))
-    except ValueError as err:
-        raise ConfigError("--hold", "value", f"{text!r}: expected omega_h values (rad/s), e.g. 3.5,4.36,6") from err
+    values = float_list(text, "--hold", "omega_h values (rad/s), e.g. 3.5,4.36,6")
     lo, hi = config.omega_min_rad_s, config.omega_max_rad_s
     bad = [v for v in values if not lo <= v <= hi]
     if bad:

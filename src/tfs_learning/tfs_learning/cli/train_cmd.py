@@ -16,7 +16,7 @@ import shlex
 import sys
 from pathlib import Path
 
-from mujoco_bridge.cli.argtypes import positive_float
+from mujoco_bridge.cli.argtypes import float_list, positive_float
 from mujoco_bridge.core.errors import ConfigError
 from mujoco_bridge.core.robot import load_robot
 from mujoco_bridge.runner import add_runner_options, check_runner_args
@@ -46,10 +46,7 @@ def parse_durations(text: str | None) -> tuple[Task, ...]:
     """``--durations T1,...,T6`` (s): the six tasks with these push durations (default 5.1.2's)."""
     if text is None:
         return TASKS
-    try:
-        values = [float(v) for v in text.split(",")]
-    except ValueError as err:
-        raise ConfigError("--durations", "value", f"{text!r}: expected durations (s), e.g. 4,3,1.2,1.5,1,0.7") from err
+    values = float_list(text, "--durations", "durations (s), e.g. 4,3,1.2,1.5,1,0.7")
     if len(values) != len(TASKS) or not all(math.isfinite(v) and v > 0.0 for v in values):
         raise ConfigError("--durations", "value", f"{text!r}: expected {len(TASKS)} positive durations (s), one a task")
     return tuple(dataclasses.replace(t, duration_s=v) for t, v in zip(TASKS, values, strict=True))
